@@ -1,0 +1,7 @@
+#pragma once
+// Each concept's bindings live in bind_<concept>.cpp and are joined in module.cpp.
+#include <pybind11/pybind11.h>
+
+namespace pi2kcca::bindings {
+void bind_errors(pybind11::module_& m);
+}  // namespace pi2kcca::bindings

@@ -1,0 +1,7 @@
+// The pybind11 module pi2kcca._core: thin conversions over the C++ core.
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "C++ core of pi2kcca (DMPs, robots, tasks, PI2 learners, KCCA)";
+  pi2kcca::bindings::bind_errors(m);
+}

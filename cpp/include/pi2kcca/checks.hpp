@@ -1,0 +1,36 @@
+#pragma once
+// Argument checks shared by every concept: each throws InvalidArgument with a message
+// that names the argument and says what is wrong.
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+
+#include "pi2kcca/errors.hpp"
+
+namespace pi2kcca {
+
+/// Throws unless every entry of `m` is finite.
+template <typename Derived>
+void require_finite(const Eigen::DenseBase<Derived>& m, const std::string& what) {
+  if (!m.allFinite()) throw InvalidArgument(what + " contains NaN or inf");
+}
+
+/// Throws unless `m` has the given shape; -1 accepts any size in that dimension.
+template <typename Derived>
+void require_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen::Index cols,
+                   const std::string& what) {
+  if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols)) {
+    auto dim = [](Eigen::Index n) { return n < 0 ? std::string("any") : std::to_string(n); };
+    throw InvalidArgument(what + " has shape (" + std::to_string(m.rows()) + ", " +
+                          std::to_string(m.cols()) + "), expected (" + dim(rows) + ", " +
+                          dim(cols) + ")");
+  }
+}
+
+/// Throws unless value > 0 (and finite).
+inline void require_positive(double value, const std::string& what) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw InvalidArgument(what + " must be > 0 and finite, got " + std::to_string(value));
+}
+
+}  // namespace pi2kcca

@@ -1,0 +1,37 @@
+"""The ``pi2kcca-cli`` command. Each subcommand lives in ``pi2kcca.commands.<name>``
+and registers itself through ``register(subparsers)``.
+
+Exit codes: 0 done, 2 bad input (one line naming what is wrong), 1 anything else.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import commands
+from .errors import BadInput
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="pi2kcca-cli", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    for module in commands.ALL:
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.handler(args) or 0)
+    except BadInput as exc:
+        print(f"pi2kcca-cli: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("pi2kcca-cli: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

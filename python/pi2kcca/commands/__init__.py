@@ -1,0 +1,3 @@
+"""Subcommands of pi2kcca-cli; each module has ``register(subparsers)`` that sets
+``handler`` on its parser."""
+ALL: list = []
