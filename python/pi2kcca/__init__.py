@@ -2,9 +2,27 @@
 PI2, PI2-CMA and PI2-KCCA.
 
 The numerical core is C++ (module ``pi2kcca._core``); this package re-exports it with
-numpy arrays in and out.
+numpy arrays in and out. Trajectories are arrays of shape (steps, dofs).
 """
-from ._core import Error, IkError, InvalidArgument, NumericalError, UrdfError
+from ._core import (
+    Dmp,
+    DmpOptions,
+    Error,
+    IkError,
+    InvalidArgument,
+    NumericalError,
+    UrdfError,
+    minimum_jerk,
+)
 
-__all__ = ["Error", "IkError", "InvalidArgument", "NumericalError", "UrdfError"]
+__all__ = [
+    "Dmp",
+    "DmpOptions",
+    "Error",
+    "IkError",
+    "InvalidArgument",
+    "NumericalError",
+    "UrdfError",
+    "minimum_jerk",
+]
 __version__ = "0.1.0"

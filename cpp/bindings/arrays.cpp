@@ -1,0 +1,95 @@
+#include "arrays.hpp"
+
+#include "pi2kcca/errors.hpp"
+
+namespace py = pybind11;
+
+namespace pi2kcca::bindings {
+
+namespace {
+
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+DoubleArray as_double_array(const py::handle& obj, const std::string& name) {
+  if (obj.is_none()) throw InvalidArgument(name + " is None, expected an array");
+  py::array raw = py::array::ensure(obj);
+  if (!raw) throw InvalidArgument(name + " is not an array of numbers");
+  const char kind = raw.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
+    throw InvalidArgument(name + " has dtype " + std::string(py::str(raw.dtype())) +
+                          ", expected a real number type");
+  return DoubleArray::ensure(raw);
+}
+
+std::string shape_of(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+void check_finite(const double* data, py::ssize_t n, const std::string& name) {
+  for (py::ssize_t i = 0; i < n; ++i)
+    if (!std::isfinite(data[i])) throw InvalidArgument(name + " contains NaN or inf");
+}
+
+std::string dim(Eigen::Index n) { return n < 0 ? "any" : std::to_string(n); }
+
+}  // namespace
+
+Eigen::VectorXd to_vector(const py::handle& obj, const std::string& name, Eigen::Index size) {
+  DoubleArray a = as_double_array(obj, name);
+  if (a.ndim() != 1 || (size >= 0 && a.shape(0) != size))
+    throw InvalidArgument(name + " has shape " + shape_of(a) + ", expected (" + dim(size) + ",)");
+  check_finite(a.data(), a.size(), name);
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
+}
+
+Eigen::MatrixXd to_matrix(const py::handle& obj, const std::string& name, Eigen::Index rows,
+                          Eigen::Index cols) {
+  DoubleArray a = as_double_array(obj, name);
+  const Eigen::Index r = a.ndim() >= 1 ? a.shape(0) : 0;
+  const Eigen::Index c = a.ndim() == 2 ? a.shape(1) : 1;
+  if (a.ndim() < 1 || a.ndim() > 2 || (rows >= 0 && r != rows) || (cols >= 0 && c != cols))
+    throw InvalidArgument(name + " has shape " + shape_of(a) + ", expected (" + dim(rows) +
+                          ", " + dim(cols) + ")");
+  check_finite(a.data(), a.size(), name);
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  return Eigen::Map<const RowMajor>(a.data(), r, c);
+}
+
+Eigen::MatrixXd to_trajectory(const py::handle& obj, const std::string& name, Eigen::Index dofs) {
+  return to_matrix(obj, name, -1, dofs).transpose();
+}
+
+py::array_t<double> from_trajectory(const Eigen::MatrixXd& dofs_by_steps) {
+  // Column-major D × steps is row-major steps × D: the memory can be copied as is.
+  py::array_t<double> out({dofs_by_steps.cols(), dofs_by_steps.rows()});
+  std::copy_n(dofs_by_steps.data(), dofs_by_steps.size(), out.mutable_data());
+  return out;
+}
+
+py::array_t<double> from_batch(const Eigen::MatrixXd& channels_by_steps, int rollouts, int dofs) {
+  const py::ssize_t steps = channels_by_steps.cols();
+  py::array_t<double> out({static_cast<py::ssize_t>(rollouts), steps, static_cast<py::ssize_t>(dofs)});
+  auto view = out.mutable_unchecked<3>();
+  for (int r = 0; r < rollouts; ++r)
+    for (py::ssize_t n = 0; n < steps; ++n)
+      for (int d = 0; d < dofs; ++d) view(r, n, d) = channels_by_steps(r * dofs + d, n);
+  return out;
+}
+
+py::array_t<double> from_vector(const Eigen::VectorXd& v) {
+  py::array_t<double> out(v.size());
+  std::copy_n(v.data(), v.size(), out.mutable_data());
+  return out;
+}
+
+py::array_t<double> from_matrix(const Eigen::MatrixXd& m) {
+  py::array_t<double> out({m.rows(), m.cols()});
+  auto view = out.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) view(i, j) = m(i, j);
+  return out;
+}
+
+}  // namespace pi2kcca::bindings

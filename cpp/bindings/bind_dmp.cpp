@@ -1,0 +1,204 @@
+// Python bindings of the DMP: numpy in (steps × DOFs), numpy out.
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "pi2kcca/dmp.hpp"
+#include "pi2kcca/errors.hpp"
+
+namespace py = pybind11;
+
+namespace pi2kcca::bindings {
+
+namespace {
+
+ForcingScaling parse_forcing_scaling(const std::string& name) {
+  if (name == "goal_minus_start") return ForcingScaling::goal_minus_start;
+  if (name == "none") return ForcingScaling::none;
+  throw InvalidArgument("forcing_scaling must be 'goal_minus_start' or 'none', got '" + name + "'");
+}
+
+std::string forcing_scaling_name(ForcingScaling s) {
+  return s == ForcingScaling::none ? "none" : "goal_minus_start";
+}
+
+FitMethod parse_fit_method(const std::string& name) {
+  if (name == "lwr") return FitMethod::lwr;
+  if (name == "least_squares") return FitMethod::least_squares;
+  throw InvalidArgument("fit_method must be 'lwr' or 'least_squares', got '" + name + "'");
+}
+
+std::string fit_method_name(FitMethod m) { return m == FitMethod::lwr ? "lwr" : "least_squares"; }
+
+/// Weights of R rollouts given as an R × D × K array, in the core's K × (R·D) layout.
+Eigen::MatrixXd to_weight_batch(const py::handle& obj, const Dmp& dmp) {
+  using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  DoubleArray a = DoubleArray::ensure(obj);
+  if (!a || a.ndim() != 3 || a.shape(1) != dmp.n_dofs() || a.shape(2) != dmp.n_basis())
+    throw InvalidArgument("weights must be an array of shape (rollouts, " +
+                          std::to_string(dmp.n_dofs()) + ", " + std::to_string(dmp.n_basis()) +
+                          ")");
+  const Eigen::Index rollouts = a.shape(0);
+  // A C-ordered R × D × K array is, in memory, a column-major K × (R·D) matrix.
+  Eigen::MatrixXd w = Eigen::Map<const Eigen::MatrixXd>(a.data(), dmp.n_basis(), rollouts * dmp.n_dofs());
+  if (!w.allFinite()) throw InvalidArgument("weights contain NaN or inf");
+  return w;
+}
+
+int steps_or_default(const Dmp& dmp, double dt, std::optional<int> n_steps) {
+  return n_steps ? *n_steps : dmp.default_steps(dt);
+}
+
+py::dict trajectory_dict(const PhaseGrid& grid, const TrajectoryBatch& t) {
+  py::dict out;
+  out["time"] = from_vector(grid.time);
+  out["position"] = from_trajectory(t.position);
+  out["velocity"] = from_trajectory(t.velocity);
+  out["acceleration"] = from_trajectory(t.acceleration);
+  return out;
+}
+
+}  // namespace
+
+void bind_dmp(py::module_& m) {
+  py::class_<DmpOptions>(m, "DmpOptions", "Parameters of a DMP (paper eq. 1).")
+      .def(py::init([](int n_basis, double alpha_z, std::optional<double> beta_z,
+                       double phase_end, const std::string& forcing_scaling,
+                       const std::string& fit_method) {
+             DmpOptions o;
+             o.n_basis = n_basis;
+             o.alpha_z = alpha_z;
+             o.beta_z = beta_z ? *beta_z : alpha_z / 4.0;
+             o.phase_end = phase_end;
+             o.forcing_scaling = parse_forcing_scaling(forcing_scaling);
+             o.fit_method = parse_fit_method(fit_method);
+             o.validate();
+             return o;
+           }),
+           py::arg("n_basis") = 10, py::arg("alpha_z") = 25.0, py::arg("beta_z") = py::none(),
+           py::arg("phase_end") = 0.01, py::arg("forcing_scaling") = "goal_minus_start",
+           py::arg("fit_method") = "lwr",
+           "n_basis: basis functions per DOF (centres evenly spaced in time); alpha_z, beta_z:\n"
+           "spring–damper gains (beta_z defaults to alpha_z/4, critically damped); phase_end:\n"
+           "phase at t = tau; forcing_scaling: 'goal_minus_start' or 'none'; fit_method:\n"
+           "'lwr' (paper eqs. 2–3) or 'least_squares'.")
+      .def_readonly("n_basis", &DmpOptions::n_basis)
+      .def_readonly("alpha_z", &DmpOptions::alpha_z)
+      .def_readonly("beta_z", &DmpOptions::beta_z)
+      .def_readonly("phase_end", &DmpOptions::phase_end)
+      .def_property_readonly("alpha_s", &DmpOptions::alpha_s)
+      .def_property_readonly("forcing_scaling",
+                             [](const DmpOptions& o) { return forcing_scaling_name(o.forcing_scaling); })
+      .def_property_readonly("fit_method",
+                             [](const DmpOptions& o) { return fit_method_name(o.fit_method); })
+      .def("__repr__", [](const DmpOptions& o) {
+        return "DmpOptions(n_basis=" + std::to_string(o.n_basis) +
+               ", alpha_z=" + std::to_string(o.alpha_z) + ", beta_z=" + std::to_string(o.beta_z) +
+               ", phase_end=" + std::to_string(o.phase_end) + ", forcing_scaling='" +
+               forcing_scaling_name(o.forcing_scaling) + "', fit_method='" +
+               fit_method_name(o.fit_method) + "')";
+      });
+
+  py::class_<Dmp>(m, "Dmp",
+                  "Multi-DOF discrete Dynamical Movement Primitive (paper eq. 1) with one shared\n"
+                  "phase. Trajectories are numpy arrays of shape (steps, dofs).")
+      .def(py::init([](const py::object& start, const py::object& goal, double tau,
+                       std::optional<DmpOptions> options) {
+             const Eigen::VectorXd y0 = to_vector(start, "start");
+             return Dmp(y0, to_vector(goal, "goal", y0.size()), tau, options.value_or(DmpOptions{}));
+           }),
+           py::arg("start"), py::arg("goal"), py::arg("tau"), py::arg("options") = py::none(),
+           "A DMP with zero weights from start to goal over duration tau (seconds).")
+      .def_static(
+          "fit",
+          [](const py::object& demo, double dt, std::optional<DmpOptions> options,
+             const py::object& velocities, const py::object& accelerations) {
+            const Eigen::MatrixXd y = to_trajectory(demo, "demonstration");
+            const Eigen::MatrixXd yd =
+                velocities.is_none() ? Eigen::MatrixXd() : to_trajectory(velocities, "velocities");
+            const Eigen::MatrixXd ydd = accelerations.is_none()
+                                            ? Eigen::MatrixXd()
+                                            : to_trajectory(accelerations, "accelerations");
+            return Dmp::fit(y, dt, options.value_or(DmpOptions{}), yd, ydd);
+          },
+          py::arg("demonstration"), py::arg("dt"), py::arg("options") = py::none(),
+          py::arg("velocities") = py::none(), py::arg("accelerations") = py::none(),
+          "Fits a DMP to a demonstration (steps, dofs) sampled every dt seconds by LWR\n"
+          "(paper eqs. 2–3). Start, goal and tau come from the demonstration; velocities and\n"
+          "accelerations are finite differences unless given.")
+      .def_property_readonly("n_dofs", &Dmp::n_dofs)
+      .def_property_readonly("n_basis", &Dmp::n_basis)
+      .def_property_readonly("options", &Dmp::options)
+      .def_property_readonly("start", [](const Dmp& d) { return from_vector(d.start()); })
+      .def_property(
+          "goal", [](const Dmp& d) { return from_vector(d.goal()); },
+          [](Dmp& d, const py::object& g) { d.set_goal(to_vector(g, "goal", d.n_dofs())); },
+          "Goal g (dofs,); may be changed after fitting.")
+      .def_property("tau", &Dmp::tau, &Dmp::set_tau, "Duration tau in seconds; may be changed.")
+      .def_property(
+          "weights", [](const Dmp& d) { return from_matrix(d.weights()); },
+          [](Dmp& d, const py::object& w) {
+            d.set_weights(to_matrix(w, "weights", d.n_dofs(), d.n_basis()));
+          },
+          "Weights (dofs, n_basis).")
+      .def_property_readonly("centers", [](const Dmp& d) { return from_vector(d.basis().centers); })
+      .def_property_readonly("widths", [](const Dmp& d) { return from_vector(d.basis().widths); })
+      .def(
+          "phase",
+          [](const Dmp& d, double dt, std::optional<int> n_steps) {
+            return from_vector(d.grid(dt, steps_or_default(d, dt, n_steps)).phase);
+          },
+          py::arg("dt"), py::arg("n_steps") = py::none(), "Phase s(t) on the grid (steps,).")
+      .def(
+          "basis",
+          [](const Dmp& d, double dt, std::optional<int> n_steps) {
+            return from_matrix(d.grid(dt, steps_or_default(d, dt, n_steps)).basis_t.transpose());
+          },
+          py::arg("dt"), py::arg("n_steps") = py::none(),
+          "Normalised basis psi_i/sum(psi) on the grid (steps, n_basis).")
+      .def(
+          "rollout",
+          [](const Dmp& d, double dt, std::optional<int> n_steps) {
+            const PhaseGrid grid = d.grid(dt, steps_or_default(d, dt, n_steps));
+            TrajectoryBatch t;
+            {
+              py::gil_scoped_release release;
+              t = d.rollout(grid);
+            }
+            return trajectory_dict(grid, t);
+          },
+          py::arg("dt"), py::arg("n_steps") = py::none(),
+          "Integrates the DMP with its weights (semi-implicit Euler). Returns a dict with\n"
+          "time (steps,), position, velocity, acceleration (steps, dofs).")
+      .def(
+          "rollout_batch",
+          [](const Dmp& d, const py::object& weights, double dt, std::optional<int> n_steps) {
+            const Eigen::MatrixXd w = to_weight_batch(weights, d);
+            const PhaseGrid grid = d.grid(dt, steps_or_default(d, dt, n_steps));
+            TrajectoryBatch t;
+            {
+              py::gil_scoped_release release;
+              d.rollout_batch(grid, w, t);
+            }
+            py::dict out;
+            out["time"] = from_vector(grid.time);
+            out["position"] = from_batch(t.position, t.n_rollouts, t.n_dofs);
+            out["velocity"] = from_batch(t.velocity, t.n_rollouts, t.n_dofs);
+            out["acceleration"] = from_batch(t.acceleration, t.n_rollouts, t.n_dofs);
+            return out;
+          },
+          py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(),
+          "Rolls out R weight sets (rollouts, dofs, n_basis) in one call. Returns a dict with\n"
+          "time (steps,) and position, velocity, acceleration (rollouts, steps, dofs).");
+
+  m.def(
+      "minimum_jerk",
+      [](const py::object& start, const py::object& goal, double duration, double dt) {
+        const Eigen::VectorXd y0 = to_vector(start, "start");
+        return from_trajectory(minimum_jerk(y0, to_vector(goal, "goal", y0.size()), duration, dt));
+      },
+      py::arg("start"), py::arg("goal"), py::arg("duration"), py::arg("dt"),
+      "Minimum-jerk joint trajectory (steps, dofs) from start to goal, sampled every dt.");
+}
+
+}  // namespace pi2kcca::bindings

@@ -1,0 +1,116 @@
+#pragma once
+// Multi-DOF discrete Dynamical Movement Primitive (paper eq. 1; Ijspeert et al. 2013),
+// fitted to one demonstration by locally weighted regression (eqs. 2–3).
+//
+// Layout convention of the C++ core: a trajectory is DOFs × steps (one column per time
+// step, contiguous in memory); the Python bindings present it as steps × DOFs.
+#include <Eigen/Core>
+
+#include "pi2kcca/phase.hpp"
+
+namespace pi2kcca {
+
+/// How the forcing term is scaled per DOF: f = (Σψw/Σψ)·s·(g − y0), or without (g − y0).
+/// Under goal_minus_start a DOF with g = y0 gets no forcing at all.
+enum class ForcingScaling { goal_minus_start, none };
+
+/// How weights are fitted to a demonstration's forcing term.
+/// lwr: per basis function, weighted least squares (paper eqs. 2–3; the default).
+/// least_squares: one joint least-squares fit of the normalised mixture Σψw/Σψ, which
+/// reproduces a demonstration more closely with few basis functions.
+enum class FitMethod { lwr, least_squares };
+
+/// Parameters of the transformation and canonical systems.
+struct DmpOptions {
+  int n_basis = 10;          ///< K basis functions per DOF, centres evenly spaced in time
+  double alpha_z = 25.0;     ///< spring–damper gain α_z
+  double beta_z = 25.0 / 4;  ///< β_z; α_z/4 makes the system critically damped
+  double phase_end = 0.01;   ///< s(τ): fixes α_s = −ln(phase_end)
+  ForcingScaling forcing_scaling = ForcingScaling::goal_minus_start;
+  FitMethod fit_method = FitMethod::lwr;
+
+  /// α_s such that the phase reaches `phase_end` at t = τ.
+  double alpha_s() const;
+  /// Throws InvalidArgument naming the first option that is out of range.
+  void validate() const;
+};
+
+/// Trajectories of R rollouts of a D-DOF system, each (R·D) × steps: rows r·D … r·D+D−1
+/// are rollout r. Velocity and acceleration are the DMP's ẏ = z/τ and ÿ = ż/τ.
+struct TrajectoryBatch {
+  int n_rollouts = 0;
+  int n_dofs = 0;
+  Eigen::MatrixXd position, velocity, acceleration;
+
+  /// Allocates for `rollouts` × `dofs` channels over `steps` steps (no-op if already so).
+  void resize(int rollouts, int dofs, int steps);
+  int n_steps() const { return static_cast<int>(position.cols()); }
+  auto position_of(int r) const { return position.middleRows(r * n_dofs, n_dofs); }
+  auto velocity_of(int r) const { return velocity.middleRows(r * n_dofs, n_dofs); }
+  auto acceleration_of(int r) const { return acceleration.middleRows(r * n_dofs, n_dofs); }
+};
+
+/// A D-DOF DMP: start y0, goal g, duration τ and weights (D × K).
+///
+/// Integration is semi-implicit Euler with fixed dt: z ← z + dt·ż, then y ← y + dt·z/τ.
+class Dmp {
+ public:
+  /// A DMP with zero weights (a critically damped spring towards `goal`).
+  Dmp(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, double tau,
+      const DmpOptions& options = {});
+
+  /// Fits the weights to a demonstration (D × steps, sampled every `dt`) by LWR. Start,
+  /// goal and τ are taken from the demonstration. Velocities and accelerations are
+  /// computed by finite differences unless given (each D × steps, or empty).
+  static Dmp fit(const Eigen::MatrixXd& demo, double dt, const DmpOptions& options = {},
+                 const Eigen::MatrixXd& velocities = {},
+                 const Eigen::MatrixXd& accelerations = {});
+
+  int n_dofs() const { return static_cast<int>(start_.size()); }
+  int n_basis() const { return options_.n_basis; }
+  const DmpOptions& options() const { return options_; }
+  const BasisFunctions& basis() const { return basis_; }
+  const Eigen::VectorXd& start() const { return start_; }
+  const Eigen::VectorXd& goal() const { return goal_; }
+  double tau() const { return tau_; }
+  const Eigen::MatrixXd& weights() const { return weights_; }
+
+  void set_goal(const Eigen::VectorXd& goal);
+  void set_tau(double tau);
+  void set_weights(const Eigen::MatrixXd& weights);
+
+  /// Number of steps that covers [0, τ] with step dt: round(τ/dt) + 1.
+  int default_steps(double dt) const;
+  /// Phase and basis on the grid of `n_steps` steps of `dt` (default: default_steps).
+  PhaseGrid grid(double dt, int n_steps = -1) const;
+
+  /// Rolls out the DMP's own weights.
+  TrajectoryBatch rollout(const PhaseGrid& grid) const;
+  /// Rolls out R weight sets given as K × (R·D): column r·D + d holds the K weights of DOF
+  /// d in rollout r (the memory layout of a C-ordered R × D × K array). Writes into `out`,
+  /// reusing its storage; nothing is allocated per time step.
+  void rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
+                     TrajectoryBatch& out) const;
+
+  /// Forcing scale per DOF: (g − y0) or 1, depending on options().forcing_scaling.
+  Eigen::VectorXd forcing_scale() const;
+
+ private:
+  void check_grid(const PhaseGrid& grid) const;
+
+  DmpOptions options_;
+  BasisFunctions basis_;
+  Eigen::VectorXd start_, goal_;
+  double tau_;
+  Eigen::MatrixXd weights_;  // D × K
+};
+
+/// Minimum-jerk trajectory from `start` to `goal` over `duration`, sampled every `dt`
+/// (D × steps, steps = round(duration/dt) + 1): y = y0 + (g − y0)(10u³ − 15u⁴ + 6u⁵).
+Eigen::MatrixXd minimum_jerk(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                             double duration, double dt);
+
+/// Derivative along time (columns) by central differences, one-sided at the ends.
+Eigen::MatrixXd finite_difference(const Eigen::MatrixXd& samples, double dt);
+
+}  // namespace pi2kcca

@@ -1,0 +1,34 @@
+#pragma once
+// The canonical system (paper eq. 1, τṡ = −α_s s) and the Gaussian basis functions of the
+// forcing term, evaluated once per time grid and shared by every DOF and every rollout.
+#include <Eigen/Core>
+
+namespace pi2kcca {
+
+/// Gaussian basis functions ψ_i(s) = exp(−h_i (s − c_i)²) in phase space.
+struct BasisFunctions {
+  Eigen::VectorXd centers;  ///< c_i = exp(−α_s t_i/τ), t_i evenly spaced over [0, τ]
+  Eigen::VectorXd widths;   ///< h_i = 4/(c_{i+1} − c_i)²; the last reuses its neighbour's
+
+  /// `n_basis` functions for a phase that decays as exp(−alpha_s t/τ).
+  static BasisFunctions evenly_spaced_in_time(int n_basis, double alpha_s);
+};
+
+/// Phase and basis evaluated on a fixed time grid t_n = n·dt, n = 0 … n_steps−1.
+struct PhaseGrid {
+  double tau = 0.0;
+  double dt = 0.0;
+  Eigen::VectorXd time;          ///< t_n (n_steps)
+  Eigen::VectorXd phase;         ///< s(t_n) = exp(−α_s t_n/τ) (n_steps)
+  Eigen::MatrixXd activations;   ///< ψ_i(s(t_n)), unnormalised (n_steps × K)
+  Eigen::MatrixXd basis_t;       ///< ψ_i/Σψ, transposed (K × n_steps): the forcing regressors
+
+  /// Grid of `n_steps` steps of `dt` for duration scale `tau`.
+  static PhaseGrid make(const BasisFunctions& basis, double alpha_s, double tau, double dt,
+                        int n_steps);
+
+  int n_steps() const { return static_cast<int>(time.size()); }
+  int n_basis() const { return static_cast<int>(basis_t.rows()); }
+};
+
+}  // namespace pi2kcca

@@ -1,0 +1,160 @@
+#include "pi2kcca/dmp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pi2kcca/checks.hpp"
+
+namespace pi2kcca {
+
+double DmpOptions::alpha_s() const { return -std::log(phase_end); }
+
+void DmpOptions::validate() const {
+  if (n_basis < 1)
+    throw InvalidArgument("DmpOptions.n_basis must be >= 1, got " + std::to_string(n_basis));
+  require_positive(alpha_z, "DmpOptions.alpha_z");
+  require_positive(beta_z, "DmpOptions.beta_z");
+  if (!(phase_end > 0.0 && phase_end < 1.0))
+    throw InvalidArgument("DmpOptions.phase_end must be in (0, 1), got " +
+                          std::to_string(phase_end));
+}
+
+void TrajectoryBatch::resize(int rollouts, int dofs, int steps) {
+  n_rollouts = rollouts;
+  n_dofs = dofs;
+  const Eigen::Index channels = static_cast<Eigen::Index>(rollouts) * dofs;
+  position.resize(channels, steps);
+  velocity.resize(channels, steps);
+  acceleration.resize(channels, steps);
+}
+
+Dmp::Dmp(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, double tau,
+         const DmpOptions& options)
+    : options_(options), start_(start), goal_(goal), tau_(tau) {
+  options_.validate();
+  if (start.size() == 0) throw InvalidArgument("start is empty: a DMP needs at least one DOF");
+  require_shape(goal, start.size(), 1, "goal");
+  require_finite(start, "start");
+  require_finite(goal, "goal");
+  require_positive(tau, "tau");
+  basis_ = BasisFunctions::evenly_spaced_in_time(options_.n_basis, options_.alpha_s());
+  weights_ = Eigen::MatrixXd::Zero(start.size(), options_.n_basis);
+}
+
+void Dmp::set_goal(const Eigen::VectorXd& goal) {
+  require_shape(goal, n_dofs(), 1, "goal");
+  require_finite(goal, "goal");
+  goal_ = goal;
+}
+
+void Dmp::set_tau(double tau) {
+  require_positive(tau, "tau");
+  tau_ = tau;
+}
+
+void Dmp::set_weights(const Eigen::MatrixXd& weights) {
+  require_shape(weights, n_dofs(), n_basis(), "weights");
+  require_finite(weights, "weights");
+  weights_ = weights;
+}
+
+int Dmp::default_steps(double dt) const {
+  require_positive(dt, "dt");
+  return static_cast<int>(std::lround(tau_ / dt)) + 1;
+}
+
+PhaseGrid Dmp::grid(double dt, int n_steps) const {
+  return PhaseGrid::make(basis_, options_.alpha_s(), tau_, dt,
+                         n_steps < 0 ? default_steps(dt) : n_steps);
+}
+
+Eigen::VectorXd Dmp::forcing_scale() const {
+  if (options_.forcing_scaling == ForcingScaling::none)
+    return Eigen::VectorXd::Ones(n_dofs());
+  return goal_ - start_;
+}
+
+void Dmp::check_grid(const PhaseGrid& grid) const {
+  if (grid.n_basis() != n_basis())
+    throw InvalidArgument("grid has " + std::to_string(grid.n_basis()) +
+                          " basis functions, the DMP " + std::to_string(n_basis()));
+  if (grid.tau != tau_)
+    throw InvalidArgument("grid was made for tau = " + std::to_string(grid.tau) +
+                          ", the DMP has tau = " + std::to_string(tau_));
+}
+
+TrajectoryBatch Dmp::rollout(const PhaseGrid& grid) const {
+  TrajectoryBatch out;
+  const Eigen::MatrixXd stacked = weights_.transpose();  // K × D: one rollout
+  rollout_batch(grid, stacked, out);
+  return out;
+}
+
+void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
+                        TrajectoryBatch& out) const {
+  check_grid(grid);
+  const int d = n_dofs();
+  if (weights.rows() != n_basis() || weights.cols() == 0 || weights.cols() % d != 0)
+    throw InvalidArgument("weights have shape (" + std::to_string(weights.rows()) + ", " +
+                          std::to_string(weights.cols()) + "), expected (" +
+                          std::to_string(n_basis()) + ", R·" + std::to_string(d) + ")");
+  require_finite(weights, "weights");
+  const int rollouts = static_cast<int>(weights.cols() / d);
+  const int steps = grid.n_steps();
+  out.resize(rollouts, d, steps);
+  const Eigen::Index channels = out.position.rows();
+
+  // Every channel (rollout, DOF) is an independent 1-D system: integrate all of them at
+  // once, one column (time step) at a time. The forcing of all channels comes from one
+  // product, written into the acceleration buffer and overwritten step by step below.
+  Eigen::MatrixXd& forcing = out.acceleration;
+  forcing.noalias() = weights.transpose() * grid.basis_t;
+  const Eigen::ArrayXd scale = forcing_scale().replicate(rollouts, 1).array();
+  const Eigen::ArrayXd goal = goal_.replicate(rollouts, 1).array();
+  Eigen::ArrayXd y = start_.replicate(rollouts, 1).array();
+  Eigen::ArrayXd z = Eigen::ArrayXd::Zero(channels);
+  const double az = options_.alpha_z, bz = options_.beta_z, inv_tau = 1.0 / tau_;
+  const double dt = grid.dt;
+  for (int n = 0; n < steps; ++n) {
+    // eq. 1: τż = α_z(β_z(g − y) − z) + f(s), with f = (Σψw/Σψ)·s·scale.
+    auto zdot = ((az * (bz * (goal - y) - z) + forcing.col(n).array() * grid.phase[n] * scale) *
+                 inv_tau);
+    out.position.col(n) = y.matrix();
+    out.velocity.col(n) = (z * inv_tau).matrix();
+    out.acceleration.col(n) = (zdot * inv_tau).matrix();
+    z += dt * out.acceleration.col(n).array() * tau_;
+    y += dt * z * inv_tau;
+  }
+}
+
+Eigen::MatrixXd minimum_jerk(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                             double duration, double dt) {
+  if (start.size() == 0) throw InvalidArgument("start is empty");
+  require_shape(goal, start.size(), 1, "goal");
+  require_finite(start, "start");
+  require_finite(goal, "goal");
+  require_positive(duration, "duration");
+  require_positive(dt, "dt");
+  const int steps = static_cast<int>(std::lround(duration / dt)) + 1;
+  Eigen::MatrixXd y(start.size(), steps);
+  for (int n = 0; n < steps; ++n) {
+    const double u = std::min(1.0, n * dt / duration);
+    const double blend = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    y.col(n) = start + blend * (goal - start);
+  }
+  return y;
+}
+
+Eigen::MatrixXd finite_difference(const Eigen::MatrixXd& samples, double dt) {
+  require_positive(dt, "dt");
+  const Eigen::Index n = samples.cols();
+  if (n < 2) throw InvalidArgument("finite differences need at least 2 samples");
+  Eigen::MatrixXd d(samples.rows(), n);
+  d.col(0) = (samples.col(1) - samples.col(0)) / dt;
+  d.col(n - 1) = (samples.col(n - 1) - samples.col(n - 2)) / dt;
+  if (n > 2)
+    d.middleCols(1, n - 2) = (samples.rightCols(n - 2) - samples.leftCols(n - 2)) / (2.0 * dt);
+  return d;
+}
+
+}  // namespace pi2kcca

@@ -1,0 +1,51 @@
+#include "pi2kcca/phase.hpp"
+
+#include <cmath>
+
+#include "pi2kcca/checks.hpp"
+
+namespace pi2kcca {
+
+BasisFunctions BasisFunctions::evenly_spaced_in_time(int n_basis, double alpha_s) {
+  if (n_basis < 1) throw InvalidArgument("n_basis must be >= 1, got " + std::to_string(n_basis));
+  require_positive(alpha_s, "alpha_s");
+  BasisFunctions b;
+  b.centers.resize(n_basis);
+  b.widths.resize(n_basis);
+  for (int i = 0; i < n_basis; ++i) {
+    const double t_rel = n_basis == 1 ? 0.0 : static_cast<double>(i) / (n_basis - 1);
+    b.centers[i] = std::exp(-alpha_s * t_rel);
+  }
+  // Width from the distance to the next centre, h_i = 4/(c_{i+1} − c_i)², so neighbouring
+  // functions cross midway at exp(−1) whatever the spacing. Narrower functions make the
+  // per-basis LWR of eqs. 2–3 accurate (each weight sees a nearly constant target);
+  // wider ones blur it. A single function gets unit width in phase space.
+  for (int i = 0; i + 1 < n_basis; ++i) {
+    const double gap = b.centers[i + 1] - b.centers[i];
+    b.widths[i] = 4.0 / (gap * gap);
+  }
+  b.widths[n_basis - 1] = n_basis == 1 ? 1.0 : b.widths[n_basis - 2];
+  return b;
+}
+
+PhaseGrid PhaseGrid::make(const BasisFunctions& basis, double alpha_s, double tau, double dt,
+                          int n_steps) {
+  require_positive(tau, "tau");
+  require_positive(dt, "dt");
+  if (n_steps < 2) throw InvalidArgument("n_steps must be >= 2, got " + std::to_string(n_steps));
+  const Eigen::Index k = basis.centers.size();
+  PhaseGrid g;
+  g.tau = tau;
+  g.dt = dt;
+  g.time = Eigen::VectorXd::LinSpaced(n_steps, 0.0, dt * (n_steps - 1));
+  g.phase = (-alpha_s / tau * g.time.array()).exp();
+  g.activations.resize(n_steps, k);
+  for (Eigen::Index i = 0; i < k; ++i)
+    g.activations.col(i) =
+        (-basis.widths[i] * (g.phase.array() - basis.centers[i]).square()).exp();
+  const Eigen::VectorXd total = g.activations.rowwise().sum();
+  g.basis_t = (g.activations.array().colwise() / total.array()).matrix().transpose();
+  return g;
+}
+
+}  // namespace pi2kcca
