@@ -12,6 +12,7 @@ endif()
 option(PI2KCCA_BUILD_TESTS "Build the GoogleTest suite (ctest)" ON)
 option(PI2KCCA_BUILD_PYTHON "Build the pybind11 module pi2kcca._core" OFF)
 option(PI2KCCA_BUILD_BENCH "Build the C++ benchmarks in bench/" OFF)
+option(PI2KCCA_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Pi2kccaDependencies)
@@ -26,6 +27,21 @@ target_include_directories(pi2kcca PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(pi2kcca PUBLIC Eigen3::Eigen PRIVATE pi2kcca_orocos_kdl urdfdom::urdfdom_model)
 target_compile_options(pi2kcca PRIVATE -Wall -Wextra)
+if(PI2KCCA_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native PI2KCCA_HAS_MARCH_NATIVE)
+  check_cxx_compiler_flag(-mno-avx512f PI2KCCA_HAS_NO_AVX512)
+  if(PI2KCCA_HAS_MARCH_NATIVE)
+    # AVX2/FMA roughly halve the rollout and KCCA times. AVX-512 is left out: it gains
+    # little at these sizes and GCC 12 warns falsely inside Eigen with it. Eigen's
+    # alignment stays at 16 bytes so that Eigen objects allocated here and freed inside
+    # KDL (built without AVX) agree on the allocator; every user of the target gets the
+    # same definitions.
+    target_compile_options(pi2kcca PUBLIC -march=native
+                           $<$<BOOL:${PI2KCCA_HAS_NO_AVX512}>:-mno-avx512f>)
+    target_compile_definitions(pi2kcca PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+  endif()
+endif()
 
 if(PI2KCCA_BUILD_PYTHON)
   add_subdirectory(cpp/bindings)

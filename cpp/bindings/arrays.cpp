@@ -69,13 +69,12 @@ py::array_t<double> from_trajectory(const Eigen::MatrixXd& dofs_by_steps) {
 }
 
 py::array_t<double> from_batch(const Eigen::MatrixXd& channels_by_steps, int rollouts, int dofs) {
+  // Column-major (R·D) × steps is, in memory, a C-ordered steps × R × D array: copy it as
+  // is and hand out the R × steps × D view.
   const py::ssize_t steps = channels_by_steps.cols();
-  py::array_t<double> out({static_cast<py::ssize_t>(rollouts), steps, static_cast<py::ssize_t>(dofs)});
-  auto view = out.mutable_unchecked<3>();
-  for (int r = 0; r < rollouts; ++r)
-    for (py::ssize_t n = 0; n < steps; ++n)
-      for (int d = 0; d < dofs; ++d) view(r, n, d) = channels_by_steps(r * dofs + d, n);
-  return out;
+  py::array_t<double> out({steps, static_cast<py::ssize_t>(rollouts), static_cast<py::ssize_t>(dofs)});
+  std::copy_n(channels_by_steps.data(), channels_by_steps.size(), out.mutable_data());
+  return out.attr("transpose")(1, 0, 2);
 }
 
 py::array_t<double> from_vector(const Eigen::VectorXd& v) {

@@ -1,3 +1,5 @@
 """Subcommands of pi2kcca-cli; each module has ``register(subparsers)`` that sets
 ``handler`` on its parser."""
-ALL: list = []
+from . import demo
+
+ALL = [demo]

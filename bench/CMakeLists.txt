@@ -1,0 +1,8 @@
+# Benchmarks: one executable per bench_<name>.cpp. Not part of the test verdict.
+file(GLOB PI2KCCA_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(source ${PI2KCCA_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE pi2kcca::pi2kcca)
+  target_compile_definitions(${name} PRIVATE PI2KCCA_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+endforeach()
