@@ -99,16 +99,32 @@ void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Mat
                           std::to_string(weights.cols()) + "), expected (" +
                           std::to_string(n_basis()) + ", R·" + std::to_string(d) + ")");
   require_finite(weights, "weights");
-  const int rollouts = static_cast<int>(weights.cols() / d);
-  const int steps = grid.n_steps();
-  out.resize(rollouts, d, steps);
-  const Eigen::Index channels = out.position.rows();
+  out.resize(static_cast<int>(weights.cols() / d), d, grid.n_steps());
+  // The forcing mixture of all channels comes from one product, written into the
+  // acceleration buffer and overwritten step by step by the integration.
+  out.acceleration.noalias() = weights.transpose() * grid.basis_t;
+  integrate_in_place(grid, out);
+}
 
+void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                          TrajectoryBatch& out) const {
+  check_grid(grid);
+  const int d = n_dofs();
+  if (mixture.cols() != grid.n_steps() || mixture.rows() == 0 || mixture.rows() % d != 0)
+    throw InvalidArgument("mixture has shape (" + std::to_string(mixture.rows()) + ", " +
+                          std::to_string(mixture.cols()) + "), expected (R·" + std::to_string(d) +
+                          ", " + std::to_string(grid.n_steps()) + ")");
+  out.resize(static_cast<int>(mixture.rows() / d), d, grid.n_steps());
+  out.acceleration = mixture;
+  integrate_in_place(grid, out);
+}
+
+void Dmp::integrate_in_place(const PhaseGrid& grid, TrajectoryBatch& out) const {
   // Every channel (rollout, DOF) is an independent 1-D system: integrate all of them at
-  // once, one column (time step) at a time. The forcing of all channels comes from one
-  // product, written into the acceleration buffer and overwritten step by step below.
-  Eigen::MatrixXd& forcing = out.acceleration;
-  forcing.noalias() = weights.transpose() * grid.basis_t;
+  // once, one column (time step) at a time.
+  const int rollouts = out.n_rollouts, steps = grid.n_steps();
+  const Eigen::Index channels = out.position.rows();
+  const Eigen::MatrixXd& mixture = out.acceleration;
   const Eigen::ArrayXd scale = forcing_scale().replicate(rollouts, 1).array();
   const Eigen::ArrayXd goal = goal_.replicate(rollouts, 1).array();
   Eigen::ArrayXd y = start_.replicate(rollouts, 1).array();
@@ -116,14 +132,15 @@ void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Mat
   const double az = options_.alpha_z, bz = options_.beta_z, inv_tau = 1.0 / tau_;
   const double dt = grid.dt;
   for (int n = 0; n < steps; ++n) {
-    // eq. 1: τż = α_z(β_z(g − y) − z) + f(s), with f = (Σψw/Σψ)·s·scale.
-    auto zdot = ((az * (bz * (goal - y) - z) + forcing.col(n).array() * grid.phase[n] * scale) *
-                 inv_tau);
+    // eq. 1: τż = α_z(β_z(g − y) − z) + f(s), with f = (Σψw/Σψ)·s·scale; ÿ = ż/τ.
     out.position.col(n) = y.matrix();
     out.velocity.col(n) = (z * inv_tau).matrix();
-    out.acceleration.col(n) = (zdot * inv_tau).matrix();
-    z += dt * out.acceleration.col(n).array() * tau_;
-    y += dt * z * inv_tau;
+    out.acceleration.col(n) =
+        ((az * (bz * (goal - y) - z) + mixture.col(n).array() * grid.phase[n] * scale) *
+         (inv_tau * inv_tau))
+            .matrix();
+    z += (dt * tau_) * out.acceleration.col(n).array();
+    y += (dt * inv_tau) * z;
   }
 }
 

@@ -91,12 +91,19 @@ class Dmp {
   /// reusing its storage; nothing is allocated per time step.
   void rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                      TrajectoryBatch& out) const;
+  /// Rolls out R rollouts whose forcing mixture Σψ_i w_i/Σψ_i is given per step:
+  /// `mixture` is (R·D) × steps. This serves weights that change along the movement (PI²
+  /// with per-step noise); rollout_batch is the case of constant weights.
+  void rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                       TrajectoryBatch& out) const;
 
   /// Forcing scale per DOF: (g − y0) or 1, depending on options().forcing_scaling.
   Eigen::VectorXd forcing_scale() const;
 
  private:
   void check_grid(const PhaseGrid& grid) const;
+  // Integrates every channel of `out`, whose acceleration buffer holds the mixture on entry.
+  void integrate_in_place(const PhaseGrid& grid, TrajectoryBatch& out) const;
 
   DmpOptions options_;
   BasisFunctions basis_;

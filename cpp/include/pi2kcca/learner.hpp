@@ -1,0 +1,93 @@
+#pragma once
+// Reinforcement learning of DMP weights: PI², PI²-CMA, PI^BB (DESIGN.md §2). One call runs
+// a whole learning run in C++; the History holds everything a report needs.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pi2kcca/dmp.hpp"
+#include "pi2kcca/exploration.hpp"
+#include "pi2kcca/task.hpp"
+
+namespace pi2kcca {
+
+/// pi2: PI² with exploration decay. pi2_cma: PI² mean update, covariance adaptation
+/// (Stulp & Sigaud 2012). pi2bb: episodic PI^BB (total cost, θ = Σ P_k θ_k).
+/// pi2_kcca: PI²-CMA whose exploration is guided by the KCCA pseudo covariance matrix.
+enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca };
+Method parse_method(const std::string& name);  ///< "pi2", "pi2-cma", "pi2bb", "pi2-kcca"
+std::string method_name(Method method);
+
+/// How each update changes the exploration covariance.
+/// method_default: decay for pi2, adapt for the others.
+enum class CovarianceUpdate { method_default, decay, adapt };
+
+/// Covariance adaptation (PI²-CMA, PI^BB): Σ ← (1 − η)Σ + η Σ_new, eigenvalues bounded.
+struct CmaOptions {
+  double learning_rate = 1.0;  ///< η in (0, 1]; 1 is Stulp & Sigaud's plain update
+  EigenvalueBounds bounds;
+};
+
+/// How the exploration noise of an update was produced (PI²-KCCA records its mode).
+enum class ExplorationMode { random, record, guided };
+std::string mode_name(ExplorationMode mode);
+
+struct LearnerOptions {
+  Method method = Method::pi2_cma;
+  int rollouts = 10;             ///< K rollouts per update
+  int updates = 100;             ///< number of updates
+  double dt = 0.001;             ///< integration step (s)
+  int n_steps = -1;              ///< steps per rollout; −1: cover [0, τ]
+  Eigen::VectorXd sigma = Eigen::VectorXd::Constant(1, 10.0);  ///< initial std per DOF (1 entry: all)
+  NoiseMode noise = NoiseMode::per_rollout;
+  double h = 10.0;               ///< eliteness h of the probabilities (eq. 5)
+  CovarianceUpdate covariance = CovarianceUpdate::method_default;
+  double decay = 0.99;           ///< Σ ← decay·Σ per update when the covariance decays
+  int reuse = 0;                 ///< best earlier rollouts re-used in each update
+  CmaOptions cma;
+
+  /// Throws InvalidArgument naming the first option out of range for a `dofs`-DOF DMP.
+  void validate(int dofs) const;
+};
+
+/// The record of one learning run. Index 0 of the per-update arrays of size updates + 1
+/// is the DMP before learning; the others are after each update.
+struct History {
+  Method method = Method::pi2_cma;
+  std::uint64_t seed = 0;
+  int rollouts_per_update = 0;
+  Eigen::VectorXd cost;               ///< noise-free cost J_u (updates + 1)
+  Eigen::MatrixXd cost_terms;         ///< its terms, (updates + 1) × n_cost_terms
+  Eigen::VectorXd rollout_mean_cost;  ///< mean total cost of the update's fresh rollouts (updates)
+  Eigen::VectorXd rollout_min_cost;   ///< their minimum (updates)
+  Eigen::MatrixXd exploration;        ///< √(trace Σ_d / K) per DOF, (updates + 1) × D
+  std::vector<Eigen::MatrixXd> weights;  ///< θ (D × K) per entry (updates + 1)
+  Eigen::VectorXd trate;              ///< (J_{u−1} − J_u)/J_{u−1} per update (updates)
+  std::vector<ExplorationMode> mode;  ///< per update
+  Eigen::MatrixXd correlations;       ///< PI²-KCCA: held-out correlation ref vs joint, updates × D (NaN if none)
+  std::vector<Eigen::MatrixXd> pcm;   ///< PI²-KCCA: the PCM in force after each update (empty if none yet)
+  std::vector<std::string> log;       ///< notable events (e.g. a guidance fallback and why)
+  PhaseGrid grid;                     ///< the time grid of every rollout
+  TrajectoryBatch final_trajectory;   ///< noise-free rollout of the final weights
+};
+
+/// Learns the weights of `dmp` for `task`. Immutable: run() may be called from several
+/// threads; each run owns its random generator, seeded by `seed` alone.
+class Learner {
+ public:
+  Learner(Dmp dmp, Task task, LearnerOptions options);
+  const Dmp& dmp() const { return dmp_; }
+  const Task& task() const { return task_; }
+  const LearnerOptions& options() const { return options_; }
+
+  /// A whole run; the same seed gives a bit-identical History.
+  History run(std::uint64_t seed) const;
+
+ private:
+  Dmp dmp_;
+  Task task_;
+  LearnerOptions options_;
+};
+
+}  // namespace pi2kcca

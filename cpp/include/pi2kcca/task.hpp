@@ -1,0 +1,84 @@
+#pragma once
+// Via-point tasks and their costs (paper eq. 4; DESIGN.md §2 "Task cost").
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pi2kcca/dmp.hpp"
+
+namespace pi2kcca {
+
+/// Where a via-point's target lives: the joint vector, or the tool point by forward kinematics.
+enum class ViaSpace { joint, cartesian };
+
+/// Pass `target` at `time` (seconds from the start of the movement).
+struct ViaPoint {
+  double time = 0.0;
+  Eigen::VectorXd target;       ///< joints (DOFs) or tool position (3)
+  ViaSpace space = ViaSpace::cartesian;
+  double weight = 1.0;          ///< w_via: cost w_via·‖x(t_v) − x_v‖²
+};
+
+/// Weights of the cost terms; every one is a user setting (the configs state theirs).
+struct CostWeights {
+  double acceleration = 1.0;    ///< w_acc: q_j = w_acc·Σ_dof ÿ²·dt per step
+  double goal = 1.0;            ///< terminal w_goal·‖y_N − g‖²
+  double goal_velocity = 0.0;   ///< terminal w_goal_vel·‖ẏ_N‖²
+  double control = 0.0;         ///< r in R = r·I: control cost ½(θ + Mε)ᵀR(θ + Mε) per step
+  double joint_limits = 0.0;    ///< w_lim·Σ_dof (violation of [lower, upper])²·dt per step
+};
+
+/// Indices of the cost terms in CostBatch::terms and History.
+enum CostTerm : int { acceleration_term = 0, via_term, goal_term, control_term, limits_term };
+inline constexpr int n_cost_terms = 5;
+inline const std::array<std::string, n_cost_terms> cost_term_names = {
+    "acceleration", "via", "goal", "control", "limits"};
+
+/// Tool position of a joint vector (the Robot's FK, or any function for tests).
+using PositionKinematics = std::function<Eigen::Vector3d(const Eigen::VectorXd&)>;
+
+/// Per-step costs of a batch of rollouts and each rollout's total per term.
+struct CostBatch {
+  Eigen::MatrixXd per_step;  ///< steps × R: every term that a step incurs (terminal at the last)
+  Eigen::MatrixXd terms;     ///< R × n_cost_terms: totals per term
+  Eigen::VectorXd total() const { return terms.rowwise().sum(); }
+};
+
+/// A via-point task for a D-DOF movement.
+class Task {
+ public:
+  /// `kinematics` is required when a via-point is Cartesian. `lower`/`upper` are joint
+  /// limits (D each, or empty) used when weights.joint_limits > 0.
+  Task(std::vector<ViaPoint> via_points, CostWeights weights,
+       PositionKinematics kinematics = nullptr, Eigen::VectorXd lower = {},
+       Eigen::VectorXd upper = {});
+
+  const std::vector<ViaPoint>& via_points() const { return via_points_; }
+  const CostWeights& weights() const { return weights_; }
+
+  /// Throws InvalidArgument unless the task fits a movement of `dofs` DOFs on `grid`.
+  void check(int dofs, const PhaseGrid& grid) const;
+
+  /// State costs of every rollout (acceleration, via-points, terminal, joint limits) into
+  /// `out.per_step` and `out.terms`; the control column is zeroed (the learner adds it,
+  /// since it depends on the exploration noise, not on the trajectory).
+  void evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
+                const Eigen::VectorXd& goal, CostBatch& out) const;
+
+  /// Tool (Cartesian) or joint position at each via-point's time for one trajectory
+  /// (D × steps): one column per via-point, in the via-point's own space.
+  Eigen::MatrixXd via_positions(const Eigen::MatrixXd& trajectory, const PhaseGrid& grid) const;
+
+ private:
+  int via_step(const ViaPoint& via, const PhaseGrid& grid) const;
+  Eigen::VectorXd position_in_space(const ViaPoint& via, const Eigen::VectorXd& q) const;
+
+  std::vector<ViaPoint> via_points_;
+  CostWeights weights_;
+  PositionKinematics kinematics_;
+  Eigen::VectorXd lower_, upper_;
+};
+
+}  // namespace pi2kcca

@@ -1,0 +1,91 @@
+#include "pi2kcca/exploration.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+
+#include "pi2kcca/checks.hpp"
+
+namespace pi2kcca {
+
+void EigenvalueBounds::validate() const {
+  if (!(relative_min >= 0.0 && relative_min < 1.0))
+    throw InvalidArgument("cma.min_relative_eigenvalue must be in [0, 1), got " +
+                          std::to_string(relative_min));
+  require_positive(absolute_min, "cma.min_eigenvalue");
+  if (!(absolute_max > absolute_min))
+    throw InvalidArgument("cma.max_eigenvalue must be > cma.min_eigenvalue");
+}
+
+Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
+  const Eigen::MatrixXd symmetric = 0.5 * (covariance + covariance.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
+                                bounds.absolute_min);
+  const double ceiling = std::max(bounds.absolute_max, floor);
+  const Eigen::VectorXd clamped = lambda.cwiseMax(floor).cwiseMin(ceiling);
+  const Eigen::MatrixXd& v = eig.eigenvectors();
+  Eigen::MatrixXd rebuilt = v * clamped.asDiagonal() * v.transpose();
+  return 0.5 * (rebuilt + rebuilt.transpose());
+}
+
+void standard_normal(std::mt19937_64& rng, Eigen::Ref<Eigen::MatrixXd> z) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (Eigen::Index j = 0; j < z.cols(); ++j)
+    for (Eigen::Index i = 0; i < z.rows(); ++i) z(i, j) = normal(rng);
+}
+
+GaussianExploration::GaussianExploration(const Eigen::VectorXd& sigma, int n_basis) {
+  if (sigma.size() == 0) throw InvalidArgument("sigma is empty");
+  if (n_basis < 1) throw InvalidArgument("n_basis must be >= 1");
+  for (Eigen::Index d = 0; d < sigma.size(); ++d) {
+    require_positive(sigma[d], "sigma[" + std::to_string(d) + "]");
+    covariances_.push_back(sigma[d] * sigma[d] * Eigen::MatrixXd::Identity(n_basis, n_basis));
+    cholesky_.push_back(sigma[d] * Eigen::MatrixXd::Identity(n_basis, n_basis));
+  }
+}
+
+void GaussianExploration::set_covariance(int dof, const Eigen::MatrixXd& covariance) {
+  require_shape(covariance, n_basis(), n_basis(), "covariance");
+  require_finite(covariance, "covariance");
+  Eigen::LLT<Eigen::MatrixXd> llt(covariance);
+  if (llt.info() != Eigen::Success)
+    throw NumericalError("covariance of DOF " + std::to_string(dof) +
+                         " is not positive definite");
+  covariances_[dof] = covariance;
+  cholesky_[dof] = llt.matrixL();
+}
+
+void GaussianExploration::scale(double factor) {
+  require_positive(factor, "exploration scale factor");
+  const double root = std::sqrt(factor);
+  for (int d = 0; d < n_dofs(); ++d) {
+    covariances_[d] *= factor;
+    cholesky_[d] *= root;
+  }
+}
+
+Eigen::VectorXd GaussianExploration::magnitude() const {
+  Eigen::VectorXd m(n_dofs());
+  for (int d = 0; d < n_dofs(); ++d) m[d] = std::sqrt(covariances_[d].trace() / n_basis());
+  return m;
+}
+
+void GaussianExploration::sample_dof(std::mt19937_64& rng, int dof,
+                                     Eigen::Ref<Eigen::MatrixXd> eps) const {
+  standard_normal(rng, eps);
+  eps = cholesky_[dof].triangularView<Eigen::Lower>() * eps;
+}
+
+void GaussianExploration::sample(std::mt19937_64& rng, int rollouts, Eigen::MatrixXd& eps) const {
+  const int d_count = n_dofs(), k = n_basis();
+  eps.resize(k, static_cast<Eigen::Index>(rollouts) * d_count);
+  Eigen::MatrixXd block(k, rollouts);
+  for (int d = 0; d < d_count; ++d) {
+    sample_dof(rng, d, block);
+    for (int r = 0; r < rollouts; ++r) eps.col(r * d_count + d) = block.col(r);
+  }
+}
+
+}  // namespace pi2kcca

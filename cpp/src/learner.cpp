@@ -1,0 +1,316 @@
+// The learning loop shared by PI², PI²-CMA and PI^BB (DESIGN.md §2).
+#include "pi2kcca/learner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "pi2kcca/checks.hpp"
+#include "pi2kcca/pi2.hpp"
+
+namespace pi2kcca {
+
+namespace {
+
+// A rollout kept for re-use in later updates: its weights and its (deterministic) state cost.
+struct Elite {
+  Eigen::MatrixXd weights;         // K × D
+  Eigen::VectorXd state_per_step;  // steps
+  Eigen::RowVectorXd state_terms;  // n_cost_terms
+};
+
+// Buffers of one update, reused across updates so the loop allocates nothing per step.
+struct Workspace {
+  Eigen::MatrixXd eps;                      // K × (R·D), per-rollout noise
+  std::vector<Eigen::MatrixXd> eps_steps;   // per-step noise: one K × (R·D) per step
+  Eigen::MatrixXd weights;                  // K × (R·D)
+  Eigen::MatrixXd mixture;                  // (R·D) × steps (per-step noise)
+  TrajectoryBatch trajectories;
+  CostBatch costs;
+  std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
+};
+
+Eigen::VectorXd per_dof(const Eigen::VectorXd& sigma, int dofs) {
+  return sigma.size() == 1 ? Eigen::VectorXd::Constant(dofs, sigma[0]) : sigma;
+}
+
+bool adapts_covariance(const LearnerOptions& o) {
+  if (o.covariance != CovarianceUpdate::method_default) return o.covariance == CovarianceUpdate::adapt;
+  return o.method != Method::pi2;
+}
+
+class Run {
+ public:
+  Run(const Dmp& dmp, const Task& task, const LearnerOptions& options, std::uint64_t seed)
+      : dmp_(dmp),
+        task_(task),
+        o_(options),
+        rng_(seed),
+        grid_(dmp.grid(options.dt, options.n_steps)),
+        dofs_(dmp.n_dofs()),
+        basis_(dmp.n_basis()),
+        exploration_(per_dof(options.sigma, dmp.n_dofs()), dmp.n_basis()),
+        theta_(dmp.weights().transpose()),
+        gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
+    task_.check(dofs_, grid_);
+  }
+
+  History execute() {
+    History h;
+    h.method = o_.method;
+    h.rollouts_per_update = o_.rollouts;
+    const int u_count = o_.updates;
+    h.cost.resize(u_count + 1);
+    h.cost_terms.resize(u_count + 1, n_cost_terms);
+    h.rollout_mean_cost.resize(u_count);
+    h.rollout_min_cost.resize(u_count);
+    h.exploration.resize(u_count + 1, dofs_);
+    h.trate.resize(u_count);
+    h.correlations = Eigen::MatrixXd::Constant(u_count, dofs_, std::nan(""));
+    record_mean(h, 0);
+    for (int u = 1; u <= u_count; ++u) {
+      const int fresh = sample_and_evaluate(u);
+      update(u, fresh, h);
+      record_mean(h, u);
+      const double before = h.cost[u - 1];
+      h.trate[u - 1] = before != 0.0 ? (before - h.cost[u]) / before : 0.0;
+      h.mode.push_back(ExplorationMode::random);
+    }
+    h.grid = grid_;
+    dmp_.rollout_batch(grid_, theta_, h.final_trajectory);
+    return h;
+  }
+
+ private:
+  // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
+  void record_mean(History& h, int u) {
+    dmp_.rollout_batch(grid_, theta_, mean_.trajectories);
+    task_.evaluate(mean_.trajectories, grid_, dmp_.goal(), mean_.costs);
+    // With ε = 0 the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
+    const double control = 0.5 * task_.weights().control * theta_.squaredNorm() * grid_.n_steps();
+    mean_.costs.terms(0, control_term) = control;
+    check_finite(mean_.costs.terms, u, "the noise-free rollout");
+    h.cost_terms.row(u) = mean_.costs.terms.row(0);
+    h.cost[u] = mean_.costs.terms.row(0).sum();
+    h.exploration.row(u) = exploration_.magnitude().transpose();
+    Eigen::MatrixXd w = theta_.transpose();
+    h.weights.push_back(std::move(w));
+  }
+
+  void check_finite(const Eigen::MatrixXd& terms, int u, const std::string& what) const {
+    for (int t = 0; t < n_cost_terms; ++t)
+      for (Eigen::Index r = 0; r < terms.rows(); ++r)
+        if (!std::isfinite(terms(r, t)))
+          throw NumericalError("update " + std::to_string(u) + ": cost term '" +
+                               cost_term_names[t] + "' is NaN or inf in " + what +
+                               (what == "the noise-free rollout" ? "" : " " + std::to_string(r)));
+  }
+
+  // Draws the update's noise, rolls out, evaluates state and control costs, appends the
+  // re-used elites. Returns the number of fresh rollouts.
+  int sample_and_evaluate(int u) {
+    const int r_fresh = o_.rollouts;
+    const int r_total = r_fresh + static_cast<int>(elites_.size());
+    Workspace& w = batch_;
+    if (o_.noise == NoiseMode::per_rollout) {
+      exploration_.sample(rng_, r_fresh, w.eps);
+      w.weights = theta_.replicate(1, r_fresh) + w.eps;
+      dmp_.rollout_batch(grid_, w.weights, w.trajectories);
+    } else {
+      sample_per_step(r_fresh);
+      dmp_.rollout_mixture(grid_, w.mixture, w.trajectories);
+    }
+    task_.evaluate(w.trajectories, grid_, dmp_.goal(), w.costs);
+    check_finite(w.costs.terms, u, "rollout");
+    if (!elites_.empty()) append_elites(r_fresh, r_total);
+    compute_coefficients(r_total);
+    add_control_cost(r_total);
+    check_finite(w.costs.terms, u, "rollout");
+    return r_fresh;
+  }
+
+  void sample_per_step(int r_fresh) {
+    Workspace& w = batch_;
+    const int steps = grid_.n_steps();
+    w.eps_steps.resize(steps);
+    w.mixture.resize(static_cast<Eigen::Index>(r_fresh) * dofs_, steps);
+    const Eigen::MatrixXd theta_rep = theta_.replicate(1, r_fresh);
+    for (int n = 0; n < steps; ++n) {
+      exploration_.sample(rng_, r_fresh, w.eps_steps[n]);
+      w.mixture.col(n).noalias() = (theta_rep + w.eps_steps[n]).transpose() * grid_.basis_t.col(n);
+    }
+  }
+
+  void append_elites(int r_fresh, int r_total) {
+    Workspace& w = batch_;
+    const int steps = grid_.n_steps();
+    w.eps.conservativeResize(basis_, static_cast<Eigen::Index>(r_total) * dofs_);
+    w.costs.per_step.conservativeResize(steps, r_total);
+    w.costs.terms.conservativeResize(r_total, n_cost_terms);
+    for (size_t e = 0; e < elites_.size(); ++e) {
+      const int r = r_fresh + static_cast<int>(e);
+      w.eps.middleCols(static_cast<Eigen::Index>(r) * dofs_, dofs_) = elites_[e].weights - theta_;
+      w.costs.per_step.col(r) = elites_[e].state_per_step;
+      w.costs.terms.row(r) = elites_[e].state_terms;
+    }
+  }
+
+  // a_{i,k} per DOF (see projection_coefficients), for the control cost and the update.
+  void compute_coefficients(int r_total) {
+    Workspace& w = batch_;
+    w.coefficients.resize(dofs_);
+    Eigen::MatrixXd eps_d(basis_, r_total);
+    for (int d = 0; d < dofs_; ++d) {
+      if (o_.noise == NoiseMode::per_rollout) {
+        for (int r = 0; r < r_total; ++r) eps_d.col(r) = w.eps.col(r * dofs_ + d);
+        w.coefficients[d] = projection_coefficients(grid_, eps_d);
+      } else {
+        Eigen::MatrixXd& a = w.coefficients[d];
+        a.resize(grid_.n_steps(), r_total);
+        for (int n = 0; n < grid_.n_steps(); ++n)
+          for (int r = 0; r < r_total; ++r)
+            a(n, r) = grid_.basis_t.col(n).dot(w.eps_steps[n].col(r * dofs_ + d)) / gg_[n];
+      }
+    }
+  }
+
+  // eq. 4's control cost ½(θ + Mε)ᵀR(θ + Mε) per step, R = r·I, with Mε = a·g:
+  // ‖θ_d + a g‖² = ‖θ_d‖² + 2a gᵀθ_d + a² gᵀg.
+  void add_control_cost(int r_total) {
+    const double r_weight = task_.weights().control;
+    Workspace& w = batch_;
+    w.costs.terms.col(control_term).setZero();
+    if (r_weight == 0.0) return;
+    Eigen::MatrixXd control = Eigen::MatrixXd::Zero(grid_.n_steps(), r_total);
+    for (int d = 0; d < dofs_; ++d) {
+      const Eigen::VectorXd g_theta = grid_.basis_t.transpose() * theta_.col(d);
+      const Eigen::ArrayXXd a = w.coefficients[d].array();
+      control.array() += theta_.col(d).squaredNorm() +
+                         2.0 * (a.colwise() * g_theta.array()) + (a.square().colwise() * gg_.array());
+    }
+    control *= 0.5 * r_weight;
+    w.costs.per_step += control;
+    w.costs.terms.col(control_term) = control.colwise().sum().transpose();
+  }
+
+  void update(int u, int r_fresh, History& h) {
+    Workspace& w = batch_;
+    const Eigen::MatrixXd s = cost_to_go(w.costs.per_step);
+    const Eigen::VectorXd totals = s.row(0).transpose();
+    h.rollout_mean_cost[u - 1] = totals.head(r_fresh).mean();
+    h.rollout_min_cost[u - 1] = totals.head(r_fresh).minCoeff();
+    const bool episodic = o_.method == Method::pi2bb;
+    const Eigen::MatrixXd p = episodic ? Eigen::MatrixXd() : path_probabilities(s, o_.h);
+    const Eigen::VectorXd p_rollout =
+        episodic ? episode_probabilities(totals, o_.h) : time_averaged_probabilities(p);
+    const int r_total = static_cast<int>(totals.size());
+    keep_elites(totals, r_total);
+
+    Eigen::MatrixXd eps_d(basis_, r_total);
+    for (int d = 0; d < dofs_; ++d) {
+      if (o_.noise == NoiseMode::per_rollout)
+        for (int r = 0; r < r_total; ++r) eps_d.col(r) = w.eps.col(r * dofs_ + d);
+      // PI^BB: θ_new = Σ_k P_k θ_k; PI²: eq. 6 with projection and time averaging.
+      const Eigen::VectorXd delta = episodic ? Eigen::VectorXd(episodic_delta(d, eps_d, p_rollout))
+                                             : pi2_parameter_update(grid_, p, w.coefficients[d]);
+      if (adapts_covariance(o_)) adapt_covariance(d, eps_d, p, p_rollout);
+      theta_.col(d) += delta;
+    }
+    if (!adapts_covariance(o_)) exploration_.scale(o_.decay);
+  }
+
+  Eigen::VectorXd episodic_delta(int d, const Eigen::MatrixXd& eps_d, const Eigen::VectorXd& p) const {
+    if (o_.noise == NoiseMode::per_rollout) return eps_d * p;
+    // Per-step noise: the episode's mean perturbation of each rollout, weighted by P_k.
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(basis_);
+    for (const Eigen::MatrixXd& e : batch_.eps_steps)
+      for (Eigen::Index r = 0; r < p.size(); ++r) delta += p[r] * e.col(r * dofs_ + d);
+    return delta / static_cast<double>(batch_.eps_steps.size());
+  }
+
+  // Σ_new from the noise of this update, low-pass filtered and bounded (PI²-CMA).
+  void adapt_covariance(int d, const Eigen::MatrixXd& eps_d, const Eigen::MatrixXd& p,
+                        const Eigen::VectorXd& p_rollout) {
+    Eigen::MatrixXd estimate;
+    if (o_.noise == NoiseMode::per_rollout) {
+      estimate = weighted_covariance(eps_d, p_rollout);
+    } else {
+      // Σ_i (N−i) Σ_k P_{i,k} ε_{i,k} ε_{i,k}ᵀ / Σ_i (N−i), ε drawn per step.
+      const Eigen::VectorXd time_w = remaining_steps(grid_.n_steps());
+      estimate = Eigen::MatrixXd::Zero(basis_, basis_);
+      Eigen::MatrixXd e(basis_, o_.rollouts);
+      for (int n = 0; n < grid_.n_steps(); ++n) {
+        for (int r = 0; r < o_.rollouts; ++r) e.col(r) = batch_.eps_steps[n].col(r * dofs_ + d);
+        const Eigen::VectorXd weights =
+            p.size() ? Eigen::VectorXd(p.row(n).transpose()) : p_rollout;
+        estimate.noalias() += time_w[n] * (e * weights.asDiagonal() * e.transpose());
+      }
+      estimate /= time_w.sum();
+    }
+    const double eta = o_.cma.learning_rate;
+    const Eigen::MatrixXd blended = (1.0 - eta) * exploration_.covariance(d) + eta * estimate;
+    exploration_.set_covariance(d, clamp_eigenvalues(blended, o_.cma.bounds));
+  }
+
+  // The `reuse` cheapest rollouts of this update (fresh or re-used) carry over.
+  void keep_elites(const Eigen::VectorXd& totals, int r_total) {
+    if (o_.reuse == 0) return;
+    std::vector<int> order(r_total);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return totals[a] < totals[b]; });
+    std::vector<Elite> kept;
+    const Workspace& w = batch_;
+    for (int i = 0; i < o_.reuse; ++i) {
+      const int r = order[i];
+      Elite e;
+      e.weights = theta_ + w.eps.middleCols(static_cast<Eigen::Index>(r) * dofs_, dofs_);
+      // State costs only: the control cost depends on ε relative to the next mean.
+      e.state_per_step = w.costs.per_step.col(r) - control_column(r);
+      e.state_terms = w.costs.terms.row(r);
+      e.state_terms[control_term] = 0.0;
+      kept.push_back(std::move(e));
+    }
+    elites_ = std::move(kept);
+  }
+
+  Eigen::VectorXd control_column(int r) const {
+    if (task_.weights().control == 0.0) return Eigen::VectorXd::Zero(grid_.n_steps());
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(grid_.n_steps());
+    for (int d = 0; d < dofs_; ++d) {
+      const Eigen::VectorXd g_theta = grid_.basis_t.transpose() * theta_.col(d);
+      const Eigen::ArrayXd a = batch_.coefficients[d].col(r).array();
+      c.array() += theta_.col(d).squaredNorm() + 2.0 * a * g_theta.array() + a.square() * gg_.array();
+    }
+    return 0.5 * task_.weights().control * c;
+  }
+
+  const Dmp& dmp_;
+  const Task& task_;
+  const LearnerOptions& o_;
+  std::mt19937_64 rng_;
+  PhaseGrid grid_;
+  int dofs_, basis_;
+  GaussianExploration exploration_;
+  Eigen::MatrixXd theta_;  // K × D
+  Eigen::VectorXd gg_;     // gᵀg per step
+  Workspace batch_, mean_;
+  std::vector<Elite> elites_;
+};
+
+}  // namespace
+
+Learner::Learner(Dmp dmp, Task task, LearnerOptions options)
+    : dmp_(std::move(dmp)), task_(std::move(task)), options_(std::move(options)) {
+  options_.validate(dmp_.n_dofs());
+  if (options_.method == Method::pi2_kcca)
+    throw InvalidArgument("method pi2-kcca is not available in this build yet");
+}
+
+History Learner::run(std::uint64_t seed) const {
+  History h = Run(dmp_, task_, options_, seed).execute();
+  h.seed = seed;
+  return h;
+}
+
+}  // namespace pi2kcca

@@ -1,0 +1,133 @@
+#include "pi2kcca/task.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pi2kcca/checks.hpp"
+
+namespace pi2kcca {
+
+namespace {
+
+void require_non_negative(double value, const std::string& what) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw InvalidArgument(what + " must be >= 0 and finite, got " + std::to_string(value));
+}
+
+}  // namespace
+
+Task::Task(std::vector<ViaPoint> via_points, CostWeights weights, PositionKinematics kinematics,
+           Eigen::VectorXd lower, Eigen::VectorXd upper)
+    : via_points_(std::move(via_points)),
+      weights_(weights),
+      kinematics_(std::move(kinematics)),
+      lower_(std::move(lower)),
+      upper_(std::move(upper)) {
+  require_non_negative(weights_.acceleration, "weights.acceleration");
+  require_non_negative(weights_.goal, "weights.goal");
+  require_non_negative(weights_.goal_velocity, "weights.goal_velocity");
+  require_non_negative(weights_.control, "weights.control");
+  require_non_negative(weights_.joint_limits, "weights.joint_limits");
+  for (size_t v = 0; v < via_points_.size(); ++v) {
+    const ViaPoint& via = via_points_[v];
+    const std::string name = "via_points[" + std::to_string(v) + "]";
+    require_positive(via.time, name + ".time");
+    require_non_negative(via.weight, name + ".weight");
+    if (via.target.size() == 0) throw InvalidArgument(name + ".target is empty");
+    require_finite(via.target, name + ".target");
+    if (via.space == ViaSpace::cartesian) {
+      require_shape(via.target, 3, 1, name + ".target");
+      if (!kinematics_)
+        throw InvalidArgument(name + " is Cartesian but the task has no robot kinematics");
+    }
+  }
+  if (lower_.size() != upper_.size())
+    throw InvalidArgument("joint limits: lower has " + std::to_string(lower_.size()) +
+                          " entries, upper " + std::to_string(upper_.size()));
+  if (weights_.joint_limits > 0.0 && lower_.size() == 0)
+    throw InvalidArgument("weights.joint_limits > 0 but the task has no joint limits");
+}
+
+int Task::via_step(const ViaPoint& via, const PhaseGrid& grid) const {
+  return static_cast<int>(std::lround(via.time / grid.dt));
+}
+
+void Task::check(int dofs, const PhaseGrid& grid) const {
+  for (size_t v = 0; v < via_points_.size(); ++v) {
+    const ViaPoint& via = via_points_[v];
+    const std::string name = "via_points[" + std::to_string(v) + "]";
+    if (via_step(via, grid) >= grid.n_steps())
+      throw InvalidArgument(name + ".time = " + std::to_string(via.time) +
+                            " s is after the end of the movement (" +
+                            std::to_string(grid.time[grid.n_steps() - 1]) + " s)");
+    if (via.space == ViaSpace::joint) require_shape(via.target, dofs, 1, name + ".target");
+  }
+  if (lower_.size() != 0 && lower_.size() != dofs)
+    throw InvalidArgument("joint limits have " + std::to_string(lower_.size()) +
+                          " entries, the movement " + std::to_string(dofs) + " DOFs");
+}
+
+Eigen::VectorXd Task::position_in_space(const ViaPoint& via, const Eigen::VectorXd& q) const {
+  if (via.space == ViaSpace::joint) return q;
+  const Eigen::Vector3d x = kinematics_(q);
+  Eigen::VectorXd out(3);
+  for (int i = 0; i < 3; ++i) out[i] = x[i];  // element-wise: GCC 12 misreads a packet copy
+  return out;
+}
+
+void Task::evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
+                    const Eigen::VectorXd& goal, CostBatch& out) const {
+  const int r_count = rollouts.n_rollouts, dofs = rollouts.n_dofs, steps = rollouts.n_steps();
+  out.per_step.resize(steps, r_count);
+  out.terms.setZero(r_count, n_cost_terms);
+  const double dt = grid.dt;
+  const bool limits = weights_.joint_limits > 0.0;
+  Eigen::VectorXd q(dofs);
+  for (int r = 0; r < r_count; ++r) {
+    const auto acc = rollouts.acceleration_of(r);
+    const auto pos = rollouts.position_of(r);
+    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost), one value per step.
+    auto step_costs = out.per_step.col(r);
+    step_costs = weights_.acceleration * dt * acc.colwise().squaredNorm().transpose();
+    out.terms(r, acceleration_term) = step_costs.sum();
+    if (limits) {
+      // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
+      const Eigen::VectorXd violation =
+          weights_.joint_limits * dt *
+          ((pos.colwise() - upper_).cwiseMax(0.0).colwise().squaredNorm() +
+           ((-pos).colwise() + lower_).cwiseMax(0.0).colwise().squaredNorm())
+              .transpose();
+      step_costs += violation;
+      out.terms(r, limits_term) = violation.sum();
+    }
+    for (const ViaPoint& via : via_points_) {
+      const int n = via_step(via, grid);
+      q = pos.col(n);
+      const double c = via.weight * (position_in_space(via, q) - via.target).squaredNorm();
+      step_costs[n] += c;
+      out.terms(r, via_term) += c;
+    }
+    // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
+    const double terminal =
+        weights_.goal * (pos.col(steps - 1) - goal).squaredNorm() +
+        weights_.goal_velocity * rollouts.velocity_of(r).col(steps - 1).squaredNorm();
+    step_costs[steps - 1] += terminal;
+    out.terms(r, goal_term) = terminal;
+  }
+}
+
+Eigen::MatrixXd Task::via_positions(const Eigen::MatrixXd& trajectory,
+                                    const PhaseGrid& grid) const {
+  Eigen::Index rows = 0;
+  for (const ViaPoint& via : via_points_) rows = std::max(rows, via.target.size());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Constant(rows, static_cast<Eigen::Index>(via_points_.size()),
+                                                  std::nan(""));
+  for (size_t v = 0; v < via_points_.size(); ++v) {
+    const ViaPoint& via = via_points_[v];
+    const Eigen::VectorXd x = position_in_space(via, trajectory.col(via_step(via, grid)));
+    out.col(static_cast<Eigen::Index>(v)).head(x.size()) = x;
+  }
+  return out;
+}
+
+}  // namespace pi2kcca
