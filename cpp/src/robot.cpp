@@ -1,0 +1,139 @@
+#include "pi2kcca/robot.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "kdl_eigen.hpp"
+#include "pi2kcca/checks.hpp"
+#include "pi2kcca/errors.hpp"
+#include "robot_workspace.hpp"
+
+namespace pi2kcca {
+
+std::string to_string(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return "revolute";
+    case JointType::Continuous: return "continuous";
+    case JointType::Prismatic: return "prismatic";
+  }
+  return "unknown";
+}
+
+// --- construction -------------------------------------------------------------------
+
+Robot::Robot(std::shared_ptr<const detail::UrdfChain> model) : model_(std::move(model)) {}
+
+Robot Robot::from_urdf_string(const std::string& xml, const std::string& base,
+                              const std::string& tip) {
+  return Robot(std::make_shared<const detail::UrdfChain>(
+      detail::chain_from_urdf(xml, base, tip, "URDF string")));
+}
+
+Robot Robot::from_urdf_file(const std::string& path, const std::string& base,
+                            const std::string& tip) {
+  std::ifstream file(path);
+  if (!file) throw UrdfError(path + ": cannot open URDF file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return Robot(std::make_shared<const detail::UrdfChain>(
+      detail::chain_from_urdf(text.str(), base, tip, path)));
+}
+
+RobotWorkspace::RobotWorkspace(const Robot& robot) : impl_(std::make_unique<Impl>(robot.model_)) {}
+RobotWorkspace::~RobotWorkspace() = default;
+RobotWorkspace::RobotWorkspace(RobotWorkspace&&) noexcept = default;
+RobotWorkspace& RobotWorkspace::operator=(RobotWorkspace&&) noexcept = default;
+
+// --- description --------------------------------------------------------------------
+
+int Robot::n_joints() const { return static_cast<int>(model_->joint_names.size()); }
+const std::string& Robot::base_link() const { return model_->base; }
+const std::string& Robot::tip_link() const { return model_->tip; }
+const std::vector<std::string>& Robot::joint_names() const { return model_->joint_names; }
+const std::vector<JointType>& Robot::joint_types() const { return model_->joint_types; }
+const JointLimits& Robot::limits() const { return model_->limits; }
+
+bool Robot::within_limits(const Eigen::VectorXd& q, double tolerance) const {
+  check_joint_vector(q, "joint vector");
+  const JointLimits& limits = model_->limits;
+  return ((q.array() >= limits.lower.array() - tolerance) &&
+          (q.array() <= limits.upper.array() + tolerance))
+      .all();
+}
+
+void Robot::check_joint_vector(const Eigen::VectorXd& q, const char* what) const {
+  if (q.size() != n_joints())
+    throw InvalidArgument(std::string(what) + " has " + std::to_string(q.size()) +
+                          " entries, the chain " + model_->base + " -> " + model_->tip + " has " +
+                          std::to_string(n_joints()) + " joints");
+  require_finite(q, what);
+}
+
+RobotWorkspace::Impl& Robot::checked(RobotWorkspace& workspace) const {
+  if (!workspace.impl_) throw InvalidArgument("workspace was moved from");
+  if (workspace.impl_->model != model_)
+    throw InvalidArgument("workspace was made for another robot");
+  return *workspace.impl_;
+}
+
+// --- kinematics ---------------------------------------------------------------------
+
+Eigen::Matrix4d Robot::fk_frame(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
+  check_joint_vector(q, "joint vector");
+  return detail::to_eigen(checked(workspace).tip_frame(q));
+}
+
+Eigen::Vector3d Robot::fk_position(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
+  check_joint_vector(q, "joint vector");
+  const KDL::Vector& p = checked(workspace).tip_frame(q).p;
+  return {p.x(), p.y(), p.z()};
+}
+
+Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
+  check_joint_vector(q, "joint vector");
+  RobotWorkspace::Impl& ws = checked(workspace);
+  if (ws.jacobian_solver.JntToJac(ws.joints(q), ws.jacobian) < 0)
+    throw Error("KDL Jacobian failed");
+  return ws.jacobian.data;
+}
+
+Eigen::Matrix4d Robot::fk_frame(const Eigen::VectorXd& q) const {
+  RobotWorkspace workspace(*this);
+  return fk_frame(q, workspace);
+}
+
+Eigen::Vector3d Robot::fk_position(const Eigen::VectorXd& q) const {
+  RobotWorkspace workspace(*this);
+  return fk_position(q, workspace);
+}
+
+Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q) const {
+  RobotWorkspace workspace(*this);
+  return jacobian(q, workspace);
+}
+
+Eigen::MatrixXd Robot::fk_positions(const Eigen::MatrixXd& joints) const {
+  require_shape(joints, -1, n_joints(), "joint batch");
+  RobotWorkspace workspace(*this);
+  Eigen::MatrixXd positions(joints.rows(), 3);
+  Eigen::VectorXd q(n_joints());
+  for (Eigen::Index i = 0; i < joints.rows(); ++i) {
+    q = joints.row(i).transpose();
+    positions.row(i) = fk_position(q, workspace).transpose();
+  }
+  return positions;
+}
+
+std::vector<Eigen::Matrix4d> Robot::fk_frames(const Eigen::MatrixXd& joints) const {
+  require_shape(joints, -1, n_joints(), "joint batch");
+  RobotWorkspace workspace(*this);
+  std::vector<Eigen::Matrix4d> frames(static_cast<std::size_t>(joints.rows()));
+  Eigen::VectorXd q(n_joints());
+  for (Eigen::Index i = 0; i < joints.rows(); ++i) {
+    q = joints.row(i).transpose();
+    frames[static_cast<std::size_t>(i)] = fk_frame(q, workspace);
+  }
+  return frames;
+}
+
+}  // namespace pi2kcca
