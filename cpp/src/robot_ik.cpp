@@ -3,7 +3,10 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "kdl_eigen.hpp"
@@ -57,19 +60,38 @@ Eigen::VectorXd random_within_limits(const JointLimits& limits, std::mt19937_64&
   return q;
 }
 
-struct Residual {
-  double position;
-  double orientation;
-};
-
-Residual residual(const KDL::Frame& reached, const Eigen::Matrix4d& target) {
+// Error of a reached tip frame against the target, in the base frame: position
+// difference (3) then the rotation vector of R_target R_reached^T (3), so that a step
+// J dq = error moves towards the target.
+Eigen::Matrix<double, 6, 1> pose_error(const KDL::Frame& reached, const Eigen::Matrix4d& target) {
   const Eigen::Matrix4d r = detail::to_eigen(reached);
-  const Eigen::Matrix3d rotation_error = target.topLeftCorner<3, 3>().transpose() * r.topLeftCorner<3, 3>();
-  return {(r.topRightCorner<3, 1>() - target.topRightCorner<3, 1>()).norm(),
-          Eigen::AngleAxisd(rotation_error).angle()};
+  const Eigen::AngleAxisd rotation(target.topLeftCorner<3, 3>() * r.topLeftCorner<3, 3>().transpose());
+  Eigen::Matrix<double, 6, 1> error;
+  error << target.topRightCorner<3, 1>() - r.topRightCorner<3, 1>(), rotation.angle() * rotation.axis();
+  return error;
+}
+
+bool reached(const Eigen::Matrix<double, 6, 1>& error, bool position_only, const IkOptions& options) {
+  return error.head<3>().norm() <= options.position_tolerance &&
+         (position_only || error.tail<3>().norm() <= options.orientation_tolerance);
 }
 
 }  // namespace
+
+// KDL's frame difference reports no rotation below about 1.4e-6 rad (the threshold of
+// Rotation::GetRot), so LMA alone stalls short of tight orientation tolerances. A few
+// Gauss-Newton steps on the exact error finish the job.
+void Robot::refine_ik(const Eigen::Matrix4d& target, bool position_only, const IkOptions& options,
+                      RobotWorkspace::Impl& ws, Eigen::VectorXd& q) const {
+  const Eigen::Index rows = position_only ? 3 : 6;
+  for (int step = 0; step < 5; ++step) {
+    const Eigen::Matrix<double, 6, 1> error = pose_error(ws.tip_frame(q), target);
+    if (reached(error, position_only, options)) return;
+    if (ws.jacobian_solver.JntToJac(ws.joints(q), ws.jacobian) < 0) throw Error("KDL Jacobian failed");
+    q += ws.jacobian.data.topRows(rows).completeOrthogonalDecomposition().solve(error.head(rows));
+  }
+}
+
 
 Eigen::VectorXd Robot::ik_position(const Eigen::Vector3d& position, const Eigen::VectorXd& seed,
                                    const IkOptions& options) const {
@@ -109,18 +131,18 @@ Eigen::VectorXd Robot::solve_ik(const Eigen::Matrix4d& target, bool position_onl
     solver.CartToJnt(start, goal, solution);  // the residual below is the verdict
     Eigen::VectorXd q = solution.data;
     if (!q.allFinite()) continue;
+    refine_ik(target, position_only, options, ws, q);
+    if (!q.allFinite()) continue;
     turn_into_limits(model_->joint_types, model_->limits, q);
-    const Residual error = residual(ws.tip_frame(q), target);
-    closest = std::min(closest, error.position);
-    const bool reached = error.position <= options.position_tolerance &&
-                         (position_only || error.orientation <= options.orientation_tolerance);
-    if (reached && within_limits(q)) return q;
+    const Eigen::Matrix<double, 6, 1> error = pose_error(ws.tip_frame(q), target);
+    closest = std::min(closest, error.head<3>().norm());
+    if (reached(error, position_only, options) && within_limits(q)) return q;
   }
   const Eigen::Vector3d p = target.topRightCorner<3, 1>();
   throw IkError("IK found no joint vector within limits reaching (" + std::to_string(p.x()) + ", " +
                 std::to_string(p.y()) + ", " + std::to_string(p.z()) + ") in " +
-                std::to_string(options.random_restarts + 1) + " solves; closest tool point " +
-                std::to_string(closest) + " m away");
+                std::to_string(options.random_restarts + 1) + " solves (best tool point " +
+                std::to_string(closest) + " m away)");
 }
 
 }  // namespace pi2kcca

@@ -142,6 +142,8 @@ class Robot {
   RobotWorkspace::Impl& checked(RobotWorkspace& workspace) const;
   Eigen::VectorXd solve_ik(const Eigen::Matrix4d& target, bool position_only,
                            const Eigen::VectorXd& seed, const IkOptions& options) const;
+  void refine_ik(const Eigen::Matrix4d& target, bool position_only, const IkOptions& options,
+                 RobotWorkspace::Impl& workspace, Eigen::VectorXd& q) const;
   std::shared_ptr<const detail::UrdfChain> model_;
 };
 
