@@ -5,4 +5,5 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "C++ core of pi2kcca (DMPs, robots, tasks, PI2 learners, KCCA)";
   pi2kcca::bindings::bind_errors(m);
   pi2kcca::bindings::bind_dmp(m);
+  pi2kcca::bindings::bind_robot(m);
 }

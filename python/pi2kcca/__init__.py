@@ -9,20 +9,29 @@ from ._core import (
     DmpOptions,
     Error,
     IkError,
+    IkOptions,
     InvalidArgument,
+    JointLimits,
     NumericalError,
+    Robot,
     UrdfError,
     minimum_jerk,
 )
+from .robot_files import packaged_robots, robot_path
 
 __all__ = [
     "Dmp",
     "DmpOptions",
     "Error",
     "IkError",
+    "IkOptions",
     "InvalidArgument",
+    "JointLimits",
     "NumericalError",
+    "Robot",
     "UrdfError",
     "minimum_jerk",
+    "packaged_robots",
+    "robot_path",
 ]
 __version__ = "0.1.0"

@@ -1,5 +1,5 @@
 """Subcommands of pi2kcca-cli; each module has ``register(subparsers)`` that sets
 ``handler`` on its parser."""
-from . import demo
+from . import demo, robot
 
-ALL = [demo]
+ALL = [demo, robot]

@@ -1,0 +1,134 @@
+// Robot, JointLimits and IkOptions for Python: numpy in and out, the GIL released
+// in batch and IK calls.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "bindings.hpp"
+#include "pi2kcca/robot.hpp"
+
+namespace py = pybind11;
+
+namespace pi2kcca::bindings {
+namespace {
+
+// Accepts str and os.PathLike.
+std::string as_path(const py::object& path) {
+  return py::module_::import("os").attr("fspath")(path).cast<std::string>();
+}
+
+py::array_t<double> frames_to_numpy(const Robot& robot, const Eigen::MatrixXd& joints) {
+  std::vector<Eigen::Matrix4d> frames;
+  {
+    py::gil_scoped_release release;
+    frames = robot.fk_frames(joints);
+  }
+  py::array_t<double> out({static_cast<py::ssize_t>(frames.size()), py::ssize_t{4}, py::ssize_t{4}});
+  auto view = out.mutable_unchecked<3>();
+  for (py::ssize_t i = 0; i < view.shape(0); ++i)
+    for (py::ssize_t r = 0; r < 4; ++r)
+      for (py::ssize_t c = 0; c < 4; ++c) view(i, r, c) = frames[static_cast<std::size_t>(i)](r, c);
+  return out;
+}
+
+void bind_ik_options(py::module_& m) {
+  py::class_<IkOptions>(m, "IkOptions",
+                        "Options of inverse kinematics (KDL Levenberg-Marquardt with random "
+                        "restarts within the joint limits).")
+      .def(py::init([](double position_tolerance, double orientation_tolerance, int max_iterations,
+                       int random_restarts, std::uint64_t restart_seed) {
+             return IkOptions{position_tolerance, orientation_tolerance, max_iterations,
+                              random_restarts, restart_seed};
+           }),
+           py::arg("position_tolerance") = IkOptions{}.position_tolerance,
+           py::arg("orientation_tolerance") = IkOptions{}.orientation_tolerance,
+           py::arg("max_iterations") = IkOptions{}.max_iterations,
+           py::arg("random_restarts") = IkOptions{}.random_restarts,
+           py::arg("restart_seed") = IkOptions{}.restart_seed)
+      .def_readwrite("position_tolerance", &IkOptions::position_tolerance,
+                     "Largest accepted tool point distance (m).")
+      .def_readwrite("orientation_tolerance", &IkOptions::orientation_tolerance,
+                     "Largest accepted rotation angle (rad), full-pose IK only.")
+      .def_readwrite("max_iterations", &IkOptions::max_iterations, "Iterations of one LMA solve.")
+      .def_readwrite("random_restarts", &IkOptions::random_restarts,
+                     "Further solves from random joint vectors after a failed one from the seed.")
+      .def_readwrite("restart_seed", &IkOptions::restart_seed,
+                     "Seed of the restart draws, so a call is deterministic.");
+}
+
+}  // namespace
+
+void bind_robot(py::module_& m) {
+  py::class_<JointLimits>(m, "JointLimits",
+                          "Per joint, in chain order: lower, upper (rad or m; +-inf for "
+                          "continuous joints) and velocity (rad/s or m/s).")
+      .def_readonly("lower", &JointLimits::lower)
+      .def_readonly("upper", &JointLimits::upper)
+      .def_readonly("velocity", &JointLimits::velocity);
+
+  bind_ik_options(m);
+
+  using Path = std::optional<std::string>;
+  py::class_<Robot>(m, "Robot",
+                    "The kinematic chain from a base link to a tip link of a URDF model (KDL). "
+                    "Positions and frames are in the base link's frame; the tool point is the "
+                    "tip frame's origin. Immutable; safe to share between threads.")
+      .def_static(
+          "from_urdf",
+          [](const py::object& path, const Path& base, const Path& tip) {
+            return Robot::from_urdf_file(as_path(path), base.value_or(""), tip.value_or(""));
+          },
+          py::arg("path"), py::arg("base") = py::none(), py::arg("tip") = py::none(),
+          "Reads a URDF file. base defaults to the root link; tip to the single leaf below "
+          "base reached through a moving joint. Raises UrdfError.")
+      .def_static(
+          "from_urdf_string",
+          [](const std::string& xml, const Path& base, const Path& tip) {
+            return Robot::from_urdf_string(xml, base.value_or(""), tip.value_or(""));
+          },
+          py::arg("xml"), py::arg("base") = py::none(), py::arg("tip") = py::none(),
+          "Same as from_urdf for URDF text.")
+      .def_property_readonly("n_joints", &Robot::n_joints)
+      .def_property_readonly("base_link", &Robot::base_link)
+      .def_property_readonly("tip_link", &Robot::tip_link)
+      .def_property_readonly("joint_names", &Robot::joint_names)
+      .def_property_readonly(
+          "joint_types",
+          [](const Robot& robot) {
+            std::vector<std::string> names;
+            for (JointType type : robot.joint_types()) names.push_back(to_string(type));
+            return names;
+          },
+          "'revolute', 'continuous' or 'prismatic' per joint.")
+      .def_property_readonly("limits", &Robot::limits, py::return_value_policy::reference_internal)
+      .def("within_limits", &Robot::within_limits, py::arg("q"), py::arg("tolerance") = 0.0,
+           "True when every joint lies within its limits (widened by tolerance).")
+      .def("fk", py::overload_cast<const Eigen::VectorXd&>(&Robot::fk_position, py::const_), py::arg("q"),
+           "Tool point (3,) for joint vector q (n,).")
+      .def("fk_frame", py::overload_cast<const Eigen::VectorXd&>(&Robot::fk_frame, py::const_),
+           py::arg("q"), "Tip frame (4, 4) for joint vector q (n,).")
+      .def("fk_batch", &Robot::fk_positions, py::arg("joints"),
+           py::call_guard<py::gil_scoped_release>(), "Tool points (steps, 3) for joints (steps, n).")
+      .def("fk_frame_batch", &frames_to_numpy, py::arg("joints"),
+           "Tip frames (steps, 4, 4) for joints (steps, n).")
+      .def("jacobian", py::overload_cast<const Eigen::VectorXd&>(&Robot::jacobian, py::const_),
+           py::arg("q"),
+           "Geometric Jacobian (6, n) at the tool point in the base frame: linear rows, then "
+           "angular.")
+      .def("ik", &Robot::ik_position, py::arg("position"), py::arg("seed"),
+           py::arg("options") = IkOptions{}, py::call_guard<py::gil_scoped_release>(),
+           "Joint vector within limits whose tool point is position (3,), from seed (n,). "
+           "Raises IkError when no solve reaches the tolerance.")
+      .def("ik_pose", &Robot::ik_pose, py::arg("pose"), py::arg("seed"),
+           py::arg("options") = IkOptions{}, py::call_guard<py::gil_scoped_release>(),
+           "Joint vector within limits whose tip frame is pose (4, 4), from seed (n,).")
+      .def("__repr__", [](const Robot& robot) {
+        return "<pi2kcca.Robot " + robot.base_link() + " -> " + robot.tip_link() + ", " +
+               std::to_string(robot.n_joints()) + " joints>";
+      });
+}
+
+}  // namespace pi2kcca::bindings
