@@ -1,12 +1,12 @@
 // Robot, JointLimits and IkOptions for Python: numpy in and out, the GIL released
 // in batch and IK calls.
-#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <optional>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "pi2kcca/robot.hpp"
 
@@ -32,6 +32,21 @@ py::array_t<double> frames_to_numpy(const Robot& robot, const Eigen::MatrixXd& j
     for (py::ssize_t r = 0; r < 4; ++r)
       for (py::ssize_t c = 0; c < 4; ++c) view(i, r, c) = frames[static_cast<std::size_t>(i)](r, c);
   return out;
+}
+
+// IK takes milliseconds and touches no Python object: let other threads run meanwhile.
+template <typename Target>
+py::array_t<double> ik_without_gil(
+    const Robot& robot,
+    Eigen::VectorXd (Robot::*solve)(const Target&, const Eigen::VectorXd&, const IkOptions&) const,
+    const Target& target, const py::object& seed, const IkOptions& options) {
+  const Eigen::VectorXd start = to_vector(seed, "seed", robot.n_joints());
+  Eigen::VectorXd q;
+  {
+    py::gil_scoped_release release;
+    q = (robot.*solve)(target, start, options);
+  }
+  return from_vector(q);
 }
 
 void bind_ik_options(py::module_& m) {
@@ -65,9 +80,9 @@ void bind_robot(py::module_& m) {
   py::class_<JointLimits>(m, "JointLimits",
                           "Per joint, in chain order: lower, upper (rad or m; +-inf for "
                           "continuous joints) and velocity (rad/s or m/s).")
-      .def_readonly("lower", &JointLimits::lower)
-      .def_readonly("upper", &JointLimits::upper)
-      .def_readonly("velocity", &JointLimits::velocity);
+      .def_property_readonly("lower", [](const JointLimits& l) { return from_vector(l.lower); })
+      .def_property_readonly("upper", [](const JointLimits& l) { return from_vector(l.upper); })
+      .def_property_readonly("velocity", [](const JointLimits& l) { return from_vector(l.velocity); });
 
   bind_ik_options(m);
 
@@ -104,27 +119,62 @@ void bind_robot(py::module_& m) {
           },
           "'revolute', 'continuous' or 'prismatic' per joint.")
       .def_property_readonly("limits", &Robot::limits, py::return_value_policy::reference_internal)
-      .def("within_limits", &Robot::within_limits, py::arg("q"), py::arg("tolerance") = 0.0,
-           "True when every joint lies within its limits (widened by tolerance).")
-      .def("fk", py::overload_cast<const Eigen::VectorXd&>(&Robot::fk_position, py::const_), py::arg("q"),
-           "Tool point (3,) for joint vector q (n,).")
-      .def("fk_frame", py::overload_cast<const Eigen::VectorXd&>(&Robot::fk_frame, py::const_),
-           py::arg("q"), "Tip frame (4, 4) for joint vector q (n,).")
-      .def("fk_batch", &Robot::fk_positions, py::arg("joints"),
-           py::call_guard<py::gil_scoped_release>(), "Tool points (steps, 3) for joints (steps, n).")
-      .def("fk_frame_batch", &frames_to_numpy, py::arg("joints"),
-           "Tip frames (steps, 4, 4) for joints (steps, n).")
-      .def("jacobian", py::overload_cast<const Eigen::VectorXd&>(&Robot::jacobian, py::const_),
-           py::arg("q"),
-           "Geometric Jacobian (6, n) at the tool point in the base frame: linear rows, then "
-           "angular.")
-      .def("ik", &Robot::ik_position, py::arg("position"), py::arg("seed"),
-           py::arg("options") = IkOptions{}, py::call_guard<py::gil_scoped_release>(),
-           "Joint vector within limits whose tool point is position (3,), from seed (n,). "
-           "Raises IkError when no solve reaches the tolerance.")
-      .def("ik_pose", &Robot::ik_pose, py::arg("pose"), py::arg("seed"),
-           py::arg("options") = IkOptions{}, py::call_guard<py::gil_scoped_release>(),
-           "Joint vector within limits whose tip frame is pose (4, 4), from seed (n,).")
+      .def(
+          "within_limits",
+          [](const Robot& r, const py::object& q, double tolerance) {
+            return r.within_limits(to_vector(q, "q", r.n_joints()), tolerance);
+          },
+          py::arg("q"), py::arg("tolerance") = 0.0,
+          "True when every joint lies within its limits (widened by tolerance).")
+      .def(
+          "fk",
+          [](const Robot& r, const py::object& q) { return from_vector(r.fk_position(to_vector(q, "q", r.n_joints()))); },
+          py::arg("q"), "Tool point (3,) for joint vector q (n,).")
+      .def(
+          "fk_frame",
+          [](const Robot& r, const py::object& q) { return from_matrix(r.fk_frame(to_vector(q, "q", r.n_joints()))); },
+          py::arg("q"), "Tip frame (4, 4) for joint vector q (n,).")
+      .def(
+          "fk_batch",
+          [](const Robot& r, const py::object& joints) {
+            const Eigen::MatrixXd q = to_matrix(joints, "joints", -1, r.n_joints());
+            Eigen::MatrixXd positions;
+            {
+              py::gil_scoped_release release;
+              positions = r.fk_positions(q);
+            }
+            return from_matrix(positions);
+          },
+          py::arg("joints"), "Tool points (steps, 3) for joints (steps, n).")
+      .def(
+          "fk_frame_batch",
+          [](const Robot& r, const py::object& joints) {
+            return frames_to_numpy(r, to_matrix(joints, "joints", -1, r.n_joints()));
+          },
+          py::arg("joints"), "Tip frames (steps, 4, 4) for joints (steps, n).")
+      .def(
+          "jacobian",
+          [](const Robot& r, const py::object& q) { return from_matrix(r.jacobian(to_vector(q, "q", r.n_joints()))); },
+          py::arg("q"),
+          "Geometric Jacobian (6, n) at the tool point in the base frame: linear rows, then "
+          "angular.")
+      .def(
+          "ik",
+          [](const Robot& r, const py::object& position, const py::object& seed, const IkOptions& options) {
+            return ik_without_gil(r, &Robot::ik_position, Eigen::Vector3d(to_vector(position, "position", 3)),
+                                  seed, options);
+          },
+          py::arg("position"), py::arg("seed"), py::arg("options") = IkOptions{},
+          "Joint vector within limits whose tool point is position (3,), from seed (n,). "
+          "Raises IkError when no solve reaches the tolerance.")
+      .def(
+          "ik_pose",
+          [](const Robot& r, const py::object& pose, const py::object& seed, const IkOptions& options) {
+            return ik_without_gil(r, &Robot::ik_pose, Eigen::Matrix4d(to_matrix(pose, "pose", 4, 4)), seed,
+                                  options);
+          },
+          py::arg("pose"), py::arg("seed"), py::arg("options") = IkOptions{},
+          "Joint vector within limits whose tip frame is pose (4, 4), from seed (n,).")
       .def("__repr__", [](const Robot& robot) {
         return "<pi2kcca.Robot " + robot.base_link() + " -> " + robot.tip_link() + ", " +
                std::to_string(robot.n_joints()) + " joints>";

@@ -39,9 +39,13 @@ def _joints(text: str | None, robot: Robot) -> np.ndarray:
     if text is None:
         return np.zeros(robot.n_joints)
     try:
-        return np.array([float(value) for value in text.split(",")])
+        q = np.array([float(value) for value in text.split(",")])
     except ValueError:
         raise BadInput(f"--joints: '{text}' is not a comma-separated list of numbers") from None
+    if q.size != robot.n_joints:
+        raise BadInput(f"--joints: {q.size} values given; the chain {robot.base_link} -> "
+                       f"{robot.tip_link} has {robot.n_joints} joints")
+    return q
 
 
 def _describe(robot: Robot, q: np.ndarray) -> str:
@@ -68,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
     q = _joints(args.joints, robot)
     try:
         report = _describe(robot, q)
-    except InvalidArgument as exc:
+    except InvalidArgument as exc:  # NaN or inf among the joints
         raise bad_input_from(exc, "--joints") from None
     print(report)
     return 0
