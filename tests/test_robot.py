@@ -71,6 +71,13 @@ def test_scara_matches_closed_form_and_roll_and_lift(scara):
     np.testing.assert_allclose(lowered, np.tile([0, 0, -0.01], (len(lifted), 1)), atol=1e-15)
 
 
+def test_scara_ik_recovers_paper_start_joints(scara):
+    # The paper's start joints (0.7068, 1.1796) put the tool at (0.045, 0.160, 0); the
+    # elbow-up solution near them is unique, so IK seeded nearby must find them.
+    q = scara.ik([0.045, 0.160, 0.0], [0.6, 1.0, 0.0, 0.0])
+    np.testing.assert_allclose(q, [0.7068, 1.1796, 0.0, 0.0], atol=1e-4)
+
+
 def test_scara_describes_joints(scara):
     assert scara.n_joints == 4
     assert scara.joint_names == ["q1", "q2", "q3", "q4"]

@@ -76,13 +76,11 @@ bool reached(const Eigen::Matrix<double, 6, 1>& error, bool position_only, const
          (position_only || error.tail<3>().norm() <= options.orientation_tolerance);
 }
 
-}  // namespace
-
-// KDL's frame difference reports no rotation below about 1.4e-6 rad (the threshold of
-// Rotation::GetRot), so LMA alone stalls short of tight orientation tolerances. A few
-// Gauss-Newton steps on the exact error finish the job.
-void Robot::refine_ik(const Eigen::Matrix4d& target, bool position_only, const IkOptions& options,
-                      RobotWorkspace::Impl& ws, Eigen::VectorXd& q) const {
+// KDL's frame difference (KDL::diff, Rotation::GetRot) rounds small rotations to zero
+// (measured with KDL 1.5.1: zero for a true error of 5e-7 rad), so LMA alone stops short
+// of tight orientation tolerances. A few Gauss-Newton steps on the exact error finish.
+void refine(const Eigen::Matrix4d& target, bool position_only, const IkOptions& options,
+            RobotWorkspace::Impl& ws, Eigen::VectorXd& q) {
   const Eigen::Index rows = position_only ? 3 : 6;
   for (int step = 0; step < 5; ++step) {
     const Eigen::Matrix<double, 6, 1> error = pose_error(ws.tip_frame(q), target);
@@ -92,6 +90,7 @@ void Robot::refine_ik(const Eigen::Matrix4d& target, bool position_only, const I
   }
 }
 
+}  // namespace
 
 Eigen::VectorXd Robot::ik_position(const Eigen::Vector3d& position, const Eigen::VectorXd& seed,
                                    const IkOptions& options) const {
@@ -131,7 +130,7 @@ Eigen::VectorXd Robot::solve_ik(const Eigen::Matrix4d& target, bool position_onl
     solver.CartToJnt(start, goal, solution);  // the residual below is the verdict
     Eigen::VectorXd q = solution.data;
     if (!q.allFinite()) continue;
-    refine_ik(target, position_only, options, ws, q);
+    refine(target, position_only, options, ws, q);
     if (!q.allFinite()) continue;
     turn_into_limits(model_->joint_types, model_->limits, q);
     const Eigen::Matrix<double, 6, 1> error = pose_error(ws.tip_frame(q), target);

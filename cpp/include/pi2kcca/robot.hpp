@@ -120,9 +120,11 @@ class Robot {
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q, RobotWorkspace& workspace) const;
 
   /// Joint vector within the limits whose tool point is `position` (3), searched from
-  /// `seed` (n), then from random restarts (see IkOptions). Revolute joints are moved
-  /// by whole turns into their limits where that is possible. Throws IkError when no
-  /// solve reaches the tolerance, InvalidArgument for bad arguments.
+  /// `seed` (n), then from random restarts (see IkOptions); each LMA solve is finished
+  /// by a few Gauss-Newton steps on the exact error. Revolute joints are moved by whole
+  /// turns into their limits where that is possible, continuous ones into [-pi, pi].
+  /// Throws IkError when no solve reaches the tolerance within the limits (never returns
+  /// an unconverged answer), InvalidArgument for bad arguments.
   Eigen::VectorXd ik_position(const Eigen::Vector3d& position, const Eigen::VectorXd& seed,
                               const IkOptions& options = {}) const;
   /// Same for a full tip frame (4x4 homogeneous transform with a rotation block).
@@ -142,8 +144,6 @@ class Robot {
   RobotWorkspace::Impl& checked(RobotWorkspace& workspace) const;
   Eigen::VectorXd solve_ik(const Eigen::Matrix4d& target, bool position_only,
                            const Eigen::VectorXd& seed, const IkOptions& options) const;
-  void refine_ik(const Eigen::Matrix4d& target, bool position_only, const IkOptions& options,
-                 RobotWorkspace::Impl& workspace, Eigen::VectorXd& q) const;
   std::shared_ptr<const detail::UrdfChain> model_;
 };
 
