@@ -6,4 +6,6 @@ namespace pi2kcca::bindings {
 void bind_errors(pybind11::module_& m);
 void bind_dmp(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
+void bind_learner(pybind11::module_& m);
+void bind_pi2(pybind11::module_& m);
 }  // namespace pi2kcca::bindings

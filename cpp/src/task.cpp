@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pi2kcca/checks.hpp"
+#include "pi2kcca/robot.hpp"
 
 namespace pi2kcca {
 
@@ -15,6 +16,12 @@ void require_non_negative(double value, const std::string& what) {
 }
 
 }  // namespace
+
+PositionKinematics tool_position(const Robot& robot) {
+  // The copy shares the immutable model; each call makes its own KDL workspace, so
+  // concurrent learning runs never share solver state.
+  return [robot](const Eigen::VectorXd& q) { return robot.fk_position(q); };
+}
 
 Task::Task(std::vector<ViaPoint> via_points, CostWeights weights, PositionKinematics kinematics,
            Eigen::VectorXd lower, Eigen::VectorXd upper)

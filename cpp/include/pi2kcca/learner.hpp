@@ -25,7 +25,8 @@ enum class CovarianceUpdate { method_default, decay, adapt };
 
 /// Covariance adaptation (PI²-CMA, PI^BB): Σ ← (1 − η)Σ + η Σ_new, eigenvalues bounded.
 struct CmaOptions {
-  double learning_rate = 1.0;  ///< η in (0, 1]; 1 is Stulp & Sigaud's plain update
+  double learning_rate = 0.5;  ///< η in (0, 1]; 1 is the plain Stulp & Sigaud update, which
+                               ///< follows a 10-sample estimate and can let Σ swing wildly
   EigenvalueBounds bounds;
 };
 

@@ -39,6 +39,10 @@ inline const std::array<std::string, n_cost_terms> cost_term_names = {
 /// Tool position of a joint vector (the Robot's FK, or any function for tests).
 using PositionKinematics = std::function<Eigen::Vector3d(const Eigen::VectorXd&)>;
 
+class Robot;
+/// The Robot's tool-point FK as task kinematics (safe to call from several threads).
+PositionKinematics tool_position(const Robot& robot);
+
 /// Per-step costs of a batch of rollouts and each rollout's total per term.
 struct CostBatch {
   Eigen::MatrixXd per_step;  ///< steps × R: every term that a step incurs (terminal at the last)

@@ -1,0 +1,212 @@
+// Python bindings of Task, Learner and History: numpy in and out, the GIL released while
+// a learning run executes.
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "pi2kcca/errors.hpp"
+#include "pi2kcca/learner.hpp"
+#include "pi2kcca/robot.hpp"
+
+namespace py = pybind11;
+
+namespace pi2kcca::bindings {
+
+namespace {
+
+ViaSpace parse_space(const std::string& name) {
+  if (name == "cartesian") return ViaSpace::cartesian;
+  if (name == "joint") return ViaSpace::joint;
+  throw InvalidArgument("via-point space must be 'cartesian' or 'joint', got '" + name + "'");
+}
+
+NoiseMode parse_noise(const std::string& name) {
+  if (name == "per_rollout") return NoiseMode::per_rollout;
+  if (name == "per_step") return NoiseMode::per_step;
+  throw InvalidArgument("noise must be 'per_rollout' or 'per_step', got '" + name + "'");
+}
+
+CovarianceUpdate parse_covariance(const std::string& name) {
+  if (name == "default") return CovarianceUpdate::method_default;
+  if (name == "decay") return CovarianceUpdate::decay;
+  if (name == "adapt") return CovarianceUpdate::adapt;
+  throw InvalidArgument("covariance must be 'default', 'decay' or 'adapt', got '" + name + "'");
+}
+
+// Reads the documented keys of a dict of options; an unknown key is an error, never ignored.
+class OptionDict {
+ public:
+  OptionDict(const py::object& obj, std::string name) : name_(std::move(name)) {
+    if (!obj.is_none()) dict_ = obj.cast<py::dict>();
+  }
+  template <typename T>
+  void read(const char* key, T& value) {
+    if (dict_.contains(key)) {
+      value = dict_[key].cast<T>();
+      used_.push_back(key);
+    }
+  }
+  void finish() const {
+    for (const auto& item : dict_) {
+      const std::string key = py::str(item.first);
+      if (std::find(used_.begin(), used_.end(), key) == used_.end())
+        throw InvalidArgument(name_ + " has an unknown key '" + key + "'");
+    }
+  }
+
+ private:
+  std::string name_;
+  py::dict dict_;
+  std::vector<std::string> used_;
+};
+
+CmaOptions to_cma(const py::object& obj) {
+  CmaOptions cma;
+  OptionDict d(obj, "cma");
+  d.read("learning_rate", cma.learning_rate);
+  d.read("min_relative_eigenvalue", cma.bounds.relative_min);
+  d.read("min_eigenvalue", cma.bounds.absolute_min);
+  d.read("max_eigenvalue", cma.bounds.absolute_max);
+  d.finish();
+  return cma;
+}
+
+Eigen::VectorXd to_sigma(const py::object& obj) {
+  if (py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj))
+    return Eigen::VectorXd::Constant(1, obj.cast<double>());
+  return to_vector(obj, "sigma");
+}
+
+py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& mats, Eigen::Index rows, Eigen::Index cols) {
+  py::array_t<double> out({static_cast<py::ssize_t>(mats.size()), static_cast<py::ssize_t>(rows),
+                           static_cast<py::ssize_t>(cols)});
+  auto v = out.mutable_unchecked<3>();
+  for (size_t u = 0; u < mats.size(); ++u)
+    for (Eigen::Index i = 0; i < rows; ++i)
+      for (Eigen::Index j = 0; j < cols; ++j)
+        v(u, i, j) = mats[u].size() ? mats[u](i, j) : std::nan("");
+  return out;
+}
+
+}  // namespace
+
+void bind_learner(py::module_& m) {
+  py::class_<ViaPoint>(m, "ViaPoint", "Pass `target` at `time` seconds (joint or Cartesian).")
+      .def(py::init([](double time, const py::object& target, const std::string& space, double weight) {
+             ViaPoint v;
+             v.time = time;
+             v.target = to_vector(target, "via-point target");
+             v.space = parse_space(space);
+             v.weight = weight;
+             return v;
+           }),
+           py::arg("time"), py::arg("target"), py::arg("space") = "cartesian", py::arg("weight") = 1.0)
+      .def_readonly("time", &ViaPoint::time)
+      .def_property_readonly("target", [](const ViaPoint& v) { return from_vector(v.target); })
+      .def_property_readonly("space", [](const ViaPoint& v) {
+        return v.space == ViaSpace::cartesian ? "cartesian" : "joint";
+      })
+      .def_readonly("weight", &ViaPoint::weight);
+
+  py::class_<Task>(m, "Task",
+                   "Via-point task (paper eq. 4): acceleration, via-point, terminal, control and\n"
+                   "joint-limit costs. `robot` is needed for Cartesian via-points and gives the\n"
+                   "joint limits used by joint_limit_weight.")
+      .def(py::init([](std::vector<ViaPoint> via_points, std::optional<Robot> robot,
+                       double acceleration_weight, double goal_weight, double goal_velocity_weight,
+                       double control_weight, double joint_limit_weight) {
+             CostWeights w;
+             w.acceleration = acceleration_weight;
+             w.goal = goal_weight;
+             w.goal_velocity = goal_velocity_weight;
+             w.control = control_weight;
+             w.joint_limits = joint_limit_weight;
+             if (!robot) return Task(std::move(via_points), w);
+             return Task(std::move(via_points), w, tool_position(*robot), robot->limits().lower,
+                         robot->limits().upper);
+           }),
+           py::arg("via_points"), py::arg("robot") = py::none(), py::arg("acceleration_weight") = 1.0,
+           py::arg("goal_weight") = 1.0, py::arg("goal_velocity_weight") = 0.0,
+           py::arg("control_weight") = 0.0, py::arg("joint_limit_weight") = 0.0)
+      .def_property_readonly("via_points", &Task::via_points)
+      .def_property_readonly_static("term_names", [](const py::object&) {
+        return std::vector<std::string>(cost_term_names.begin(), cost_term_names.end());
+      });
+
+  py::class_<History>(m, "History", "Record of one learning run (index 0: before learning).")
+      .def_property_readonly("method", [](const History& h) { return method_name(h.method); })
+      .def_readonly("seed", &History::seed)
+      .def_readonly("rollouts_per_update", &History::rollouts_per_update)
+      .def_property_readonly("term_names", [](const History&) {
+        return std::vector<std::string>(cost_term_names.begin(), cost_term_names.end());
+      })
+      .def_property_readonly("cost", [](const History& h) { return from_vector(h.cost); })
+      .def_property_readonly("cost_terms", [](const History& h) { return from_matrix(h.cost_terms); })
+      .def_property_readonly("rollout_mean_cost", [](const History& h) { return from_vector(h.rollout_mean_cost); })
+      .def_property_readonly("rollout_min_cost", [](const History& h) { return from_vector(h.rollout_min_cost); })
+      .def_property_readonly("exploration", [](const History& h) { return from_matrix(h.exploration); })
+      .def_property_readonly("weights", [](const History& h) {
+        return stack(h.weights, h.weights.front().rows(), h.weights.front().cols());
+      })
+      .def_property_readonly("trate", [](const History& h) { return from_vector(h.trate); })
+      .def_property_readonly("mode", [](const History& h) {
+        std::vector<std::string> names;
+        for (ExplorationMode mode : h.mode) names.push_back(mode_name(mode));
+        return names;
+      })
+      .def_property_readonly("correlations", [](const History& h) { return from_matrix(h.correlations); })
+      .def_property_readonly("pcm", [](const History& h) {
+        const Eigen::Index d = h.exploration.cols();
+        return stack(h.pcm, d, d);
+      })
+      .def_readonly("log", &History::log)
+      .def_property_readonly("final", [](const History& h) {
+        py::dict out;
+        out["time"] = from_vector(h.grid.time);
+        out["position"] = from_trajectory(h.final_trajectory.position);
+        out["velocity"] = from_trajectory(h.final_trajectory.velocity);
+        out["acceleration"] = from_trajectory(h.final_trajectory.acceleration);
+        return out;
+      });
+
+  py::class_<Learner>(m, "Learner",
+                      "PI2 / PI2-CMA / PI^BB learner of a DMP's weights for a task. run(seed)\n"
+                      "executes a whole run in C++ with the GIL released.")
+      .def(py::init([](const Dmp& dmp, const Task& task, const std::string& method, int rollouts,
+                       int updates, double dt, std::optional<int> n_steps, const py::object& sigma,
+                       const std::string& noise, double h, const std::string& covariance,
+                       double decay, int reuse, const py::object& cma) {
+             LearnerOptions o;
+             o.method = parse_method(method);
+             o.rollouts = rollouts;
+             o.updates = updates;
+             o.dt = dt;
+             o.n_steps = n_steps.value_or(-1);
+             o.sigma = to_sigma(sigma);
+             o.noise = parse_noise(noise);
+             o.h = h;
+             o.covariance = parse_covariance(covariance);
+             o.decay = decay;
+             o.reuse = reuse;
+             o.cma = to_cma(cma);
+             return Learner(dmp, task, o);
+           }),
+           py::arg("dmp"), py::arg("task"), py::arg("method") = "pi2-cma", py::arg("rollouts") = 10,
+           py::arg("updates") = 100, py::arg("dt") = 0.001, py::arg("n_steps") = py::none(),
+           py::arg("sigma") = 10.0, py::arg("noise") = "per_rollout", py::arg("h") = 10.0,
+           py::arg("covariance") = "default", py::arg("decay") = 0.99, py::arg("reuse") = 0,
+           py::arg("cma") = py::none(),
+           "method: pi2 | pi2-cma | pi2bb; sigma: initial exploration std (scalar or per DOF);\n"
+           "noise: per_rollout | per_step; covariance: default | decay | adapt; cma: dict with\n"
+           "learning_rate, min_relative_eigenvalue, min_eigenvalue, max_eigenvalue.")
+      .def_property_readonly("method", [](const Learner& l) { return method_name(l.options().method); })
+      .def(
+          "run",
+          [](const Learner& l, std::uint64_t seed) {
+            py::gil_scoped_release release;
+            return l.run(seed);
+          },
+          py::arg("seed"), "One learning run; the same seed gives an identical History.");
+}
+
+}  // namespace pi2kcca::bindings
