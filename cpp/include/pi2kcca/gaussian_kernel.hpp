@@ -1,0 +1,38 @@
+#pragma once
+// Gaussian kernel matrices for KCCA (paper §3.2): k(a, b) = exp(−‖a − b‖² / (2σ²)),
+// the median-heuristic width, and centring in feature space (K̃ = HKH, H = I − 11ᵀ/n)
+// for training and for new samples. Samples are rows.
+#include <Eigen/Core>
+
+namespace pi2kcca {
+
+/// Squared Euclidean distances between the rows of `a` (na × p) and of `b` (nb × p).
+Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
+/// Median heuristic: σ = the median of the n(n−1)/2 pairwise Euclidean distances between
+/// distinct rows of `x` (for an even count, the mean of the two middle values, as
+/// numpy.median). Throws InvalidArgument when that median is 0 (most pairs coincide).
+double median_heuristic_width(const Eigen::MatrixXd& x);
+
+/// Gram matrix K(a, b) with entries exp(−‖a_i − b_j‖² / (2 width²)); width > 0.
+Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width);
+
+/// What centring needs from the training Gram matrix K (n × n, symmetric).
+struct KernelCentring {
+  Eigen::RowVectorXd column_means;  ///< 1ᵀK / n
+  double grand_mean = 0.0;          ///< 1ᵀK1 / n²
+};
+
+/// Column means and grand mean of a symmetric training Gram matrix.
+KernelCentring centring_of(const Eigen::MatrixXd& train_gram);
+
+/// K̃ = HKH for the training Gram matrix itself.
+Eigen::MatrixXd centre_train_gram(const Eigen::MatrixXd& train_gram, const KernelCentring& c);
+
+/// Centres K(new, train) (t × n) with the training statistics, so that its rows are the
+/// feature-space inner products of the new samples with the training samples after both
+/// are centred on the training mean:
+/// K̃_ij = K_ij − (row mean of K(new, train))_i − (training column mean)_j + grand mean.
+Eigen::MatrixXd centre_test_gram(const Eigen::MatrixXd& test_gram, const KernelCentring& c);
+
+}  // namespace pi2kcca
