@@ -10,21 +10,19 @@
 namespace pi2kcca {
 
 Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  // ‖a‖² + ‖b‖² − 2abᵀ: one matrix product instead of a loop over pairs; rounding can
-  // push coincident pairs slightly below zero, hence the clamp.
-  Eigen::MatrixXd d = -2.0 * a * b.transpose();
-  d.colwise() += a.rowwise().squaredNorm();
-  d.rowwise() += b.rowwise().squaredNorm().transpose();
-  return d.cwiseMax(0.0);
+  // Column j of the result is vectorised over the rows of a (contiguous, column-major).
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(a.rows(), b.rows());
+  for (Eigen::Index j = 0; j < b.rows(); ++j)
+    for (Eigen::Index c = 0; c < a.cols(); ++c) d.col(j).array() += (a.col(c).array() - b(j, c)).square();
+  return d;
 }
 
-double median_heuristic_width(const Eigen::MatrixXd& x) {
-  const Eigen::Index n = x.rows();
-  const Eigen::MatrixXd d = pairwise_squared_distances(x, x);
+double median_distance(const Eigen::MatrixXd& squared_distances) {
+  const Eigen::Index n = squared_distances.rows();
   std::vector<double> pairs;
   pairs.reserve(static_cast<std::size_t>(n * (n - 1) / 2));
   for (Eigen::Index j = 1; j < n; ++j)
-    for (Eigen::Index i = 0; i < j; ++i) pairs.push_back(d(i, j));
+    pairs.insert(pairs.end(), squared_distances.col(j).data(), squared_distances.col(j).data() + j);
   // The median of squared distances is the square of the median distance (monotone map),
   // so select on squared values and take square roots of the one or two middle ones.
   const auto upper = pairs.begin() + static_cast<std::ptrdiff_t>(pairs.size() / 2);
@@ -38,9 +36,19 @@ double median_heuristic_width(const Eigen::MatrixXd& x) {
   return median;
 }
 
-Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width) {
+double median_heuristic_width(const Eigen::MatrixXd& x) {
+  return median_distance(pairwise_squared_distances(x, x));
+}
+
+Eigen::MatrixXd gaussian_of_squared_distances(const Eigen::MatrixXd& squared_distances, double width) {
   require_positive(width, "kernel width");
-  return (pairwise_squared_distances(a, b) * (-0.5 / (width * width))).array().exp().matrix();
+  const double scale = -0.5 / (width * width);
+  // glibc's scalar exp is faster here than Eigen's SSE2 packet exp.
+  return squared_distances.unaryExpr([scale](double d) { return std::exp(scale * d); });
+}
+
+Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width) {
+  return gaussian_of_squared_distances(pairwise_squared_distances(a, b), width);
 }
 
 KernelCentring centring_of(const Eigen::MatrixXd& train_gram) {
@@ -52,15 +60,16 @@ KernelCentring centring_of(const Eigen::MatrixXd& train_gram) {
 
 Eigen::MatrixXd centre_train_gram(const Eigen::MatrixXd& train_gram, const KernelCentring& c) {
   // HKH = K − 1mᵀ − m1ᵀ + ḡ11ᵀ with m the column means (K symmetric: rows have the same).
-  Eigen::MatrixXd centred = train_gram.rowwise() - c.column_means;
-  centred.colwise() -= c.column_means.transpose();
-  return (centred.array() + c.grand_mean).matrix();
+  return ((train_gram.array().rowwise() - (c.column_means.array() - c.grand_mean)).colwise() -
+          c.column_means.transpose().array())
+      .matrix();
 }
 
 Eigen::MatrixXd centre_test_gram(const Eigen::MatrixXd& test_gram, const KernelCentring& c) {
-  Eigen::MatrixXd centred = test_gram.rowwise() - c.column_means;
-  centred.colwise() -= test_gram.rowwise().mean();
-  return (centred.array() + c.grand_mean).matrix();
+  const Eigen::VectorXd row_means = test_gram.rowwise().mean();
+  return ((test_gram.array().rowwise() - (c.column_means.array() - c.grand_mean)).colwise() -
+          row_means.array())
+      .matrix();
 }
 
 }  // namespace pi2kcca

@@ -108,10 +108,13 @@ void validate(const KccaOptions& options) {
 KccaModel fit_kcca(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const KccaOptions& options) {
   validate(options);
   check_paired_views(x, y, 3, "fit_kcca");
-  const double width_x = options.width_x > 0.0 ? options.width_x : median_heuristic_width(x);
-  const double width_y = options.width_y > 0.0 ? options.width_y : median_heuristic_width(y);
-  return fit_from_grams(x, y, gaussian_kernel(x, x, width_x), gaussian_kernel(y, y, width_y), width_x,
-                        width_y, options);
+  // One distance matrix per view serves both the median heuristic and the kernel.
+  const Eigen::MatrixXd distances_x = pairwise_squared_distances(x, x);
+  const Eigen::MatrixXd distances_y = pairwise_squared_distances(y, y);
+  const double width_x = options.width_x > 0.0 ? options.width_x : median_distance(distances_x);
+  const double width_y = options.width_y > 0.0 ? options.width_y : median_distance(distances_y);
+  return fit_from_grams(x, y, gaussian_of_squared_distances(distances_x, width_x),
+                        gaussian_of_squared_distances(distances_y, width_y), width_x, width_y, options);
 }
 
 CanonicalVariates transform(const KccaModel& model, const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {

@@ -2,21 +2,23 @@
 // each new column costs one matrix-vector product.
 #include "pivoted_cholesky.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace pi2kcca::detail {
 
-Eigen::MatrixXd pivoted_cholesky(const Eigen::MatrixXd& a, double trace_tolerance) {
+Eigen::MatrixXd pivoted_cholesky(const Eigen::MatrixXd& a, double trace_tolerance, Eigen::Index max_rank) {
   const Eigen::Index n = a.rows();
   Eigen::VectorXd residual = a.diagonal();
   // Below this a "pivot" is rounding noise (e.g. the centred kernels' null vector 1).
   const double rounding_floor =
       static_cast<double>(n) * std::numeric_limits<double>::epsilon() * residual.cwiseAbs().maxCoeff();
-  Eigen::MatrixXd g(n, n);
+  max_rank = std::min(max_rank, n);
+  Eigen::MatrixXd g(n, max_rank);
   Eigen::VectorXd pivot_row(n);  // contiguous copy of G(i, 0:rank) for the product below
   Eigen::Index rank = 0;
-  for (; rank < n; ++rank) {
+  for (; rank < max_rank; ++rank) {
     if (residual.sum() <= trace_tolerance) break;
     Eigen::Index i = 0;
     const double pivot = residual.maxCoeff(&i);

@@ -6,7 +6,8 @@
 
 namespace pi2kcca {
 
-/// Squared Euclidean distances between the rows of `a` (na × p) and of `b` (nb × p).
+/// Squared Euclidean distances between the rows of `a` (na × p) and of `b` (nb × p),
+/// from coordinate differences (no cancellation for nearby samples).
 Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
 /// Median heuristic: σ = the median of the n(n−1)/2 pairwise Euclidean distances between
@@ -14,8 +15,14 @@ Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen
 /// numpy.median). Throws InvalidArgument when that median is 0 (most pairs coincide).
 double median_heuristic_width(const Eigen::MatrixXd& x);
 
+/// The same from the symmetric matrix of squared distances within one set of samples.
+double median_distance(const Eigen::MatrixXd& squared_distances);
+
 /// Gram matrix K(a, b) with entries exp(−‖a_i − b_j‖² / (2 width²)); width > 0.
 Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width);
+
+/// The same from precomputed squared distances.
+Eigen::MatrixXd gaussian_of_squared_distances(const Eigen::MatrixXd& squared_distances, double width);
 
 /// What centring needs from the training Gram matrix K (n × n, symmetric).
 struct KernelCentring {
