@@ -6,4 +6,5 @@ namespace pi2kcca::bindings {
 void bind_errors(pybind11::module_& m);
 void bind_dmp(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
+void bind_kcca(pybind11::module_& m);
 }  // namespace pi2kcca::bindings

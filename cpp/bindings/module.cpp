@@ -6,4 +6,5 @@ PYBIND11_MODULE(_core, m) {
   pi2kcca::bindings::bind_errors(m);
   pi2kcca::bindings::bind_dmp(m);
   pi2kcca::bindings::bind_robot(m);
+  pi2kcca::bindings::bind_kcca(m);
 }
