@@ -40,11 +40,13 @@ double median_heuristic_width(const Eigen::MatrixXd& x) {
   return median_distance(pairwise_squared_distances(x, x));
 }
 
-Eigen::MatrixXd gaussian_of_squared_distances(const Eigen::MatrixXd& squared_distances, double width) {
+Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width) {
   require_positive(width, "kernel width");
   const double scale = -0.5 / (width * width);
-  // glibc's scalar exp is faster here than Eigen's SSE2 packet exp.
-  return squared_distances.unaryExpr([scale](double d) { return std::exp(scale * d); });
+  // In place (n × n temporaries cost page faults); glibc's scalar exp is faster here
+  // than Eigen's SSE2 packet exp.
+  squared_distances = squared_distances.unaryExpr([scale](double d) { return std::exp(scale * d); });
+  return squared_distances;
 }
 
 Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width) {
@@ -58,11 +60,12 @@ KernelCentring centring_of(const Eigen::MatrixXd& train_gram) {
   return c;
 }
 
-Eigen::MatrixXd centre_train_gram(const Eigen::MatrixXd& train_gram, const KernelCentring& c) {
-  // HKH = K − 1mᵀ − m1ᵀ + ḡ11ᵀ with m the column means (K symmetric: rows have the same).
-  return ((train_gram.array().rowwise() - (c.column_means.array() - c.grand_mean)).colwise() -
-          c.column_means.transpose().array())
-      .matrix();
+Eigen::MatrixXd centre_train_gram(Eigen::MatrixXd train_gram, const KernelCentring& c) {
+  // HKH = K − 1mᵀ − m1ᵀ + ḡ11ᵀ with m the column means (K symmetric: rows have the same);
+  // coefficient-wise, so safe in place.
+  train_gram.array() = (train_gram.array().rowwise() - (c.column_means.array() - c.grand_mean)).colwise() -
+                       c.column_means.transpose().array();
+  return train_gram;
 }
 
 Eigen::MatrixXd centre_test_gram(const Eigen::MatrixXd& test_gram, const KernelCentring& c) {

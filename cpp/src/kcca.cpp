@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "kcca_solvers.hpp"
 #include "pi2kcca/checks.hpp"
@@ -45,9 +46,8 @@ void check_columns_match(const Eigen::MatrixXd& given, const Eigen::MatrixXd& tr
 
 // Everything after the raw Gram matrices, so that leave-one-out refits reuse sub-matrices
 // of the full kernels instead of recomputing them.
-KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const Eigen::MatrixXd& gram_x,
-                         const Eigen::MatrixXd& gram_y, double width_x, double width_y,
-                         const KccaOptions& options) {
+KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eigen::MatrixXd gram_x,
+                         Eigen::MatrixXd gram_y, double width_x, double width_y, const KccaOptions& options) {
   const Eigen::Index n = x.rows();
   if (options.n_components > n - 1)
     throw InvalidArgument("n_components must be <= n - 1 = " + std::to_string(n - 1) + " (got " +
@@ -61,8 +61,8 @@ KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, con
   model.ridge = static_cast<double>(n) * options.kappa;
   model.centring_x = centring_of(gram_x);
   model.centring_y = centring_of(gram_y);
-  const Eigen::MatrixXd centred_x = centre_train_gram(gram_x, model.centring_x);
-  const Eigen::MatrixXd centred_y = centre_train_gram(gram_y, model.centring_y);
+  const Eigen::MatrixXd centred_x = centre_train_gram(std::move(gram_x), model.centring_x);
+  const Eigen::MatrixXd centred_y = centre_train_gram(std::move(gram_y), model.centring_y);
 
   const detail::KccaDual dual =
       options.solver == KccaSolver::fast
@@ -109,12 +109,12 @@ KccaModel fit_kcca(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const Kcc
   validate(options);
   check_paired_views(x, y, 3, "fit_kcca");
   // One distance matrix per view serves both the median heuristic and the kernel.
-  const Eigen::MatrixXd distances_x = pairwise_squared_distances(x, x);
-  const Eigen::MatrixXd distances_y = pairwise_squared_distances(y, y);
+  Eigen::MatrixXd distances_x = pairwise_squared_distances(x, x);
+  Eigen::MatrixXd distances_y = pairwise_squared_distances(y, y);
   const double width_x = options.width_x > 0.0 ? options.width_x : median_distance(distances_x);
   const double width_y = options.width_y > 0.0 ? options.width_y : median_distance(distances_y);
-  return fit_from_grams(x, y, gaussian_of_squared_distances(distances_x, width_x),
-                        gaussian_of_squared_distances(distances_y, width_y), width_x, width_y, options);
+  return fit_from_grams(x, y, gaussian_of_squared_distances(std::move(distances_x), width_x),
+                        gaussian_of_squared_distances(std::move(distances_y), width_y), width_x, width_y, options);
 }
 
 CanonicalVariates transform(const KccaModel& model, const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {

@@ -15,7 +15,8 @@ Eigen::MatrixXd pivoted_cholesky(const Eigen::MatrixXd& a, double trace_toleranc
   const double rounding_floor =
       static_cast<double>(n) * std::numeric_limits<double>::epsilon() * residual.cwiseAbs().maxCoeff();
   max_rank = std::min(max_rank, n);
-  Eigen::MatrixXd g(n, max_rank);
+  // Gaussian kernels of low-dimensional samples need few columns: grow by doubling.
+  Eigen::MatrixXd g(n, std::min<Eigen::Index>(max_rank, 32));
   Eigen::VectorXd pivot_row(n);  // contiguous copy of G(i, 0:rank) for the product below
   Eigen::Index rank = 0;
   for (; rank < max_rank; ++rank) {
@@ -23,6 +24,7 @@ Eigen::MatrixXd pivoted_cholesky(const Eigen::MatrixXd& a, double trace_toleranc
     Eigen::Index i = 0;
     const double pivot = residual.maxCoeff(&i);
     if (pivot <= rounding_floor) break;
+    if (rank == g.cols()) g.conservativeResize(Eigen::NoChange, std::min(2 * rank, max_rank));
     pivot_row.head(rank) = g.row(i).head(rank).transpose();
     auto column = g.col(rank);
     column = a.col(i);

@@ -21,8 +21,8 @@ double median_distance(const Eigen::MatrixXd& squared_distances);
 /// Gram matrix K(a, b) with entries exp(−‖a_i − b_j‖² / (2 width²)); width > 0.
 Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width);
 
-/// The same from precomputed squared distances.
-Eigen::MatrixXd gaussian_of_squared_distances(const Eigen::MatrixXd& squared_distances, double width);
+/// The same from precomputed squared distances (pass an rvalue to reuse its storage).
+Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width);
 
 /// What centring needs from the training Gram matrix K (n × n, symmetric).
 struct KernelCentring {
@@ -33,8 +33,8 @@ struct KernelCentring {
 /// Column means and grand mean of a symmetric training Gram matrix.
 KernelCentring centring_of(const Eigen::MatrixXd& train_gram);
 
-/// K̃ = HKH for the training Gram matrix itself.
-Eigen::MatrixXd centre_train_gram(const Eigen::MatrixXd& train_gram, const KernelCentring& c);
+/// K̃ = HKH for the training Gram matrix itself (pass an rvalue to reuse its storage).
+Eigen::MatrixXd centre_train_gram(Eigen::MatrixXd train_gram, const KernelCentring& c);
 
 /// Centres K(new, train) (t × n) with the training statistics, so that its rows are the
 /// feature-space inner products of the new samples with the training samples after both
