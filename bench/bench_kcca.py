@@ -5,6 +5,11 @@ this compares time, not results.
 
 Run in a venv that has pi2kcca, mvlearn and pyrcca:
     OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1 python bench/bench_kcca.py
+The peers are not in bench/requirements.txt because their pins clash with current
+Python packages: mvlearn 0.5 pins matplotlib<=3.3.4 (no build on Python 3.11; install it
+with --no-deps) and breaks with scikit-learn >= 1.6; pyrcca 0.2 calls
+scipy.linalg.eigh(eigvals=...), removed in SciPy 1.14. A missing or failing peer is
+reported and skipped.
 """
 from __future__ import annotations
 
@@ -70,7 +75,11 @@ def main():
                 if isinstance(fit, str):
                     row += f" {name}: {fit}"
                     continue
-                theirs = median_ms(fit, max(3, repeats // 4))
+                try:
+                    theirs = median_ms(fit, max(3, repeats // 4))
+                except Exception as error:  # a peer broken by its own pins: report, go on
+                    row += f" {name} failed ({type(error).__name__})"
+                    continue
                 row += f" {theirs:11.3f} {theirs / ours:7.1f}"
             print(row, flush=True)
 

@@ -43,9 +43,8 @@ double median_heuristic_width(const Eigen::MatrixXd& x) {
 Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width) {
   require_positive(width, "kernel width");
   const double scale = -0.5 / (width * width);
-  // In place (n × n temporaries cost page faults); glibc's scalar exp is faster here
-  // than Eigen's SSE2 packet exp.
-  squared_distances = squared_distances.unaryExpr([scale](double d) { return std::exp(scale * d); });
+  // In place: n × n temporaries cost page faults.
+  squared_distances.array() = (scale * squared_distances.array()).exp();
   return squared_distances;
 }
 
