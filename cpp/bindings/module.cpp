@@ -8,4 +8,5 @@ PYBIND11_MODULE(_core, m) {
   pi2kcca::bindings::bind_robot(m);
   pi2kcca::bindings::bind_learner(m);
   pi2kcca::bindings::bind_pi2(m);
+  pi2kcca::bindings::bind_kcca(m);
 }

@@ -1,0 +1,43 @@
+// One PI²-CMA update (10 rollouts, UR5, 500 steps, Cartesian via-point) and a whole
+// 100-update run (DESIGN.md §6 targets: ≤ 50 µs per batch with costs, ≤ 50 ms per run).
+#include <cstdio>
+
+#include "pi2kcca/learner.hpp"
+#include "pi2kcca/robot.hpp"
+#include "timing.hpp"
+
+int main() {
+  using namespace pi2kcca;
+  const Robot robot = Robot::from_urdf_file(PI2KCCA_ROBOTS_DIR "/ur5.urdf");
+  const int steps = 500;
+  const double dt = 0.5 / (steps - 1);
+  Eigen::VectorXd start(6), goal(6);
+  start << 0.3, -1.2, 1.1, -1.5, -1.4, 0.2;
+  goal << -0.6, -0.8, 1.6, -0.9, -1.6, 0.5;
+  const Dmp dmp = Dmp::fit(minimum_jerk(start, goal, 0.5, dt), dt);
+  ViaPoint via;
+  via.time = 0.25;
+  via.target = robot.fk_position(0.5 * (start + goal)) + Eigen::Vector3d(0.05, -0.05, 0.05);
+  CostWeights w;
+  w.acceleration = 0.01;
+  w.goal = 1e4;
+  via.weight = 1e6;
+  const Task task({via}, w, tool_position(robot));
+  LearnerOptions o;
+  o.method = Method::pi2_cma;
+  o.dt = dt;
+  o.n_steps = steps;
+  o.sigma = Eigen::VectorXd::Constant(1, 20.0);
+
+  o.updates = 1;
+  const Learner one(dmp, task, o);
+  const double per_update = bench::best_seconds_per_call([&] { one.run(1); }, 200);
+  o.updates = 100;
+  const Learner hundred(dmp, task, o);
+  const double per_run = bench::best_seconds_per_call([&] { hundred.run(1); }, 5, 5);
+  std::printf("learner_update  UR5 PI2-CMA, 10 rollouts x 500 steps, Cartesian via: %.1f us per"
+              " update (incl. 2 noise-free rollouts)\n", (per_update) * 1e6 / 1.0);
+  std::printf("learner_run     UR5 PI2-CMA, 100 updates: %.2f ms per run (%.1f us per update)\n",
+              per_run * 1e3, per_run * 1e6 / 100);
+  return 0;
+}
