@@ -100,10 +100,21 @@ void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Mat
                           std::to_string(n_basis()) + ", R·" + std::to_string(d) + ")");
   require_finite(weights, "weights");
   out.resize(static_cast<int>(weights.cols() / d), d, grid.n_steps());
-  // The forcing mixture of all channels comes from one product, written into the
-  // acceleration buffer and overwritten step by step by the integration.
-  out.acceleration.noalias() = weights.transpose() * grid.basis_t;
-  integrate_in_place(grid, out);
+  // Mixture of step n for every channel: Σ_i w_i·(ψ_i/Σψ)(t_n), as K axpys over the
+  // channels of a channel-major copy of the weights (contiguous, vectorisable).
+  const Eigen::MatrixXd by_channel = weights.transpose();  // (R·D) × K
+  const Eigen::Index channels = by_channel.rows(), k_count = by_channel.cols();
+  integrate(grid, out, [&](int n, double* __restrict mixture) {
+    const double* __restrict b = grid.basis_t.col(n).data();
+    const double* __restrict w0 = by_channel.data();
+    const double b0 = b[0];
+    for (Eigen::Index c = 0; c < channels; ++c) mixture[c] = w0[c] * b0;
+    for (Eigen::Index k = 1; k < k_count; ++k) {
+      const double* __restrict wk = by_channel.col(k).data();
+      const double bk = b[k];
+      for (Eigen::Index c = 0; c < channels; ++c) mixture[c] += wk[c] * bk;
+    }
+  });
 }
 
 void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
@@ -115,32 +126,57 @@ void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::M
                           std::to_string(mixture.cols()) + "), expected (R·" + std::to_string(d) +
                           ", " + std::to_string(grid.n_steps()) + ")");
   out.resize(static_cast<int>(mixture.rows() / d), d, grid.n_steps());
-  out.acceleration = mixture;
-  integrate_in_place(grid, out);
+  const Eigen::Index channels = mixture.rows();
+  integrate(grid, out, [&](int n, double* m) {
+    for (Eigen::Index c = 0; c < channels; ++c) m[c] = mixture(c, n);
+  });
 }
 
-void Dmp::integrate_in_place(const PhaseGrid& grid, TrajectoryBatch& out) const {
+namespace {
+
+// Constants of the transformation system for one integration (eq. 1).
+struct SpringConstants {
+  double az, azbz, inv_tau, inv_tau2, z_gain, y_gain;
+};
+
+// One semi-implicit Euler step of every channel: τż = α_z(β_z(g − y) − z) + f(s) with
+// f = mixture·s·scale, ẏ = z/τ, ÿ = ż/τ; velocity first, then position with the new
+// velocity. Restrict-qualified buffers never overlap, so the loop vectorises.
+void step_channels(Eigen::Index channels, const SpringConstants& k, double gate,
+                   const double* __restrict goal, const double* __restrict scale,
+                   const double* __restrict mixture, double* __restrict y, double* __restrict z,
+                   double* __restrict pos, double* __restrict vel, double* __restrict acc) {
+  for (Eigen::Index c = 0; c < channels; ++c) {
+    const double a = (k.azbz * (goal[c] - y[c]) - k.az * z[c] + mixture[c] * gate * scale[c]) * k.inv_tau2;
+    pos[c] = y[c];
+    vel[c] = z[c] * k.inv_tau;
+    acc[c] = a;
+    z[c] += k.z_gain * a;
+    y[c] += k.y_gain * z[c];
+  }
+}
+
+}  // namespace
+
+template <typename MixtureAt>
+void Dmp::integrate(const PhaseGrid& grid, TrajectoryBatch& out, MixtureAt&& mixture_at) const {
   // Every channel (rollout, DOF) is an independent 1-D system: integrate all of them at
-  // once, one column (time step) at a time.
+  // once, one time step (a contiguous column) at a time, in one fused pass per step.
   const int rollouts = out.n_rollouts, steps = grid.n_steps();
   const Eigen::Index channels = out.position.rows();
-  const Eigen::MatrixXd& mixture = out.acceleration;
-  const Eigen::ArrayXd scale = forcing_scale().replicate(rollouts, 1).array();
-  const Eigen::ArrayXd goal = goal_.replicate(rollouts, 1).array();
-  Eigen::ArrayXd y = start_.replicate(rollouts, 1).array();
-  Eigen::ArrayXd z = Eigen::ArrayXd::Zero(channels);
-  const double az = options_.alpha_z, bz = options_.beta_z, inv_tau = 1.0 / tau_;
-  const double dt = grid.dt;
+  const Eigen::VectorXd scale = forcing_scale().replicate(rollouts, 1);
+  const Eigen::VectorXd goal = goal_.replicate(rollouts, 1);
+  Eigen::VectorXd y = start_.replicate(rollouts, 1);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(channels);
+  Eigen::VectorXd mixture(channels);
+  const double inv_tau = 1.0 / tau_;
+  const SpringConstants k{options_.alpha_z, options_.alpha_z * options_.beta_z, inv_tau,
+                          inv_tau * inv_tau, grid.dt * tau_, grid.dt * inv_tau};
   for (int n = 0; n < steps; ++n) {
-    // eq. 1: τż = α_z(β_z(g − y) − z) + f(s), with f = (Σψw/Σψ)·s·scale; ÿ = ż/τ.
-    out.position.col(n) = y.matrix();
-    out.velocity.col(n) = (z * inv_tau).matrix();
-    out.acceleration.col(n) =
-        ((az * (bz * (goal - y) - z) + mixture.col(n).array() * grid.phase[n] * scale) *
-         (inv_tau * inv_tau))
-            .matrix();
-    z += (dt * tau_) * out.acceleration.col(n).array();
-    y += (dt * inv_tau) * z;
+    mixture_at(n, mixture.data());
+    step_channels(channels, k, grid.phase[n], goal.data(), scale.data(), mixture.data(), y.data(),
+                  z.data(), out.position.col(n).data(), out.velocity.col(n).data(),
+                  out.acceleration.col(n).data());
   }
 }
 

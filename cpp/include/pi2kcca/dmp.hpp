@@ -102,8 +102,9 @@ class Dmp {
 
  private:
   void check_grid(const PhaseGrid& grid) const;
-  // Integrates every channel of `out`, whose acceleration buffer holds the mixture on entry.
-  void integrate_in_place(const PhaseGrid& grid, TrajectoryBatch& out) const;
+  // Integrates every channel of `out`; mixture_at(n, m) writes step n's mixture into m.
+  template <typename MixtureAt>
+  void integrate(const PhaseGrid& grid, TrajectoryBatch& out, MixtureAt&& mixture_at) const;
 
   DmpOptions options_;
   BasisFunctions basis_;
