@@ -1,5 +1,5 @@
 """Subcommands of pi2kcca-cli; each module has ``register(subparsers)`` that sets
 ``handler`` on its parser."""
-from . import demo, robot
+from . import demo, report, robot, run, validate
 
-ALL = [demo, robot]
+ALL = [demo, run, validate, report, robot]

@@ -1,0 +1,269 @@
+"""Experiment configuration: typed, validated models of the YAML file that
+``pi2kcca-cli run`` reads (every key is documented in ``configs/template.yaml``).
+
+Validation happens in three passes, each naming the key path of what is wrong:
+1. YAML syntax and types, ranges and unknown keys (pydantic, ``extra="forbid"``, strict
+   types so that ``"10"`` is not silently read as 10);
+2. relations between keys that need no robot (:func:`check_relations`), e.g. a via time
+   within the movement;
+3. sizes that need the robot and the demonstration (``experiment.build``), e.g. as many
+   joints in the goal as the robot has.
+
+Paths in the file are relative to the file; after loading they are absolute.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any, Literal, Optional
+
+import yaml
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, ValidationInfo
+from pydantic import field_validator
+
+from .config_errors import ConfigError, format_location, format_pydantic_error
+
+METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca")
+Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca"]
+PositiveFloat = Annotated[float, Field(gt=0)]
+NonNegativeFloat = Annotated[float, Field(ge=0)]
+Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Joints = Annotated[list[float], Field(min_length=1)]
+
+
+def _scalar_as_list(value: Any) -> Any:
+    """A single number stands for the same value on every DOF."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return [value]
+    return value
+
+
+class Strict(BaseModel):
+    """Base of every config section: unknown keys and loose types are errors."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+class RobotConfig(Strict):
+    urdf: str
+    base: Optional[str] = None
+    tip: Optional[str] = None
+
+    @field_validator("urdf")
+    @classmethod
+    def _urdf_exists(cls, value: str, info: ValidationInfo) -> str:
+        return _existing_file(value, info)
+
+
+class DmpConfig(Strict):
+    n_basis: int = Field(10, ge=1)
+    duration: PositiveFloat
+    dt: PositiveFloat = 0.001
+    alpha_z: PositiveFloat = 25.0
+    beta_z: Optional[PositiveFloat] = None
+    phase_end: float = Field(0.01, gt=0, lt=1)
+    forcing_scaling: Literal["goal_minus_start", "none"] = "goal_minus_start"
+    fit_method: Literal["lwr", "least_squares"] = "lwr"
+
+
+class PointConfig(Strict):
+    """A start or goal: joint values, or a tool position solved by IK from a seed."""
+
+    space: Literal["joint", "cartesian"]
+    joints: Optional[Joints] = None
+    position: Optional[Vector3] = None
+    ik_seed: Optional[Joints] = None
+
+
+class DemonstrationConfig(Strict):
+    kind: Literal["minimum_jerk", "csv"] = "minimum_jerk"
+    start: Optional[PointConfig] = None
+    goal: Optional[PointConfig] = None
+    csv: Optional[str] = None
+
+    @field_validator("csv")
+    @classmethod
+    def _csv_exists(cls, value: Optional[str], info: ValidationInfo) -> Optional[str]:
+        return None if value is None else _existing_file(value, info)
+
+
+class ViaPointConfig(Strict):
+    time: PositiveFloat
+    space: Literal["joint", "cartesian"] = "cartesian"
+    target: Joints
+    weight: PositiveFloat
+
+
+class TaskConfig(Strict):
+    via_points: list[ViaPointConfig] = []
+    acceleration_weight: NonNegativeFloat
+    goal_weight: NonNegativeFloat
+    goal_velocity_weight: NonNegativeFloat = 0.0
+    control_weight: NonNegativeFloat
+    joint_limit_weight: NonNegativeFloat = 0.0
+
+
+class CmaConfig(Strict):
+    learning_rate: float = Field(1.0, gt=0, le=1)
+    min_relative_eigenvalue: float = Field(1e-3, ge=0, lt=1)
+    min_eigenvalue: PositiveFloat = 1e-10
+    max_eigenvalue: PositiveFloat = 1e12
+
+
+class KccaConfig(Strict):
+    trate_max: float = Field(0.4, ge=0, le=1)
+    trate_min: float = Field(0.2, ge=0, le=1)
+    n_max: int = Field(100, ge=2)
+    kappa: PositiveFloat = 0.1
+    reference_joint: int = Field(0, ge=0)
+
+
+class LearnerConfig(Strict):
+    methods: list[Method] = Field(["pi2", "pi2-cma", "pi2-kcca"], min_length=1)
+    rollouts: int = Field(10, ge=2)
+    updates: int = Field(100, ge=1)
+    sigma: Annotated[list[PositiveFloat], BeforeValidator(_scalar_as_list), Field(min_length=1)]
+    noise: Literal["per_rollout", "per_step"] = "per_rollout"
+    h: PositiveFloat = 10.0
+    decay: float = Field(0.99, gt=0, le=1)
+    reuse: int = Field(0, ge=0)
+    cma: CmaConfig = CmaConfig()
+    kcca: KccaConfig = KccaConfig()
+
+
+class ExperimentConfig(Strict):
+    """A whole experiment: one robot, demonstration and task; several methods × seeds."""
+
+    name: Optional[str] = None
+    robot: Optional[RobotConfig] = None
+    dmp: DmpConfig
+    demonstration: DemonstrationConfig
+    task: TaskConfig
+    learner: LearnerConfig
+    seeds: int = Field(30, ge=1)
+    output: Optional[str] = None
+
+    @field_validator("output")
+    @classmethod
+    def _output_absolute(cls, value: Optional[str], info: ValidationInfo) -> Optional[str]:
+        return None if value is None else str(_base_dir(info) / value)
+
+    def with_overrides(self, **changes: Any) -> "ExperimentConfig":
+        """A copy with learner or top-level values replaced (the CLI's --seeds etc.);
+        the result is validated again."""
+        data = self.model_dump()
+        learner_keys = {"methods", "updates"}
+        for key, value in changes.items():
+            if value is None:
+                continue
+            (data["learner"] if key in learner_keys else data)[key] = value
+        return ExperimentConfig.model_validate(data, context={"base_dir": Path("/")})
+
+
+def _base_dir(info: ValidationInfo) -> Path:
+    return Path((info.context or {}).get("base_dir", "."))
+
+
+def _existing_file(value: str, info: ValidationInfo) -> str:
+    path = (_base_dir(info) / value).resolve()
+    if not path.is_file():
+        raise ValueError(f"file not found: {path}")
+    return str(path)
+
+
+def load_config(path: Path | str) -> ExperimentConfig:
+    """Reads and validates a config file; raises ConfigError (a BadInput) naming the file
+    and the key path of the first problem."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise ConfigError(path, None, f"cannot read: {exc.strerror}") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}: " if mark else ""
+        raise ConfigError(path, None, f"{where}invalid YAML: {getattr(exc, 'problem', exc)}") from None
+    return parse_config(data, path)
+
+
+def parse_config(data: Any, path: Path) -> ExperimentConfig:
+    """Validates already-parsed YAML data that came from ``path``."""
+    if not isinstance(data, dict):
+        raise ConfigError(path, None, "the file must be a mapping of keys (robot, dmp, ...)")
+    try:
+        config = ExperimentConfig.model_validate(data, context={"base_dir": path.resolve().parent})
+    except ValidationError as exc:
+        location, message = format_pydantic_error(exc.errors()[0])
+        raise ConfigError(path, location, message) from None
+    problems = check_relations(config)
+    if problems:
+        raise ConfigError(path, *problems[0])
+    return config
+
+
+def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
+    """Problems between keys that need no robot, as (key path, message)."""
+    problems: list[tuple[str, str]] = []
+    dmp, demo, task, learner = config.dmp, config.demonstration, config.task, config.learner
+    if dmp.dt >= dmp.duration:
+        problems.append(("dmp.dt", "must be smaller than dmp.duration"))
+    for i, via in enumerate(task.via_points):
+        if via.time > dmp.duration:
+            problems.append((f"task.via_points[{i}].time", "must be within (0, duration]"))
+        if via.space == "cartesian" and config.robot is None:
+            problems.append((f"task.via_points[{i}].space", "cartesian needs a robot (key robot)"))
+    problems += _demonstration_problems(demo, config.robot is not None)
+    if len(set(learner.methods)) != len(learner.methods):
+        problems.append(("learner.methods", "each method may appear once"))
+    if learner.reuse >= learner.rollouts:
+        problems.append(("learner.reuse", "must be smaller than learner.rollouts"))
+    if learner.kcca.trate_min > learner.kcca.trate_max:
+        problems.append(("learner.kcca.trate_min", "must not exceed learner.kcca.trate_max"))
+    if learner.cma.min_eigenvalue > learner.cma.max_eigenvalue:
+        problems.append(("learner.cma.min_eigenvalue", "must not exceed learner.cma.max_eigenvalue"))
+    return problems
+
+
+def _demonstration_problems(demo: DemonstrationConfig, has_robot: bool) -> list[tuple[str, str]]:
+    if demo.kind == "csv":
+        problems = [] if demo.csv else [("demonstration.csv", "required when kind is csv")]
+        return problems + [
+            (f"demonstration.{key}", "not allowed when kind is csv (the CSV gives start and goal)")
+            for key in ("start", "goal")
+            if getattr(demo, key) is not None
+        ]
+    problems = [("demonstration.csv", "only allowed when kind is csv")] if demo.csv else []
+    for key in ("start", "goal"):
+        point = getattr(demo, key)
+        if point is None:
+            problems.append((f"demonstration.{key}", "required when kind is minimum_jerk"))
+        else:
+            problems += _point_problems(point, f"demonstration.{key}", has_robot)
+    return problems
+
+
+def _point_problems(point: PointConfig, where: str, has_robot: bool) -> list[tuple[str, str]]:
+    needed = ("joints",) if point.space == "joint" else ("position", "ik_seed")
+    unused = {"joints", "position", "ik_seed"} - set(needed)
+    problems = [(f"{where}.{key}", f"required when space is {point.space}")
+                for key in needed if getattr(point, key) is None]
+    problems += [(f"{where}.{key}", f"not allowed when space is {point.space}")
+                 for key in sorted(unused) if getattr(point, key) is not None]
+    if point.space == "cartesian" and not has_robot:
+        problems.append((f"{where}.space", "cartesian needs a robot (key robot)"))
+    return problems
+
+
+def dump_config(config: ExperimentConfig) -> str:
+    """The resolved config as YAML (defaults filled in, paths absolute)."""
+    return yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False)
+
+
+__all__ = [
+    "ConfigError",
+    "ExperimentConfig",
+    "METHODS",
+    "dump_config",
+    "format_location",
+    "load_config",
+    "parse_config",
+]

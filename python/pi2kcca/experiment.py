@@ -1,0 +1,222 @@
+"""An experiment from a validated config: the Robot, the demonstration, the DMP fitted to
+it, the Task and one Learner per method; and :func:`run_experiment`, which runs every
+method × seed on a process pool into a results folder (layout in ``run_store``) and
+writes the report.
+
+Each run depends only on (config, method, seed): its random seed is derived from the
+seed and the method's name, so results do not depend on the number of workers or on
+which runs were already finished when an experiment is resumed.
+"""
+from __future__ import annotations
+
+import zlib
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+from time import perf_counter
+from typing import Any, Optional, Sequence, Union
+
+import numpy as np
+import yaml
+
+from . import _core, run_store
+from .config import ExperimentConfig, dump_config, load_config
+from .config_errors import ConfigError, format_location
+from .demonstration import build_demonstration
+from .errors import BadInput
+from .progress import Progress
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """The built pieces of one config; ``learner(method)`` makes a fresh learner."""
+
+    config: ExperimentConfig
+    source: Path
+    robot: Optional[Any]
+    demonstration: np.ndarray
+    dmp: Any
+    task: Any
+
+    @property
+    def time(self) -> np.ndarray:
+        return np.arange(self.demonstration.shape[0]) * self.config.dmp.dt
+
+    def tool_path(self, positions: np.ndarray) -> Optional[np.ndarray]:
+        """Tool point (steps, 3) along joint positions (steps, dofs); None without robot."""
+        return None if self.robot is None else np.asarray(self.robot.fk_batch(positions))
+
+    def learner(self, method: str) -> Any:
+        settings = self.config.learner
+        sigma = settings.sigma[0] if len(settings.sigma) == 1 else list(settings.sigma)
+        return _core.Learner(
+            self.dmp, self.task, method=method, rollouts=settings.rollouts,
+            updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,
+            h=settings.h, decay=settings.decay, reuse=settings.reuse,
+            cma=settings.cma.model_dump(), kcca=settings.kcca.model_dump())
+
+
+def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Experiment:
+    """Builds every piece, so that all bad input shows here (ConfigError naming the key)
+    and not halfway through a run."""
+    source = Path(source)
+    robot = _build_robot(config, source)
+    demonstration = build_demonstration(config.demonstration, config.dmp, robot, source)
+    _check_sizes(config, demonstration.shape[1], robot, source)
+    dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit(demonstration, config.dmp.dt, options=_core.DmpOptions(
+        n_basis=config.dmp.n_basis, alpha_z=config.dmp.alpha_z, beta_z=config.dmp.beta_z,
+        phase_end=config.dmp.phase_end, forcing_scaling=config.dmp.forcing_scaling,
+        fit_method=config.dmp.fit_method)))
+    task = _core_call(source, "task", lambda: _build_task(config, robot))
+    experiment = Experiment(config, source, robot, demonstration, dmp, task)
+    for method in config.learner.methods:
+        _core_call(source, "learner", lambda: experiment.learner(method))
+    return experiment
+
+
+def _build_robot(config: ExperimentConfig, source: Path) -> Optional[Any]:
+    if config.robot is None:
+        return None
+    robot = config.robot
+    return _core_call(source, "robot", lambda: _core.Robot.from_urdf(robot.urdf, base=robot.base, tip=robot.tip))
+
+
+def _build_task(config: ExperimentConfig, robot: Optional[Any]) -> Any:
+    task = config.task
+    via_points = [_core.ViaPoint(time=v.time, target=v.target, space=v.space, weight=v.weight)
+                  for v in task.via_points]
+    return _core.Task(
+        via_points=via_points, robot=robot, acceleration_weight=task.acceleration_weight,
+        goal_weight=task.goal_weight, goal_velocity_weight=task.goal_velocity_weight,
+        control_weight=task.control_weight, joint_limit_weight=task.joint_limit_weight)
+
+
+def _core_call(source: Path, key: str, make: Any) -> Any:
+    """Runs a core constructor; its InvalidArgument (UrdfError too) becomes a ConfigError
+    on ``key``."""
+    try:
+        return make()
+    except _core.InvalidArgument as exc:
+        raise ConfigError(source, key, str(exc)) from None
+
+
+def _check_sizes(config: ExperimentConfig, dofs: int, robot: Optional[Any], source: Path) -> None:
+    """Sizes that depend on the number of DOFs of the demonstration."""
+    if robot is not None and robot.n_joints != dofs:
+        raise ConfigError(source, "demonstration", f"has {dofs} joints, the robot {robot.n_joints}")
+    for i, via in enumerate(config.task.via_points):
+        expected = 3 if via.space == "cartesian" else dofs
+        if len(via.target) != expected:
+            raise ConfigError(source, f"task.via_points[{i}].target",
+                              f"needs {expected} values for space {via.space}, has {len(via.target)}")
+    if len(config.learner.sigma) not in (1, dofs):
+        raise ConfigError(source, "learner.sigma", f"needs one value or one per DOF ({dofs})")
+    if config.learner.kcca.reference_joint >= dofs:
+        raise ConfigError(source, "learner.kcca.reference_joint", f"must be below the number of DOFs ({dofs})")
+
+
+def run_seed(seed: int, method: str) -> int:
+    """The learner's seed for (seed, method): independent streams per method, and the
+    same on every machine (crc32, not Python's salted hash)."""
+    state = np.random.SeedSequence([seed, zlib.crc32(method.encode())]).generate_state(1)
+    return int(state[0])
+
+
+def run_one(experiment: Experiment, method: str, seed: int, out: Path) -> tuple[float, float]:
+    """Runs and saves one (method, seed); returns (final cost, seconds)."""
+    started = perf_counter()
+    history = experiment.learner(method).run(seed=run_seed(seed, method))
+    run_store.save_run(out, method, seed, history, experiment.tool_path(history.final["position"]))
+    return float(history.cost[-1]), perf_counter() - started
+
+
+# One Experiment per worker process, built once by the pool's initializer.
+_worker_experiment: Optional[Experiment] = None
+
+
+def _init_worker(config: ExperimentConfig, source: Path) -> None:
+    global _worker_experiment
+    _worker_experiment = build(config, source)
+
+
+def _run_in_worker(method: str, seed: int, out: Path) -> tuple[float, float]:
+    return run_one(_worker_experiment, method, seed, out)
+
+
+def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional[Sequence[str]] = None,
+                   seeds: Optional[int] = None, out: Union[Path, str, None] = None, workers: int = 1,
+                   updates: Optional[int] = None, progress: bool = True, report: bool = True,
+                   source: Union[Path, str, None] = None) -> Path:
+    """Runs every method × seed (seeds 0..N−1) not yet finished in ``out``, then writes
+    the summary and plots. Arguments left None come from the config; ``source`` names
+    the config file in error messages. Returns ``out``.
+
+    Raises BadInput when ``out`` holds results of a different resolved config."""
+    if not isinstance(config, ExperimentConfig):
+        source = config
+        config = load_config(config)
+    source = Path(source or "<config>")
+    out = Path(out or config.output or Path("results") / (config.name or source.stem)).resolve()
+    config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
+                                   updates=updates, output=str(out))
+    experiment = build(config, source)
+    _claim_output(out, config)
+    run_store.save_demonstration(out, experiment.time, experiment.demonstration,
+                                 experiment.tool_path(experiment.demonstration))
+    pending = [(m, s) for m in config.learner.methods for s in range(config.seeds)
+               if not run_store.is_finished(out, m, s)]
+    bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
+    bar.skip(bar.total - len(pending))
+    if workers <= 1:
+        for method, seed in pending:
+            bar.advance(method, seed, *run_one(experiment, method, seed, out))
+    else:
+        with ProcessPoolExecutor(workers, initializer=_init_worker, initargs=(config, source)) as pool:
+            futures = {pool.submit(_run_in_worker, m, s, out): (m, s) for m, s in pending}
+            for future in as_completed(futures):
+                bar.advance(*futures[future], *future.result())
+    bar.close()
+    if report:
+        from .report import write_report  # matplotlib only when a report is wanted
+
+        write_report(out)
+    return out
+
+
+def _claim_output(out: Path, config: ExperimentConfig) -> None:
+    """Writes the resolved config into ``out``, or checks that the one there is the same
+    (apart from where the folder is), so that a rerun only resumes the same experiment."""
+    saved_path = out / run_store.CONFIG_FILE
+    resolved = config.model_dump(mode="json")
+    if saved_path.is_file():
+        saved = yaml.safe_load(saved_path.read_text())
+        difference = first_difference(_without_output(saved), _without_output(resolved))
+        if difference is not None:
+            key, there, here = difference
+            raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
+                           f"{here!r} now); choose another --out or remove the folder")
+    else:
+        out.mkdir(parents=True, exist_ok=True)
+        run_store.write_text_atomically(saved_path, dump_config(config))
+    run_store.remove_partial_runs(out)
+
+
+def _without_output(data: dict) -> dict:
+    return {key: value for key, value in data.items() if key != "output"}
+
+
+def first_difference(a: Any, b: Any, loc: tuple = ()) -> Optional[tuple[str, Any, Any]]:
+    """(key path, a's value, b's value) of the first place where two YAML trees differ."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        for key in list(a) + [k for k in b if k not in a]:
+            found = first_difference(a.get(key), b.get(key), loc + (key,))
+            if found:
+                return found
+        return None
+    if isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+        for i, (x, y) in enumerate(zip(a, b)):
+            found = first_difference(x, y, loc + (i,))
+            if found:
+                return found
+        return None
+    return None if a == b else (format_location(loc) or "config", a, b)

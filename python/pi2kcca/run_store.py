@@ -1,0 +1,165 @@
+"""The results folder of an experiment, on disk::
+
+    DIR/config.yaml                    resolved config (defaults filled in, paths absolute)
+    DIR/demonstration.npz              time, position (steps × dofs), tool (steps × 3)
+    DIR/runs/<method>/seed_<k>/
+        history.csv                    one row per update (row 0: before learning)
+        history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs)
+        final.npz                      learned movement: time, position, velocity,
+                                       acceleration (steps × dofs), tool (steps × 3)
+
+A run's folder is written under a temporary name and renamed when complete, so an
+interrupted experiment leaves only finished runs (and temporary folders, removed by the
+next run).
+"""
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Optional
+
+import numpy as np
+
+RUNS_DIR = "runs"
+CONFIG_FILE = "config.yaml"
+DEMONSTRATION_FILE = "demonstration.npz"
+_TEMPORARY_MARK = ".partial-"
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """One finished run as read back from disk."""
+
+    method: str
+    seed: int
+    table: dict[str, np.ndarray]   # history.csv columns, floats (NaN where empty)
+    modes: list[str]               # exploration mode per update
+    final: dict[str, np.ndarray]   # final.npz
+    arrays: dict[str, np.ndarray]  # history.npz
+
+    @property
+    def cost(self) -> np.ndarray:
+        """Noise-free cost per update, index 0 before learning."""
+        return self.table["cost"]
+
+    @property
+    def rollouts(self) -> np.ndarray:
+        """Rollouts done before each row's cost (x-axis of the learning curves)."""
+        return self.table["rollouts"]
+
+
+def run_dir(out: Path, method: str, seed: int) -> Path:
+    return out / RUNS_DIR / method / f"seed_{seed}"
+
+
+def is_finished(out: Path, method: str, seed: int) -> bool:
+    return run_dir(out, method, seed).is_dir()
+
+
+def remove_partial_runs(out: Path) -> None:
+    """Removes the temporary folders that an interrupted experiment left behind."""
+    for partial in (out / RUNS_DIR).glob(f"*/{_TEMPORARY_MARK}*"):
+        shutil.rmtree(partial, ignore_errors=True)
+
+
+def history_columns(history: Any) -> dict[str, list]:
+    """The per-update table of a core History: column name → values (updates+1 rows)."""
+    updates = len(history.cost) - 1
+    dofs = history.exploration.shape[1]
+    per_update = lambda values: [float("nan")] + [float(v) for v in values]  # noqa: E731
+    columns: dict[str, list] = {
+        "update": list(range(updates + 1)),
+        "rollouts": [u * history.rollouts_per_update for u in range(updates + 1)],
+        "cost": [float(c) for c in history.cost],
+    }
+    for k, name in enumerate(history.term_names):
+        columns[f"cost_{name}"] = [float(c) for c in history.cost_terms[:, k]]
+    columns["rollout_mean_cost"] = per_update(history.rollout_mean_cost)
+    columns["rollout_min_cost"] = per_update(history.rollout_min_cost)
+    columns["trate"] = per_update(history.trate)
+    columns["mode"] = [""] + list(history.mode)
+    for j in range(dofs):
+        columns[f"exploration_j{j + 1}"] = [float(e) for e in history.exploration[:, j]]
+    for j in range(dofs):
+        columns[f"correlation_j{j + 1}"] = per_update(history.correlations[:, j])
+    return columns
+
+
+def save_run(out: Path, method: str, seed: int, history: Any, tool: Optional[np.ndarray]) -> Path:
+    """Writes one run's files atomically; returns its folder."""
+    final_dir = run_dir(out, method, seed)
+    final_dir.parent.mkdir(parents=True, exist_ok=True)
+    partial = final_dir.parent / f"{_TEMPORARY_MARK}{final_dir.name}-{os.getpid()}"
+    shutil.rmtree(partial, ignore_errors=True)
+    partial.mkdir()
+    _write_csv(partial / "history.csv", history_columns(history))
+    np.savez(partial / "history.npz", weights=history.weights, pcm=history.pcm)
+    np.savez(partial / "final.npz", **_final_arrays(history.final, tool))
+    os.rename(partial, final_dir)
+    return final_dir
+
+
+def _final_arrays(final: dict[str, np.ndarray], tool: Optional[np.ndarray]) -> dict[str, np.ndarray]:
+    arrays = {key: np.asarray(final[key]) for key in ("time", "position", "velocity", "acceleration")}
+    if tool is not None:
+        arrays["tool"] = np.asarray(tool)
+    return arrays
+
+
+def _write_csv(path: Path, columns: dict[str, list]) -> None:
+    """Floats as repr() so that reading back gives the very same numbers."""
+    with path.open("w", newline="") as file:
+        writer = csv.writer(file)
+        writer.writerow(columns)
+        for row in zip(*columns.values()):
+            writer.writerow([_cell(value) for value in row])
+
+
+def _cell(value: Any) -> str:
+    """A CSV cell: floats exactly (repr), NaN as empty."""
+    if isinstance(value, float):
+        return "" if np.isnan(value) else repr(value)
+    return str(value)
+
+
+def read_history_csv(path: Path) -> tuple[dict[str, np.ndarray], list[str]]:
+    """(numeric columns as float arrays, modes per update) of a history.csv."""
+    with path.open(newline="") as file:
+        rows = list(csv.DictReader(file))
+    names = [name for name in rows[0] if name != "mode"]
+    table = {name: np.array([float(row[name]) if row[name] else np.nan for row in rows]) for name in names}
+    return table, [row["mode"] for row in rows[1:]]
+
+
+def load_run(out: Path, method: str, seed: int) -> RunRecord:
+    folder = run_dir(out, method, seed)
+    table, modes = read_history_csv(folder / "history.csv")
+    with np.load(folder / "final.npz") as final, np.load(folder / "history.npz") as arrays:
+        return RunRecord(method, seed, table, modes, dict(final), dict(arrays))
+
+
+def save_demonstration(out: Path, time: np.ndarray, position: np.ndarray, tool: Optional[np.ndarray]) -> None:
+    arrays = {"time": time, "position": position}
+    if tool is not None:
+        arrays["tool"] = tool
+    write_atomically(out / DEMONSTRATION_FILE, lambda path: np.savez(path, **arrays))
+
+
+def load_demonstration(out: Path) -> dict[str, np.ndarray]:
+    with np.load(out / DEMONSTRATION_FILE) as data:
+        return dict(data)
+
+
+def write_atomically(path: Path, write: Any) -> None:
+    """Calls ``write(temporary_path)`` then renames the result to ``path``."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(f"{_TEMPORARY_MARK}{os.getpid()}-{path.name}")
+    write(partial)
+    os.replace(partial, path)
+
+
+def write_text_atomically(path: Path, text: str) -> None:
+    write_atomically(path, lambda partial: partial.write_text(text))
