@@ -13,6 +13,7 @@ Paths in the file are relative to the file; after loading they are absolute.
 """
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Annotated, Any, Literal, Optional
 
@@ -170,12 +171,24 @@ def _existing_file(value: str, info: ValidationInfo) -> str:
     return str(path)
 
 
+class _YamlLoader(yaml.SafeLoader):
+    """Safe YAML that also reads ``1e8`` as a number (YAML 1.2; PyYAML's 1.1 rules
+    want ``1.0e+8`` and would hand over the string "1e8")."""
+
+
+_YamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
 def load_config(path: Path | str) -> ExperimentConfig:
     """Reads and validates a config file; raises ConfigError (a BadInput) naming the file
     and the key path of the first problem."""
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.load(path.read_text(), Loader=_YamlLoader)
     except OSError as exc:
         raise ConfigError(path, None, f"cannot read: {exc.strerror}") from None
     except yaml.YAMLError as exc:

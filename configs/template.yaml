@@ -1,0 +1,71 @@
+# Template of an experiment config for `pi2kcca-cli run` (and `validate`). Every key is
+# shown with its default (or an example where there is none) and what it means.
+# Unknown keys, wrong types and out-of-range values are errors naming the key.
+# Paths are relative to this file. Units are SI: m, rad, s.
+
+name: template                # optional: title of the report; default: the file's name
+
+robot:                        # optional: needed for Cartesian via-points, starts or goals
+  urdf: ../robots/scara.urdf  # URDF file (kinematics only)
+  base: base_link             # optional: first link of the chain; default: the URDF root
+  tip: tool0                  # optional: last link (the tool point); default: the one leaf
+
+dmp:                          # Dynamical Movement Primitive (paper eq. 1)
+  n_basis: 10                 # basis functions per DOF (≥ 1)
+  duration: 0.5               # movement duration τ in s (> 0)
+  dt: 0.001                   # integration and sampling step in s (< duration)
+  alpha_z: 25.0               # spring gain α_z (> 0)
+  beta_z: null                # damper gain β_z; null: α_z/4 (critically damped)
+  phase_end: 0.01             # phase s at t = τ, in (0, 1)
+  forcing_scaling: goal_minus_start   # goal_minus_start (f scaled by g − y0) | none
+  fit_method: lwr             # lwr (paper eqs. 2–3) | least_squares
+
+demonstration:                # the movement the DMP is fitted to
+  kind: minimum_jerk          # minimum_jerk (start → goal) | csv
+  start:                      # minimum_jerk only; a point is one of:
+    space: joint              #   joint: joints: [one value per robot joint]
+    joints: [0.0, 0.0, 0.0, 0.0]
+  goal:                       #   cartesian: position: [x, y, z] of the tool point, solved
+    space: cartesian          #   by position-only IK from ik_seed (one value per joint)
+    position: [0.045, 0.160, 0.0]
+    ik_seed: [0.7, 1.2, 0.0, 0.0]
+  csv: null                   # kind csv only: file with one row per dt step over duration
+                              # (duration/dt + 1 rows), one column per joint, optional header
+
+task:                         # costs of a rollout (paper eq. 4)
+  via_points:                 # zero or more; each passes `target` at `time`
+    - time: 0.3               # s, within (0, duration]
+      space: cartesian        # cartesian: target is the tool point [x, y, z] (needs robot)
+                              # joint: target has one value per joint
+      target: [0.164, 0.112, 0.0]
+      weight: 1e8             # w_via (> 0): cost w_via·‖x(t) − target‖²
+  acceleration_weight: 1.0    # w_acc (≥ 0): w_acc·Σ_dof ÿ²·dt per step
+  goal_weight: 1e6            # w_goal (≥ 0): w_goal·‖y_N − g‖² at the end
+  goal_velocity_weight: 0.0   # (≥ 0): weight of ‖ẏ_N‖² at the end
+  control_weight: 1e-8        # r (≥ 0), R = r·I: ½(θ + Mε)ᵀR(θ + Mε) per step
+  joint_limit_weight: 0.0     # (≥ 0): weight of the squared joint-limit violation per step
+
+learner:                      # PI² and its variants
+  methods: [pi2, pi2-cma, pi2-kcca]   # any of pi2, pi2-cma, pi2bb, pi2-kcca, each once
+  rollouts: 10                # K rollouts per update (≥ 2)
+  updates: 100                # updates per run (≥ 1)
+  sigma: 10.0                 # initial exploration std of the weights: one value, or one per DOF
+  noise: per_rollout          # per_rollout (one ε per rollout) | per_step (the paper's ε_t,k)
+  h: 10.0                     # eliteness h of the probabilities (eq. 5, > 0)
+  decay: 0.99                 # pi2: exploration covariance × decay per update, in (0, 1]
+  reuse: 0                    # best earlier rollouts re-used per update (< rollouts)
+  cma:                        # covariance adaptation (pi2-cma, pi2bb, pi2-kcca)
+    learning_rate: 1.0        # η in (0, 1]: Σ ← (1 − η)Σ + η Σ_new
+    min_relative_eigenvalue: 0.001   # eigenvalue floor relative to the largest, in [0, 1)
+    min_eigenvalue: 1e-10     # absolute eigenvalue floor (> 0)
+    max_eigenvalue: 1e12      # absolute eigenvalue ceiling (≥ min_eigenvalue)
+  kcca:                       # pi2-kcca: KCCA of the joints' noise and PCM guidance (§3)
+    trate_max: 0.4            # Trate above this: record (fit KCCA, update the PCM)
+    trate_min: 0.2            # Trate below this (≤ trate_max): guided exploration
+    n_max: 100                # most noise samples kept for KCCA (≥ 2)
+    kappa: 0.1                # KCCA regularisation κ (> 0)
+    reference_joint: 0        # index of the reference joint (the paper's joint 1)
+
+seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
+output: ../results/template   # optional: results folder; default results/<name> in the
+                              # current folder; `run --out` overrides it

@@ -1,0 +1,121 @@
+"""`pi2kcca-cli run` end to end at a small size: every file is written, the summary
+matches the histories (recomputed here from history.csv), an interrupted run resumes to
+the same summary, and results do not depend on --workers."""
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import CONFIGS, EXPERIMENT_CONFIGS
+from pi2kcca.cli import main
+
+SMALL = ["--seeds", "2", "--updates", "4"]
+METHODS = ["pi2", "pi2-cma", "pi2-kcca"]
+
+
+def run_cli(config: Path, out: Path, *extra: str) -> int:
+    return main(["run", str(config), "--out", str(out), "--quiet", *SMALL, *extra])
+
+
+def read_costs(history_csv: Path) -> np.ndarray:
+    with history_csv.open(newline="") as file:
+        return np.array([float(row["cost"]) for row in csv.DictReader(file)])
+
+
+def result_files(out: Path) -> dict[str, bytes]:
+    """Every file whose content must be reproducible (plots and timings excluded)."""
+    return {str(p.relative_to(out)): p.read_bytes() for p in sorted(out.rglob("*"))
+            if p.is_file() and p.suffix in {".csv", ".json", ".md", ".yaml"} and p.name != "config.yaml"}
+
+
+@pytest.fixture(scope="module")
+def scara_out(tmp_path_factory, learner_core) -> Path:
+    """scara_via_one at 2 seeds × 4 updates, two workers (shared by several tests)."""
+    out = tmp_path_factory.mktemp("scara") / "results"
+    assert run_cli(CONFIGS / "scara_via_one.yaml", out, "--workers", "2") == 0
+    return out
+
+
+@pytest.mark.parametrize("name", EXPERIMENT_CONFIGS)
+def test_each_experiment_runs_and_writes_every_file(name, tmp_path, learner_core, capsys):
+    out = tmp_path / "results"
+    assert run_cli(CONFIGS / name, out, "--workers", "2") == 0
+    assert "reached the lowest median final cost" in capsys.readouterr().out
+    for top in ["config.yaml", "demonstration.npz", "summary.json", "summary.md",
+                "plots/learning_curves.png", "plots/joint_trajectories.png", "plots/tool_path.png", "plots/pcm.png"]:
+        assert (out / top).is_file(), top
+    for method in METHODS:
+        for seed in range(2):
+            folder = out / "runs" / method / f"seed_{seed}"
+            assert sorted(p.name for p in folder.iterdir()) == ["final.npz", "history.csv", "history.npz"]
+            assert read_costs(folder / "history.csv").shape == (5,)
+    assert not list(out.rglob(".partial-*"))
+
+
+def test_summary_matches_the_histories(scara_out):
+    summary = json.loads((scara_out / "summary.json").read_text())
+    for run in summary["runs"]:
+        cost = read_costs(scara_out / "runs" / run["method"] / f"seed_{run['seed']}" / "history.csv")
+        assert run["initial_cost"] == cost[0] and run["final_cost"] == cost[-1]
+        assert run["reduction_rate"] == pytest.approx(1 - cost[-1] / cost[0], rel=1e-12)
+    for method, numbers in summary["per_method"].items():
+        finals = [r["final_cost"] for r in summary["runs"] if r["method"] == method]
+        rates = [r["reduction_rate"] for r in summary["runs"] if r["method"] == method]
+        assert numbers["final_cost"]["mean"] == pytest.approx(np.mean(finals), rel=1e-12)
+        assert numbers["final_cost"]["median"] == pytest.approx(np.median(finals), rel=1e-12)
+        assert numbers["final_cost"]["std"] == pytest.approx(np.std(finals, ddof=1), rel=1e-12)
+        assert numbers["reduction_rate"]["mean"] == pytest.approx(np.mean(rates), rel=1e-12)
+
+
+def test_via_error_is_the_tool_distance_at_the_via_time(scara_out):
+    summary = json.loads((scara_out / "summary.json").read_text())
+    run = summary["runs"][0]
+    with np.load(scara_out / "runs" / run["method"] / f"seed_{run['seed']}" / "final.npz") as final:
+        step = int(np.argmin(np.abs(final["time"] - 0.3)))
+        expected = 1000 * np.linalg.norm(final["tool"][step] - [0.164, 0.112, 0.0])
+    assert run["via_errors"][0] == pytest.approx(expected, rel=1e-12)
+
+
+def test_resumed_run_gives_the_same_summary(scara_out, tmp_path, learner_core):
+    resumed = tmp_path / "resumed"
+    shutil.copytree(scara_out, resumed)
+    shutil.rmtree(resumed / "runs" / "pi2-kcca" / "seed_1")
+    (resumed / "summary.json").unlink()
+    assert run_cli(CONFIGS / "scara_via_one.yaml", resumed, "--workers", "1") == 0
+    assert result_files(resumed) == result_files(scara_out)
+
+
+def test_results_do_not_depend_on_workers(scara_out, tmp_path, learner_core):
+    serial = tmp_path / "serial"
+    assert run_cli(CONFIGS / "scara_via_one.yaml", serial, "--workers", "1") == 0
+    assert result_files(serial) == result_files(scara_out)
+
+
+def test_rerun_with_a_different_config_is_refused(scara_out, learner_core, capsys):
+    before = result_files(scara_out)
+    assert main(["run", str(CONFIGS / "scara_via_one.yaml"), "--out", str(scara_out), "--quiet",
+                 "--seeds", "2", "--updates", "5"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "different config (learner.updates: 4 there, 5 now)" in err
+    assert result_files(scara_out) == before
+
+
+def test_report_rebuilds_the_same_summary(scara_out, tmp_path, capsys):
+    copy = tmp_path / "copy"
+    shutil.copytree(scara_out, copy)
+    shutil.rmtree(copy / "plots")
+    (copy / "summary.md").unlink()
+    assert main(["report", str(copy)]) == 0
+    assert result_files(copy) == result_files(scara_out)
+    assert (copy / "plots" / "learning_curves.png").is_file()
+    assert "reached the lowest median final cost" in capsys.readouterr().out
+
+
+def test_report_of_a_folder_without_results_exits_2(tmp_path, capsys):
+    assert main(["report", str(tmp_path)]) == 2
+    assert "not a results folder" in capsys.readouterr().err

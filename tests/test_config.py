@@ -1,0 +1,89 @@
+"""Config loading and validation: the shipped configs are valid; each class of bad input
+(unknown key, wrong type, out of range, missing file, unsolvable IK) exits with code 2 and
+one line naming the file and the key."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from conftest import CONFIGS, EXPERIMENT_CONFIGS
+from pi2kcca.cli import main
+from pi2kcca.config import ConfigError, load_config
+
+
+@pytest.mark.parametrize("name", EXPERIMENT_CONFIGS + ["template.yaml"])
+def test_shipped_configs_validate(name, learner_core, capsys):
+    assert main(["validate", str(CONFIGS / name)]) == 0
+    assert "valid" in capsys.readouterr().out
+
+
+def test_paths_are_relative_to_the_config_and_numbers_read_as_yaml_1_2():
+    config = load_config(CONFIGS / "scara_via_one.yaml")
+    assert Path(config.robot.urdf) == (CONFIGS.parent / "robots" / "scara.urdf").resolve()
+    assert config.task.via_points[0].weight == 1e8  # written "1e8" in the file
+    assert config.learner.sigma == [10.0]
+    assert config.learner.kcca.trate_max == 0.4  # default filled in
+
+
+def write_variant(tmp_path: Path, change) -> Path:
+    """scara_via_one.yaml with `change(data)` applied, beside a copy of its URDF path."""
+    data = yaml.safe_load((CONFIGS / "scara_via_one.yaml").read_text())
+    data["robot"]["urdf"] = str(CONFIGS.parent / "robots" / "scara.urdf")
+    data["task"]["via_points"][0]["weight"] = 1e8
+    change(data)
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def _set(keys, value):
+    def change(data):
+        node = data
+        for key in keys[:-1]:
+            node = node[key]
+        node[keys[-1]] = value
+    return change
+
+
+BAD_CONFIGS = {
+    "unknown key": (_set(["task", "via_points", 0, "colour"], "red"), "task.via_points[0].colour: unknown key"),
+    "wrong type": (_set(["learner", "rollouts"], "ten"), "learner.rollouts: input should be a valid integer"),
+    "out of range": (_set(["task", "via_points", 0, "time"], 0.7), "task.via_points[0].time: must be within (0, duration]"),
+    "negative": (_set(["task", "goal_weight"], -1.0), "task.goal_weight: input should be greater than or equal to 0"),
+    "missing file": (_set(["robot", "urdf"], "nowhere.urdf"), "robot.urdf: file not found"),
+    "missing key": (lambda data: data["dmp"].pop("duration"), "dmp.duration: required key is missing"),
+    "joint count": (_set(["demonstration", "goal", "joints"], [0.1, 0.2]), "demonstration.goal.joints: has 2 values"),
+    "unreachable": (_set(["demonstration", "goal"], {"space": "cartesian", "position": [1.0, 0.0, 0.0],
+                                                      "ik_seed": [0.1, 0.1, 0.0, 0.0]}),
+                    "demonstration.goal.position: no IK solution"),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_CONFIGS))
+@pytest.mark.parametrize("command", ["validate", "run"])
+def test_bad_config_exits_2_with_one_line_naming_the_key(case, command, tmp_path, learner_core, capsys):
+    change, expected = BAD_CONFIGS[case]
+    path = write_variant(tmp_path, change)
+    assert main([command, str(path), "--out", str(tmp_path / "out")][: 2 if command == "validate" else 4]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1, err
+    assert f"{path}: {expected}" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_yaml_syntax_error_names_the_line(tmp_path):
+    path = tmp_path / "broken.yaml"
+    path.write_text("dmp:\n  duration: [0.5\n")
+    with pytest.raises(ConfigError, match=r"broken.yaml: line \d+: invalid YAML"):
+        load_config(path)
+
+
+def test_relations_between_keys(tmp_path):
+    path = write_variant(tmp_path, _set(["learner", "kcca"], {"trate_min": 0.5, "trate_max": 0.3}))
+    with pytest.raises(ConfigError, match="learner.kcca.trate_min: must not exceed"):
+        load_config(path)
+    path = write_variant(tmp_path, lambda data: data["demonstration"]["goal"].update(position=[0, 0, 0]))
+    with pytest.raises(ConfigError, match="demonstration.goal.position: not allowed when space is joint"):
+        load_config(path)
