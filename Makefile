@@ -4,14 +4,26 @@ VENV ?= .venv
 BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 OUT ?= results/demo
+# The demo is the paper's Experiment 1 at a size that runs in minutes on 2 cores; the
+# full tables are `make paper` (30 seeds of each experiment).
+DEMO_SEEDS ?= 5
+METHODS ?= pi2,pi2-cma,pi2-kcca
+PAPER_SEEDS ?= 30
 
-.PHONY: setup demo test cpp-test py-test bench clean
+.PHONY: setup demo paper test cpp-test py-test bench clean
 
 setup:
 	bash scripts/setup.sh
 
 demo: setup
-	$(VENV)/bin/pi2kcca-cli demo --out $(OUT)
+	$(VENV)/bin/pi2kcca-cli run configs/scara_via_one.yaml --seeds $(DEMO_SEEDS) --methods $(METHODS) \
+		--workers $(JOBS) --out $(OUT)
+
+paper: setup
+	for name in scara_via_one scara_via_two ur5_via_one; do \
+		$(VENV)/bin/pi2kcca-cli run configs/$$name.yaml --seeds $(PAPER_SEEDS) --methods $(METHODS) \
+			--workers $(JOBS) --out results/$$name || exit $$?; \
+	done
 
 cpp-test:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPI2KCCA_BUILD_TESTS=ON

@@ -52,7 +52,9 @@ learner:                      # PI² and its variants
   sigma: 10.0                 # initial exploration std of the weights: one value, or one per DOF
   noise: per_rollout          # per_rollout (one ε per rollout) | per_step (the paper's ε_t,k)
   h: 10.0                     # eliteness h of the probabilities (eq. 5, > 0)
-  decay: 0.99                 # pi2: exploration covariance × decay per update, in (0, 1]
+  covariance: default         # how Σ changes per update: default (decay for pi2, adapt for
+                              # the others) | decay | adapt
+  decay: 0.99                 # Σ × decay per update when it decays (pi2), in (0, 1]
   reuse: 0                    # best earlier rollouts re-used per update (< rollouts)
   cma:                        # covariance adaptation (pi2-cma, pi2bb, pi2-kcca)
     learning_rate: 1.0        # η in (0, 1]: Σ ← (1 − η)Σ + η Σ_new

@@ -1,27 +1,29 @@
-"""Shared fixtures: the repository's configs, and the core learner (or, until its
-bindings exist, the stand-in in fake_learner.py)."""
+"""Shared test data: the repository's configs and which learning methods this build of
+the core offers (pi2-kcca arrives after pi2 and pi2-cma)."""
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from pi2kcca import _core
+import pi2kcca
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "configs"
 EXPERIMENT_CONFIGS = ["scara_via_one.yaml", "scara_via_two.yaml", "ur5_via_one.yaml"]
 
 
-@pytest.fixture(scope="session")
-def learner_core():
-    """The real Task/ViaPoint/Learner when the core has them, else the stand-in. Pool
-    workers are forked, so they see the same (possibly patched) module."""
-    patch = pytest.MonkeyPatch()
-    if not hasattr(_core, "Learner"):
-        import fake_learner
+def _available(method: str) -> bool:
+    dmp = pi2kcca.Dmp.fit(pi2kcca.minimum_jerk([0.0], [1.0], 0.1, 0.01), 0.01)
+    task = pi2kcca.Task([])
+    try:
+        pi2kcca.Learner(dmp, task, method=method, updates=1, dt=0.01)
+    except (pi2kcca.InvalidArgument, TypeError):
+        return False
+    return True
 
-        for name in ("Task", "ViaPoint", "Learner"):
-            patch.setattr(_core, name, getattr(fake_learner, name), raising=False)
-    yield _core
-    patch.undo()
+
+AVAILABLE_METHODS = [m for m in ("pi2", "pi2-cma", "pi2-kcca") if _available(m)]
+HAS_KCCA = "pi2-kcca" in AVAILABLE_METHODS
+needs_kcca = pytest.mark.skipif(not HAS_KCCA, reason="this core build has no pi2-kcca yet")

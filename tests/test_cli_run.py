@@ -11,11 +11,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import CONFIGS, EXPERIMENT_CONFIGS
+from conftest import AVAILABLE_METHODS, CONFIGS, EXPERIMENT_CONFIGS, HAS_KCCA
 from pi2kcca.cli import main
 
-SMALL = ["--seeds", "2", "--updates", "4"]
-METHODS = ["pi2", "pi2-cma", "pi2-kcca"]
+SMALL = ["--seeds", "2", "--updates", "4", "--methods", ",".join(AVAILABLE_METHODS)]
 
 
 def run_cli(config: Path, out: Path, *extra: str) -> int:
@@ -34,7 +33,7 @@ def result_files(out: Path) -> dict[str, bytes]:
 
 
 @pytest.fixture(scope="module")
-def scara_out(tmp_path_factory, learner_core) -> Path:
+def scara_out(tmp_path_factory) -> Path:
     """scara_via_one at 2 seeds × 4 updates, two workers (shared by several tests)."""
     out = tmp_path_factory.mktemp("scara") / "results"
     assert run_cli(CONFIGS / "scara_via_one.yaml", out, "--workers", "2") == 0
@@ -42,14 +41,15 @@ def scara_out(tmp_path_factory, learner_core) -> Path:
 
 
 @pytest.mark.parametrize("name", EXPERIMENT_CONFIGS)
-def test_each_experiment_runs_and_writes_every_file(name, tmp_path, learner_core, capsys):
+def test_each_experiment_runs_and_writes_every_file(name, tmp_path, capsys):
     out = tmp_path / "results"
     assert run_cli(CONFIGS / name, out, "--workers", "2") == 0
     assert "reached the lowest median final cost" in capsys.readouterr().out
-    for top in ["config.yaml", "demonstration.npz", "summary.json", "summary.md",
-                "plots/learning_curves.png", "plots/joint_trajectories.png", "plots/tool_path.png", "plots/pcm.png"]:
+    expected = ["config.yaml", "demonstration.npz", "summary.json", "summary.md",
+                "plots/learning_curves.png", "plots/joint_trajectories.png", "plots/tool_path.png"]
+    for top in expected + (["plots/pcm.png"] if HAS_KCCA else []):
         assert (out / top).is_file(), top
-    for method in METHODS:
+    for method in AVAILABLE_METHODS:
         for seed in range(2):
             folder = out / "runs" / method / f"seed_{seed}"
             assert sorted(p.name for p in folder.iterdir()) == ["final.npz", "history.csv", "history.npz"]
@@ -81,25 +81,25 @@ def test_via_error_is_the_tool_distance_at_the_via_time(scara_out):
     assert run["via_errors"][0] == pytest.approx(expected, rel=1e-12)
 
 
-def test_resumed_run_gives_the_same_summary(scara_out, tmp_path, learner_core):
+def test_resumed_run_gives_the_same_summary(scara_out, tmp_path):
     resumed = tmp_path / "resumed"
     shutil.copytree(scara_out, resumed)
-    shutil.rmtree(resumed / "runs" / "pi2-kcca" / "seed_1")
+    shutil.rmtree(resumed / "runs" / AVAILABLE_METHODS[-1] / "seed_1")
     (resumed / "summary.json").unlink()
     assert run_cli(CONFIGS / "scara_via_one.yaml", resumed, "--workers", "1") == 0
     assert result_files(resumed) == result_files(scara_out)
 
 
-def test_results_do_not_depend_on_workers(scara_out, tmp_path, learner_core):
+def test_results_do_not_depend_on_workers(scara_out, tmp_path):
     serial = tmp_path / "serial"
     assert run_cli(CONFIGS / "scara_via_one.yaml", serial, "--workers", "1") == 0
     assert result_files(serial) == result_files(scara_out)
 
 
-def test_rerun_with_a_different_config_is_refused(scara_out, learner_core, capsys):
+def test_rerun_with_a_different_config_is_refused(scara_out, capsys):
     before = result_files(scara_out)
     assert main(["run", str(CONFIGS / "scara_via_one.yaml"), "--out", str(scara_out), "--quiet",
-                 "--seeds", "2", "--updates", "5"]) == 2
+                 *SMALL, "--updates", "5"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "different config (learner.updates: 4 there, 5 now)" in err
     assert result_files(scara_out) == before

@@ -5,18 +5,36 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
-from conftest import CONFIGS, EXPERIMENT_CONFIGS
+from conftest import AVAILABLE_METHODS, CONFIGS, EXPERIMENT_CONFIGS, needs_kcca
 from pi2kcca.cli import main
 from pi2kcca.config import ConfigError, load_config
+from pi2kcca.experiment import build
+
+SHIPPED = EXPERIMENT_CONFIGS + ["template.yaml"]
 
 
-@pytest.mark.parametrize("name", EXPERIMENT_CONFIGS + ["template.yaml"])
-def test_shipped_configs_validate(name, learner_core, capsys):
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_configs_build(name):
+    config = load_config(CONFIGS / name).with_overrides(methods=AVAILABLE_METHODS)
+    experiment = build(config, CONFIGS / name)
+    assert experiment.demonstration.shape[1] == experiment.robot.n_joints
+
+
+@needs_kcca
+@pytest.mark.parametrize("name", SHIPPED)
+def test_validate_command_accepts_shipped_configs(name, capsys):
     assert main(["validate", str(CONFIGS / name)]) == 0
     assert "valid" in capsys.readouterr().out
+
+
+def test_ur5_start_and_goal_joints_reach_the_paper_points():
+    experiment = build(load_config(CONFIGS / "ur5_via_one.yaml").with_overrides(methods=["pi2"]))
+    tool = experiment.tool_path(experiment.demonstration[[0, -1]])
+    np.testing.assert_allclose(tool, [[0.08388, -0.17509, 0.60131], [0.09123, -0.63098, -0.29622]], atol=1e-6)
 
 
 def test_paths_are_relative_to_the_config_and_numbers_read_as_yaml_1_2():
@@ -32,6 +50,7 @@ def write_variant(tmp_path: Path, change) -> Path:
     data = yaml.safe_load((CONFIGS / "scara_via_one.yaml").read_text())
     data["robot"]["urdf"] = str(CONFIGS.parent / "robots" / "scara.urdf")
     data["task"]["via_points"][0]["weight"] = 1e8
+    data["learner"]["methods"] = AVAILABLE_METHODS
     change(data)
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump(data))
@@ -63,7 +82,7 @@ BAD_CONFIGS = {
 
 @pytest.mark.parametrize("case", list(BAD_CONFIGS))
 @pytest.mark.parametrize("command", ["validate", "run"])
-def test_bad_config_exits_2_with_one_line_naming_the_key(case, command, tmp_path, learner_core, capsys):
+def test_bad_config_exits_2_with_one_line_naming_the_key(case, command, tmp_path, capsys):
     change, expected = BAD_CONFIGS[case]
     path = write_variant(tmp_path, change)
     assert main([command, str(path), "--out", str(tmp_path / "out")][: 2 if command == "validate" else 4]) == 2

@@ -24,11 +24,14 @@ from ._core import (
     pi2,
 )
 from .robot_files import packaged_robots, robot_path
+from .config import ExperimentConfig, load_config
+from .experiment import run_experiment
 
 __all__ = [
     "Dmp",
     "DmpOptions",
     "Error",
+    "ExperimentConfig",
     "History",
     "IkError",
     "IkOptions",
@@ -41,9 +44,11 @@ __all__ = [
     "Task",
     "UrdfError",
     "ViaPoint",
+    "load_config",
     "minimum_jerk",
     "pi2",
     "packaged_robots",
     "robot_path",
+    "run_experiment",
 ]
 __version__ = "0.1.0"

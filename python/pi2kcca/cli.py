@@ -32,7 +32,8 @@ def main(argv: list[str] | None = None) -> int:
         print("pi2kcca-cli: interrupted", file=sys.stderr)
         return 130
     except Exception as exc:  # noqa: BLE001 - the CLI promises one line, never a traceback
-        print(f"pi2kcca-cli: failed: {type(exc).__name__}: {exc}", file=sys.stderr)
+        first_line = (str(exc).splitlines() or [""])[0]
+        print(f"pi2kcca-cli: failed: {type(exc).__name__}: {first_line}", file=sys.stderr)
         return 1
 
 

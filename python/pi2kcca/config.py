@@ -125,6 +125,7 @@ class LearnerConfig(Strict):
     sigma: Annotated[list[PositiveFloat], BeforeValidator(_scalar_as_list), Field(min_length=1)]
     noise: Literal["per_rollout", "per_step"] = "per_rollout"
     h: PositiveFloat = 10.0
+    covariance: Literal["default", "decay", "adapt"] = "default"
     decay: float = Field(0.99, gt=0, le=1)
     reuse: int = Field(0, ge=0)
     cma: CmaConfig = CmaConfig()

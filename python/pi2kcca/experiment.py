@@ -49,11 +49,13 @@ class Experiment:
     def learner(self, method: str) -> Any:
         settings = self.config.learner
         sigma = settings.sigma[0] if len(settings.sigma) == 1 else list(settings.sigma)
+        # The KCCA settings mean something to pi2-kcca only.
+        kcca = {"kcca": settings.kcca.model_dump()} if method == "pi2-kcca" else {}
         return _core.Learner(
             self.dmp, self.task, method=method, rollouts=settings.rollouts,
             updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,
-            h=settings.h, decay=settings.decay, reuse=settings.reuse,
-            cma=settings.cma.model_dump(), kcca=settings.kcca.model_dump())
+            h=settings.h, covariance=settings.covariance, decay=settings.decay,
+            reuse=settings.reuse, cma=settings.cma.model_dump(), **kcca)
 
 
 def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Experiment:

@@ -44,7 +44,7 @@ def write_plots(out: Path, runs: dict[str, list[RunRecord]], demonstration: dict
     runs = {method: method_runs for method, method_runs in runs.items() if method_runs}
     typical = {method: median_run(method_runs) for method, method_runs in runs.items()}
     written = [_save(_learning_curves(runs), folder / "learning_curves.png"),
-               _save(_joint_trajectories(typical, demonstration), folder / "joint_trajectories.png")]
+               _save(_joint_trajectories(typical, demonstration, config), folder / "joint_trajectories.png")]
     if "tool" in demonstration:
         written.append(_save(_tool_path(typical, demonstration, config), folder / "tool_path.png"))
     if "pi2-kcca" in typical:
@@ -78,17 +78,20 @@ def _learning_curves(runs: dict[str, list[RunRecord]]) -> plt.Figure:
     return fig
 
 
-def _joint_trajectories(typical: dict[str, RunRecord], demonstration: dict[str, np.ndarray]) -> plt.Figure:
+def _joint_trajectories(typical: dict[str, RunRecord], demonstration: dict[str, np.ndarray],
+                        config: dict[str, Any]) -> plt.Figure:
     dofs = demonstration["position"].shape[1]
     fig, axes = plt.subplots(dofs, 1, figsize=(7, 1.7 * dofs + 0.8), sharex=True, squeeze=False)
     for j, ax in enumerate(axes[:, 0]):
+        for via in config["task"]["via_points"]:
+            ax.axvline(via["time"], color="red", linestyle=":", linewidth=1)
         ax.plot(demonstration["time"], demonstration["position"][:, j], "k--", label="demonstration")
         for method, run in typical.items():
             ax.plot(run.final["time"], run.final["position"][:, j], color=_COLOURS[method],
                     label=f"{METHOD_LABELS[method]} (median run)")
         ax.set_ylabel(f"q{j + 1}")
     axes[0, 0].legend(loc="best", fontsize="small")
-    axes[0, 0].set_title("Joint trajectories")
+    axes[0, 0].set_title("Joint trajectories (red dotted: via times)")
     axes[-1, 0].set_xlabel("time [s]")
     return fig
 

@@ -35,7 +35,7 @@ def _g(value: float) -> str:
 
 
 def _percent(value: float) -> str:
-    return f"{100 * value:.1f}"
+    return f"{100 * value:.2f}"
 
 
 def _ci(stats: dict[str, float], scale=_g) -> str:

@@ -1,0 +1,78 @@
+"""Statistics against scipy/numpy on hand-made data, and the report's verdict sentence."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from pi2kcca.statistics import curve_band, mann_whitney, mean_confidence_interval, reduction_rates, summarize
+from pi2kcca.summary import via_step, verdict
+
+SAMPLE = [3.0, 1.0, 4.0, 1.5, 9.0, 2.6]
+
+
+def test_summary_matches_numpy_and_scipy():
+    s = summarize(SAMPLE)
+    x = np.array(SAMPLE)
+    assert (s.n, s.min, s.max) == (6, 1.0, 9.0)
+    assert s.mean == pytest.approx(x.mean()) and s.median == pytest.approx(np.median(x))
+    assert s.std == pytest.approx(x.std(ddof=1))
+    assert (s.q25, s.q75) == pytest.approx(tuple(np.percentile(x, [25, 75])))
+    low, high = stats.t.interval(0.95, df=5, loc=x.mean(), scale=stats.sem(x))
+    assert (s.ci_low, s.ci_high) == pytest.approx((low, high))
+
+
+def test_confidence_interval_edge_cases():
+    assert np.isnan(mean_confidence_interval(np.array([2.0]))).all()
+    assert mean_confidence_interval(np.array([2.0, 2.0, 2.0])) == (2.0, 2.0)
+    single = summarize([5.0])
+    assert single.mean == 5.0 and np.isnan(single.std)
+    with pytest.raises(ValueError):
+        summarize([])
+
+
+def test_reduction_rate_per_run():
+    np.testing.assert_allclose(reduction_rates([100.0, 10.0], [5.0, 10.0]), [0.95, 0.0])
+
+
+def test_mann_whitney_u_and_rank_biserial_by_hand():
+    a, b = [1.0, 2.0, 3.0], [2.0, 4.0, 5.0, 6.0]
+    # of the 12 pairs, a > b once (3 > 2) and a = b once (2 = 2, counts ½): U_a = 1.5
+    test = mann_whitney(a, b)
+    assert test.u == 1.5 and (test.n_a, test.n_b) == (3, 4)
+    assert test.rank_biserial == pytest.approx(2 * 1.5 / 12 - 1)
+    assert test.p_value == pytest.approx(stats.mannwhitneyu(a, b, alternative="two-sided").pvalue)
+    assert mann_whitney(b, a).rank_biserial == pytest.approx(-test.rank_biserial)
+
+
+def test_mann_whitney_separated_samples_are_significant():
+    low, high = np.arange(10.0), np.arange(10.0) + 100
+    test = mann_whitney(low, high)
+    assert test.rank_biserial == -1.0 and test.p_value < 1e-3
+
+
+def test_curve_band_is_median_and_quartiles_per_point():
+    curves = np.array([[1.0, 10.0], [2.0, 20.0], [3.0, 30.0], [4.0, 40.0]])
+    band = curve_band(curves)
+    np.testing.assert_allclose(band.median, [2.5, 25.0])
+    np.testing.assert_allclose(band.q25, np.percentile(curves, 25, axis=0))
+    np.testing.assert_allclose(band.q75, np.percentile(curves, 75, axis=0))
+
+
+def test_via_step_rounds_half_up_like_the_core():
+    assert via_step(0.3, 0.001) == 300 and via_step(0.0015, 0.001) == 2 and via_step(0.23, 0.001) == 230
+
+
+def _methods(**medians):
+    return {m.replace("_", "-"): {"final_cost": {"median": v}} for m, v in medians.items()}
+
+
+def test_verdict_names_the_winner_and_the_significance():
+    comparison = {"significant": True, "alpha": 0.05, "u": 12.0, "p_value": 0.001,
+                  "rank_biserial": -0.8, "n_a": 30, "n_b": 30}
+    text = verdict(_methods(pi2=5.0, pi2_cma=3.0, pi2_kcca=2.0), comparison)
+    assert text.startswith("PI²-KCCA reached the lowest median final cost (2;")
+    assert "is lower than PI²-CMA's, and the difference is significant at α = 0.05" in text
+    text = verdict(_methods(pi2_cma=3.0, pi2_kcca=4.0), dict(comparison, significant=False, p_value=0.4))
+    assert text.startswith("PI²-CMA reached") and "higher than PI²-CMA's" in text and "not significant" in text
+    assert verdict(_methods(pi2=1.0), None) == "PI² reached the lowest median final cost (1)."
