@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 OUT ?= results/demo
 # The demo is the paper's Experiment 1 at a size that runs in minutes on 2 cores; the
 # full tables are `make paper` (30 seeds of each experiment).
-DEMO_SEEDS ?= 5
+DEMO_SEEDS ?= 10
 METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
 

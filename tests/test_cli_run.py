@@ -119,3 +119,9 @@ def test_report_rebuilds_the_same_summary(scara_out, tmp_path, capsys):
 def test_report_of_a_folder_without_results_exits_2(tmp_path, capsys):
     assert main(["report", str(tmp_path)]) == 2
     assert "not a results folder" in capsys.readouterr().err
+
+
+def test_table_command_prints_one_row_per_folder(scara_out, capsys):
+    assert main(["table", str(scara_out), str(scara_out)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 4 and lines[2].startswith("| scara_via_one | 2 | ")
