@@ -21,7 +21,7 @@ import yaml
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, ValidationInfo
 from pydantic import field_validator
 
-from .config_errors import ConfigError, format_location, format_pydantic_error
+from .config_errors import ConfigError, format_pydantic_error
 
 METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca")
 Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca"]
@@ -277,7 +277,6 @@ __all__ = [
     "ExperimentConfig",
     "METHODS",
     "dump_config",
-    "format_location",
     "load_config",
     "parse_config",
 ]
