@@ -104,3 +104,138 @@ class Kcca:
     def n_components(self) -> int: ...
     @property
     def solver(self) -> str: ...
+
+# --- DMP (paper eqs. 1-3) -------------------------------------------------------------
+
+class DmpOptions:
+    def __init__(
+        self,
+        n_basis: int = 10,
+        alpha_z: float = 25.0,
+        beta_z: Optional[float] = None,
+        phase_end: float = 0.01,
+        forcing_scaling: Literal["goal_minus_start", "none"] = "goal_minus_start",
+        fit_method: Literal["lwr", "least_squares"] = "lwr",
+    ) -> None: ...
+    n_basis: int
+    alpha_z: float
+    beta_z: float
+    phase_end: float
+    @property
+    def alpha_s(self) -> float: ...
+    @property
+    def forcing_scaling(self) -> str: ...
+    @property
+    def fit_method(self) -> str: ...
+
+class Dmp:
+    def __init__(self, start: _ArrayLike, goal: _ArrayLike, tau: float, options: Optional[DmpOptions] = None) -> None: ...
+    @staticmethod
+    def fit(
+        demonstration: _ArrayLike,
+        dt: float,
+        options: Optional[DmpOptions] = None,
+        velocities: Optional[_ArrayLike] = None,
+        accelerations: Optional[_ArrayLike] = None,
+    ) -> Dmp: ...
+    @property
+    def n_dofs(self) -> int: ...
+    @property
+    def n_basis(self) -> int: ...
+    @property
+    def options(self) -> DmpOptions: ...
+    @property
+    def start(self) -> _Array: ...
+    goal: _Array
+    tau: float
+    weights: _Array
+    @property
+    def centers(self) -> _Array: ...
+    @property
+    def widths(self) -> _Array: ...
+    def phase(self, dt: float, n_steps: Optional[int] = None) -> _Array: ...
+    def basis(self, dt: float, n_steps: Optional[int] = None) -> _Array: ...
+    def rollout(self, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
+    def rollout_batch(self, weights: _ArrayLike, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
+
+def minimum_jerk(start: _ArrayLike, goal: _ArrayLike, duration: float, dt: float) -> _Array: ...
+
+# --- Tasks and learners (paper eqs. 4-6; PI2-CMA; PI^BB) ------------------------------
+
+class ViaPoint:
+    def __init__(
+        self, time: float, target: _ArrayLike, space: Literal["cartesian", "joint"] = "cartesian", weight: float = 1.0
+    ) -> None: ...
+    time: float
+    weight: float
+    @property
+    def target(self) -> _Array: ...
+    @property
+    def space(self) -> str: ...
+
+class Task:
+    term_names: list[str]
+    def __init__(
+        self,
+        via_points: list[ViaPoint],
+        robot: Optional[Robot] = None,
+        acceleration_weight: float = 1.0,
+        goal_weight: float = 1.0,
+        goal_velocity_weight: float = 0.0,
+        control_weight: float = 0.0,
+        joint_limit_weight: float = 0.0,
+    ) -> None: ...
+    @property
+    def via_points(self) -> list[ViaPoint]: ...
+
+class History:
+    method: str
+    seed: int
+    rollouts_per_update: int
+    term_names: list[str]
+    cost: _Array
+    cost_terms: _Array
+    rollout_mean_cost: _Array
+    rollout_min_cost: _Array
+    exploration: _Array
+    weights: _Array
+    trate: _Array
+    mode: list[str]
+    correlations: _Array
+    pcm: _Array
+    log: list[str]
+    final: dict[str, _Array]
+
+class Learner:
+    def __init__(
+        self,
+        dmp: Dmp,
+        task: Task,
+        method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca"] = "pi2-cma",
+        rollouts: int = 10,
+        updates: int = 100,
+        dt: float = 0.001,
+        n_steps: Optional[int] = None,
+        sigma: Union[float, _ArrayLike] = 10.0,
+        noise: Literal["per_rollout", "per_step"] = "per_rollout",
+        h: float = 10.0,
+        covariance: Literal["default", "decay", "adapt"] = "default",
+        decay: float = 0.99,
+        reuse: int = 0,
+        cma: Optional[dict[str, float]] = None,
+    ) -> None: ...
+    @property
+    def method(self) -> str: ...
+    def run(self, seed: int) -> History: ...
+
+class _Pi2Module:
+    def cost_to_go(self, per_step_costs: _ArrayLike) -> _Array: ...
+    def path_probabilities(self, cost_to_go: _ArrayLike, h: float = 10.0) -> _Array: ...
+    def episode_probabilities(self, costs: _ArrayLike, h: float = 10.0) -> _Array: ...
+    def parameter_update(self, activations: _ArrayLike, basis: _ArrayLike, probabilities: _ArrayLike, eps: _ArrayLike) -> _Array: ...
+    def weighted_covariance(self, eps: _ArrayLike, weights: _ArrayLike) -> _Array: ...
+    def clamp_eigenvalues(
+        self, covariance: _ArrayLike, min_relative_eigenvalue: float = 1e-3, min_eigenvalue: float = 1e-10, max_eigenvalue: float = 1e12
+    ) -> _Array: ...
+
+pi2: _Pi2Module
