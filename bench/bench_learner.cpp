@@ -29,6 +29,21 @@ int main() {
   o.n_steps = steps;
   o.sigma = Eigen::VectorXd::Constant(1, 20.0);
 
+  // The hot path of one update: 10 rollouts and their per-step costs.
+  const PhaseGrid grid = dmp.grid(dt, steps);
+  const Eigen::MatrixXd weights =
+      dmp.weights().transpose().replicate(1, 10) + Eigen::MatrixXd::Random(dmp.n_basis(), 60) * 20.0;
+  TrajectoryBatch rollouts;
+  CostBatch costs;
+  const double per_batch = bench::best_seconds_per_call(
+      [&] {
+        dmp.rollout_batch(grid, weights, rollouts);
+        task.evaluate(rollouts, grid, dmp.goal(), costs);
+      },
+      2000);
+  std::printf("rollouts+costs  UR5, 10 rollouts x 6 DOF x 500 steps, Cartesian via: %.1f us per batch\n",
+              per_batch * 1e6);
+
   o.updates = 1;
   const Learner one(dmp, task, o);
   const double per_update = bench::best_seconds_per_call([&] { one.run(1); }, 200);

@@ -2,6 +2,7 @@
 // independent numpy computation (submodule pi2kcca._core.pi2).
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "pi2kcca/errors.hpp"
 #include "pi2kcca/exploration.hpp"
 #include "pi2kcca/pi2.hpp"
 
@@ -13,10 +14,14 @@ namespace {
 
 // A grid from raw basis values: activations ψ (steps × K) and normalised basis (steps × K).
 PhaseGrid grid_from(const py::object& activations, const py::object& basis) {
-  PhaseGrid g;
-  g.activations = to_matrix(activations, "activations");
-  g.basis_t = to_matrix(basis, "basis", g.activations.rows(), g.activations.cols()).transpose();
-  g.time = Eigen::VectorXd::LinSpaced(g.activations.rows(), 0.0, 1.0);
+  Eigen::MatrixXd psi = to_matrix(activations, "activations");
+  const Eigen::MatrixXd given = to_matrix(basis, "basis", psi.rows(), psi.cols());
+  const Eigen::Index steps = psi.rows();
+  PhaseGrid g = PhaseGrid::from_activations(1.0, 1.0, Eigen::VectorXd::LinSpaced(steps, 0.0, 1.0),
+                                            Eigen::VectorXd::Ones(steps), std::move(psi));
+  // The normalised basis is derived from the activations; a caller's must agree with it.
+  if (!given.transpose().isApprox(g.basis_t, 1e-9))
+    throw InvalidArgument("basis is not the activations normalised per step");
   return g;
 }
 

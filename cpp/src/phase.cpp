@@ -34,17 +34,34 @@ PhaseGrid PhaseGrid::make(const BasisFunctions& basis, double alpha_s, double ta
   require_positive(dt, "dt");
   if (n_steps < 2) throw InvalidArgument("n_steps must be >= 2, got " + std::to_string(n_steps));
   const Eigen::Index k = basis.centers.size();
+  Eigen::VectorXd time = Eigen::VectorXd::LinSpaced(n_steps, 0.0, dt * (n_steps - 1));
+  Eigen::VectorXd phase = (-alpha_s / tau * time.array()).exp();
+  Eigen::MatrixXd activations(n_steps, k);
+  for (Eigen::Index i = 0; i < k; ++i)
+    activations.col(i) = (-basis.widths[i] * (phase.array() - basis.centers[i]).square()).exp();
+  // Far from its centre a narrow Gaussian underflows into subnormal numbers, and every
+  // product with a subnormal costs ~100 cycles on x86. Below 1e-100 of the peak an
+  // activation contributes nothing representable to the mixture anyway: make it 0.
+  activations = (activations.array() < 1e-100).select(0.0, activations);
+  return from_activations(tau, dt, std::move(time), std::move(phase), std::move(activations));
+}
+
+PhaseGrid PhaseGrid::from_activations(double tau, double dt, Eigen::VectorXd time,
+                                      Eigen::VectorXd phase, Eigen::MatrixXd activations) {
   PhaseGrid g;
   g.tau = tau;
   g.dt = dt;
-  g.time = Eigen::VectorXd::LinSpaced(n_steps, 0.0, dt * (n_steps - 1));
-  g.phase = (-alpha_s / tau * g.time.array()).exp();
-  g.activations.resize(n_steps, k);
-  for (Eigen::Index i = 0; i < k; ++i)
-    g.activations.col(i) =
-        (-basis.widths[i] * (g.phase.array() - basis.centers[i]).square()).exp();
+  g.time = std::move(time);
+  g.phase = std::move(phase);
+  g.activations = std::move(activations);
+  const Eigen::Index steps = g.activations.rows();
   const Eigen::VectorXd total = g.activations.rowwise().sum();
   g.basis_t = (g.activations.array().colwise() / total.array()).matrix().transpose();
+  // (N−i)ψ_j(t_i), normalised per basis function j, times g_{i,j}.
+  const Eigen::ArrayXd remaining = Eigen::ArrayXd::LinSpaced(steps, steps, 1);
+  Eigen::MatrixXd w = (g.activations.array().colwise() * remaining).matrix();
+  w.array().rowwise() /= w.colwise().sum().array();
+  g.averaging = (w.array() * g.basis_t.transpose().array()).matrix().transpose();
   return g;
 }
 

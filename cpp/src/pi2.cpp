@@ -11,29 +11,21 @@ Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
   return s;
 }
 
-namespace {
-
-// exp(−h (c − min)/(max − min)) normalised; equal weights when max = min.
-template <typename Row>
-Eigen::RowVectorXd softmax_of_range(const Row& c, double h) {
-  const double lo = c.minCoeff(), hi = c.maxCoeff();
-  const Eigen::Index r = c.size();
-  if (!(hi > lo)) return Eigen::RowVectorXd::Constant(r, 1.0 / static_cast<double>(r));
-  Eigen::RowVectorXd p = (-h * (c.array() - lo) / (hi - lo)).exp().matrix();
-  return p / p.sum();
-}
-
-}  // namespace
-
 Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) {
+  // Column by column (contiguous, vectorised exp): P = exp(−h (S − min)/(max − min)).
+  const Eigen::ArrayXd lo = cost_to_go.rowwise().minCoeff().array();
+  const Eigen::ArrayXd range = cost_to_go.rowwise().maxCoeff().array() - lo;
+  // Rows where every rollout costs the same get equal weights: exp(0) everywhere.
+  const Eigen::ArrayXd scale = (range > 0.0).select(-h / range, 0.0);
   Eigen::MatrixXd p(cost_to_go.rows(), cost_to_go.cols());
-  for (Eigen::Index i = 0; i < cost_to_go.rows(); ++i)
-    p.row(i) = softmax_of_range(cost_to_go.row(i), h);
+  for (Eigen::Index k = 0; k < cost_to_go.cols(); ++k)
+    p.col(k) = ((cost_to_go.col(k).array() - lo) * scale).exp().matrix();
+  p.array().colwise() /= p.rowwise().sum().array();
   return p;
 }
 
 Eigen::VectorXd episode_probabilities(const Eigen::VectorXd& costs, double h) {
-  return softmax_of_range(costs.transpose(), h).transpose();
+  return path_probabilities(costs.transpose(), h).transpose();
 }
 
 Eigen::VectorXd remaining_steps(int n_steps) {
@@ -50,14 +42,10 @@ Eigen::MatrixXd projection_coefficients(const PhaseGrid& grid, const Eigen::Matr
 
 Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
                                      const Eigen::MatrixXd& coefficients) {
-  // δθ_{t_i} = g_i·c_i with c_i = Σ_k P_{i,k} a_{i,k}.
+  // δθ_{t_i} = g_i·c_i with c_i = Σ_k P_{i,k} a_{i,k}; the (N−i)ψ_j(t_i) time average of
+  // these is the grid's precomputed linear map.
   const Eigen::VectorXd c = (probabilities.array() * coefficients.array()).rowwise().sum();
-  // Weights (N−i)·ψ_j(t_i) of the time averaging: steps × K.
-  const Eigen::MatrixXd w =
-      grid.activations.array().colwise() * remaining_steps(grid.n_steps()).array();
-  const Eigen::VectorXd numerator =
-      (w.array() * grid.basis_t.transpose().array()).matrix().transpose() * c;
-  return numerator.cwiseQuotient(w.colwise().sum().transpose());
+  return grid.averaging * c;
 }
 
 Eigen::VectorXd time_averaged_probabilities(const Eigen::MatrixXd& probabilities) {

@@ -22,10 +22,17 @@ struct PhaseGrid {
   Eigen::VectorXd phase;         ///< s(t_n) = exp(−α_s t_n/τ) (n_steps)
   Eigen::MatrixXd activations;   ///< ψ_i(s(t_n)), unnormalised (n_steps × K)
   Eigen::MatrixXd basis_t;       ///< ψ_i/Σψ, transposed (K × n_steps): the forcing regressors
+  /// PI²'s time averaging as one linear map (K × n_steps): entry (j, i) is
+  /// (N−i)ψ_j(t_i)·g_{i,j} / Σ_i (N−i)ψ_j(t_i), so that δθ = averaging·c for the per-step
+  /// projected updates δθ_{t_i} = c_i·g_i (see pi2_parameter_update).
+  Eigen::MatrixXd averaging;
 
   /// Grid of `n_steps` steps of `dt` for duration scale `tau`.
   static PhaseGrid make(const BasisFunctions& basis, double alpha_s, double tau, double dt,
                         int n_steps);
+  /// Grid from given time, phase and activations (n_steps × K); the rest is derived.
+  static PhaseGrid from_activations(double tau, double dt, Eigen::VectorXd time,
+                                    Eigen::VectorXd phase, Eigen::MatrixXd activations);
 
   int n_steps() const { return static_cast<int>(time.size()); }
   int n_basis() const { return static_cast<int>(basis_t.rows()); }
