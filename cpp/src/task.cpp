@@ -20,7 +20,7 @@ void require_non_negative(double value, const std::string& what) {
 PositionKinematics tool_position(const Robot& robot) {
   // The copy shares the immutable model; each call makes its own KDL workspace, so
   // concurrent learning runs never share solver state.
-  return [robot](const Eigen::VectorXd& q) { return robot.fk_position(q); };
+  return [robot](const Eigen::MatrixXd& joints) { return robot.fk_positions(joints); };
 }
 
 Task::Task(std::vector<ViaPoint> via_points, CostWeights weights, PositionKinematics kinematics,
@@ -74,12 +74,14 @@ void Task::check(int dofs, const PhaseGrid& grid) const {
                           " entries, the movement " + std::to_string(dofs) + " DOFs");
 }
 
-Eigen::VectorXd Task::position_in_space(const ViaPoint& via, const Eigen::VectorXd& q) const {
-  if (via.space == ViaSpace::joint) return q;
-  const Eigen::Vector3d x = kinematics_(q);
-  Eigen::VectorXd out(3);
-  for (int i = 0; i < 3; ++i) out[i] = x[i];  // element-wise: GCC 12 misreads a packet copy
-  return out;
+Eigen::MatrixXd Task::positions_in_space(const ViaPoint& via, const Eigen::MatrixXd& joints) const {
+  if (via.space == ViaSpace::joint) return joints;
+  Eigen::MatrixXd x = kinematics_(joints);
+  if (x.rows() != joints.rows() || x.cols() != 3)
+    throw InvalidArgument("task kinematics returned shape (" + std::to_string(x.rows()) + ", " +
+                          std::to_string(x.cols()) + ") for " + std::to_string(joints.rows()) +
+                          " configurations, expected (n, 3)");
+  return x;
 }
 
 void Task::evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
@@ -87,54 +89,45 @@ void Task::evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
   const int r_count = rollouts.n_rollouts, dofs = rollouts.n_dofs, steps = rollouts.n_steps();
   out.per_step.resize(steps, r_count);
   out.terms.setZero(r_count, n_cost_terms);
-  const double dt = grid.dt;
-  const bool limits = weights_.joint_limits > 0.0;
-  Eigen::VectorXd q(dofs);
-  for (int r = 0; r < r_count; ++r) {
-    const auto acc = rollouts.acceleration_of(r);
-    const auto pos = rollouts.position_of(r);
-    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost), one value per step.
-    auto step_costs = out.per_step.col(r);
-    step_costs = weights_.acceleration * dt * acc.colwise().squaredNorm().transpose();
-    out.terms(r, acceleration_term) = step_costs.sum();
-    if (limits) {
+  const double acc_gain = weights_.acceleration * grid.dt;
+  // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): a step's column holds every rollout's
+  // accelerations, D per rollout, contiguous.
+  for (int n = 0; n < steps; ++n) {
+    const Eigen::Map<const Eigen::MatrixXd> acc(rollouts.acceleration.col(n).data(), dofs, r_count);
+    out.per_step.row(n) = acc_gain * acc.colwise().squaredNorm();
+  }
+  out.terms.col(acceleration_term) = out.per_step.colwise().sum().transpose();
+  if (weights_.joint_limits > 0.0) {
+    for (int r = 0; r < r_count; ++r) {
+      const auto pos = rollouts.position_of(r);
       // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
       const Eigen::VectorXd violation =
-          weights_.joint_limits * dt *
+          weights_.joint_limits * grid.dt *
           ((pos.colwise() - upper_).cwiseMax(0.0).colwise().squaredNorm() +
            ((-pos).colwise() + lower_).cwiseMax(0.0).colwise().squaredNorm())
               .transpose();
-      step_costs += violation;
+      out.per_step.col(r) += violation;
       out.terms(r, limits_term) = violation.sum();
     }
-    for (const ViaPoint& via : via_points_) {
-      const int n = via_step(via, grid);
-      q = pos.col(n);
-      const double c = via.weight * (position_in_space(via, q) - via.target).squaredNorm();
-      step_costs[n] += c;
+  }
+  for (const ViaPoint& via : via_points_) {
+    const int n = via_step(via, grid);
+    const Eigen::Map<const Eigen::MatrixXd> q(rollouts.position.col(n).data(), dofs, r_count);
+    const Eigen::MatrixXd x = positions_in_space(via, q.transpose());
+    for (int r = 0; r < r_count; ++r) {
+      const double c = via.weight * (x.row(r).transpose() - via.target).squaredNorm();
+      out.per_step(n, r) += c;
       out.terms(r, via_term) += c;
     }
-    // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
+  }
+  // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
+  for (int r = 0; r < r_count; ++r) {
     const double terminal =
-        weights_.goal * (pos.col(steps - 1) - goal).squaredNorm() +
+        weights_.goal * (rollouts.position_of(r).col(steps - 1) - goal).squaredNorm() +
         weights_.goal_velocity * rollouts.velocity_of(r).col(steps - 1).squaredNorm();
-    step_costs[steps - 1] += terminal;
+    out.per_step(steps - 1, r) += terminal;
     out.terms(r, goal_term) = terminal;
   }
-}
-
-Eigen::MatrixXd Task::via_positions(const Eigen::MatrixXd& trajectory,
-                                    const PhaseGrid& grid) const {
-  Eigen::Index rows = 0;
-  for (const ViaPoint& via : via_points_) rows = std::max(rows, via.target.size());
-  Eigen::MatrixXd out = Eigen::MatrixXd::Constant(rows, static_cast<Eigen::Index>(via_points_.size()),
-                                                  std::nan(""));
-  for (size_t v = 0; v < via_points_.size(); ++v) {
-    const ViaPoint& via = via_points_[v];
-    const Eigen::VectorXd x = position_in_space(via, trajectory.col(via_step(via, grid)));
-    out.col(static_cast<Eigen::Index>(v)).head(x.size()) = x;
-  }
-  return out;
 }
 
 }  // namespace pi2kcca

@@ -95,9 +95,9 @@ TEST(Learner, NanCostStopsTheRunNamingUpdateAndTerm) {
   via.time = 0.3;
   via.target = scara_via_target();
   // q2 is about 0.8 rad at the via time: the very first (noise-free) evaluation fails.
-  const PositionKinematics broken = [](const Eigen::VectorXd& q) {
-    Eigen::Vector3d x = Eigen::Vector3d::Zero();
-    x[0] = q[1] > 0.5 ? std::nan("") : q[0];
+  const PositionKinematics broken = [](const Eigen::MatrixXd& q) {
+    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(q.rows(), 3);
+    for (Eigen::Index i = 0; i < q.rows(); ++i) x(i, 0) = q(i, 1) > 0.5 ? std::nan("") : q(i, 0);
     return x;
   };
   const Task task({via}, CostWeights{}, broken);

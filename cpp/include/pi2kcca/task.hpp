@@ -36,8 +36,9 @@ inline constexpr int n_cost_terms = 5;
 inline const std::array<std::string, n_cost_terms> cost_term_names = {
     "acceleration", "via", "goal", "control", "limits"};
 
-/// Tool position of a joint vector (the Robot's FK, or any function for tests).
-using PositionKinematics = std::function<Eigen::Vector3d(const Eigen::VectorXd&)>;
+/// Tool positions of joint configurations, one per row (n × DOFs → n × 3): the Robot's FK,
+/// or any function for tests. Batched so that a robot sets up its solver once per call.
+using PositionKinematics = std::function<Eigen::MatrixXd(const Eigen::MatrixXd&)>;
 
 class Robot;
 /// The Robot's tool-point FK as task kinematics (safe to call from several threads).
@@ -71,13 +72,11 @@ class Task {
   void evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
                 const Eigen::VectorXd& goal, CostBatch& out) const;
 
-  /// Tool (Cartesian) or joint position at each via-point's time for one trajectory
-  /// (D × steps): one column per via-point, in the via-point's own space.
-  Eigen::MatrixXd via_positions(const Eigen::MatrixXd& trajectory, const PhaseGrid& grid) const;
 
  private:
   int via_step(const ViaPoint& via, const PhaseGrid& grid) const;
-  Eigen::VectorXd position_in_space(const ViaPoint& via, const Eigen::VectorXd& q) const;
+  /// Rows of `joints` (configurations) in the via-point's space: FK or the joints themselves.
+  Eigen::MatrixXd positions_in_space(const ViaPoint& via, const Eigen::MatrixXd& joints) const;
 
   std::vector<ViaPoint> via_points_;
   CostWeights weights_;
