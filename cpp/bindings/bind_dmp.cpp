@@ -3,6 +3,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "choices.hpp"
 #include "pi2kcca/dmp.hpp"
 #include "pi2kcca/errors.hpp"
 
@@ -12,23 +13,10 @@ namespace pi2kcca::bindings {
 
 namespace {
 
-ForcingScaling parse_forcing_scaling(const std::string& name) {
-  if (name == "goal_minus_start") return ForcingScaling::goal_minus_start;
-  if (name == "none") return ForcingScaling::none;
-  throw InvalidArgument("forcing_scaling must be 'goal_minus_start' or 'none', got '" + name + "'");
-}
-
-std::string forcing_scaling_name(ForcingScaling s) {
-  return s == ForcingScaling::none ? "none" : "goal_minus_start";
-}
-
-FitMethod parse_fit_method(const std::string& name) {
-  if (name == "lwr") return FitMethod::lwr;
-  if (name == "least_squares") return FitMethod::least_squares;
-  throw InvalidArgument("fit_method must be 'lwr' or 'least_squares', got '" + name + "'");
-}
-
-std::string fit_method_name(FitMethod m) { return m == FitMethod::lwr ? "lwr" : "least_squares"; }
+constexpr std::array<Choice<ForcingScaling>, 2> forcing_scalings{
+    {{"goal_minus_start", ForcingScaling::goal_minus_start}, {"none", ForcingScaling::none}}};
+constexpr std::array<Choice<FitMethod>, 2> fit_methods{
+    {{"lwr", FitMethod::lwr}, {"least_squares", FitMethod::least_squares}}};
 
 /// Weights of R rollouts given as an R × D × K array, in the core's K × (R·D) layout.
 Eigen::MatrixXd to_weight_batch(const py::handle& obj, const Dmp& dmp) {
@@ -70,8 +58,8 @@ void bind_dmp(py::module_& m) {
              o.alpha_z = alpha_z;
              o.beta_z = beta_z ? *beta_z : alpha_z / 4.0;
              o.phase_end = phase_end;
-             o.forcing_scaling = parse_forcing_scaling(forcing_scaling);
-             o.fit_method = parse_fit_method(fit_method);
+             o.forcing_scaling = parse_choice(forcing_scalings, "forcing_scaling", forcing_scaling);
+             o.fit_method = parse_choice(fit_methods, "fit_method", fit_method);
              o.validate();
              return o;
            }),
@@ -88,15 +76,15 @@ void bind_dmp(py::module_& m) {
       .def_readonly("phase_end", &DmpOptions::phase_end)
       .def_property_readonly("alpha_s", &DmpOptions::alpha_s)
       .def_property_readonly("forcing_scaling",
-                             [](const DmpOptions& o) { return forcing_scaling_name(o.forcing_scaling); })
+                             [](const DmpOptions& o) { return choice_name(forcing_scalings, o.forcing_scaling); })
       .def_property_readonly("fit_method",
-                             [](const DmpOptions& o) { return fit_method_name(o.fit_method); })
+                             [](const DmpOptions& o) { return choice_name(fit_methods, o.fit_method); })
       .def("__repr__", [](const DmpOptions& o) {
         return "DmpOptions(n_basis=" + std::to_string(o.n_basis) +
                ", alpha_z=" + std::to_string(o.alpha_z) + ", beta_z=" + std::to_string(o.beta_z) +
                ", phase_end=" + std::to_string(o.phase_end) + ", forcing_scaling='" +
-               forcing_scaling_name(o.forcing_scaling) + "', fit_method='" +
-               fit_method_name(o.fit_method) + "')";
+               choice_name(forcing_scalings, o.forcing_scaling) + "', fit_method='" +
+               choice_name(fit_methods, o.fit_method) + "')";
       });
 
   py::class_<Dmp>(m, "Dmp",

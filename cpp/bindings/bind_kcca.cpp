@@ -9,6 +9,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "choices.hpp"
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/kcca.hpp"
 
@@ -17,11 +18,8 @@ namespace py = pybind11;
 namespace pi2kcca::bindings {
 namespace {
 
-KccaSolver solver_from(const std::string& name) {
-  if (name == "fast") return KccaSolver::fast;
-  if (name == "generalized_eigen") return KccaSolver::generalized_eigen;
-  throw InvalidArgument("solver must be \"fast\" or \"generalized_eigen\", got \"" + name + "\"");
-}
+constexpr std::array<Choice<KccaSolver>, 2> solvers{
+    {{"fast", KccaSolver::fast}, {"generalized_eigen", KccaSolver::generalized_eigen}}};
 
 // The Python object: options plus the model once fitted.
 class Kcca {
@@ -32,7 +30,7 @@ class Kcca {
     options_.width_x = width_x.value_or(0.0);
     options_.width_y = width_y.value_or(0.0);
     options_.n_components = n_components;
-    options_.solver = solver_from(solver);
+    options_.solver = parse_choice(solvers, "solver", solver);
     validate(options_);
   }
 
@@ -131,7 +129,7 @@ solver : "fast" (default; pivoted Cholesky, ρ within 4e-12 of exact) or
       .def_property_readonly("kappa", [](const Kcca& self) { return self.options().kappa; })
       .def_property_readonly("n_components", [](const Kcca& self) { return self.options().n_components; })
       .def_property_readonly("solver", [](const Kcca& self) {
-        return self.options().solver == KccaSolver::fast ? "fast" : "generalized_eigen";
+        return choice_name(solvers, self.options().solver);
       });
 }
 

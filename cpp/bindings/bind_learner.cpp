@@ -4,6 +4,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "choices.hpp"
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/learner.hpp"
 #include "pi2kcca/robot.hpp"
@@ -14,24 +15,14 @@ namespace pi2kcca::bindings {
 
 namespace {
 
-ViaSpace parse_space(const std::string& name) {
-  if (name == "cartesian") return ViaSpace::cartesian;
-  if (name == "joint") return ViaSpace::joint;
-  throw InvalidArgument("via-point space must be 'cartesian' or 'joint', got '" + name + "'");
-}
-
-NoiseMode parse_noise(const std::string& name) {
-  if (name == "per_rollout") return NoiseMode::per_rollout;
-  if (name == "per_step") return NoiseMode::per_step;
-  throw InvalidArgument("noise must be 'per_rollout' or 'per_step', got '" + name + "'");
-}
-
-CovarianceUpdate parse_covariance(const std::string& name) {
-  if (name == "default") return CovarianceUpdate::method_default;
-  if (name == "decay") return CovarianceUpdate::decay;
-  if (name == "adapt") return CovarianceUpdate::adapt;
-  throw InvalidArgument("covariance must be 'default', 'decay' or 'adapt', got '" + name + "'");
-}
+constexpr std::array<Choice<ViaSpace>, 2> via_spaces{
+    {{"cartesian", ViaSpace::cartesian}, {"joint", ViaSpace::joint}}};
+constexpr std::array<Choice<NoiseMode>, 2> noise_modes{
+    {{"per_rollout", NoiseMode::per_rollout}, {"per_step", NoiseMode::per_step}}};
+constexpr std::array<Choice<CovarianceUpdate>, 3> covariance_updates{
+    {{"default", CovarianceUpdate::method_default},
+     {"decay", CovarianceUpdate::decay},
+     {"adapt", CovarianceUpdate::adapt}}};
 
 // Reads the documented keys of a dict of options; an unknown key is an error, never ignored.
 class OptionDict {
@@ -96,16 +87,14 @@ void bind_learner(py::module_& m) {
              ViaPoint v;
              v.time = time;
              v.target = to_vector(target, "via-point target");
-             v.space = parse_space(space);
+             v.space = parse_choice(via_spaces, "via-point space", space);
              v.weight = weight;
              return v;
            }),
            py::arg("time"), py::arg("target"), py::arg("space") = "cartesian", py::arg("weight") = 1.0)
       .def_readonly("time", &ViaPoint::time)
       .def_property_readonly("target", [](const ViaPoint& v) { return from_vector(v.target); })
-      .def_property_readonly("space", [](const ViaPoint& v) {
-        return v.space == ViaSpace::cartesian ? "cartesian" : "joint";
-      })
+      .def_property_readonly("space", [](const ViaPoint& v) { return choice_name(via_spaces, v.space); })
       .def_readonly("weight", &ViaPoint::weight);
 
   py::class_<Task>(m, "Task",
@@ -183,9 +172,9 @@ void bind_learner(py::module_& m) {
              o.dt = dt;
              o.n_steps = n_steps.value_or(-1);
              o.sigma = to_sigma(sigma);
-             o.noise = parse_noise(noise);
+             o.noise = parse_choice(noise_modes, "noise", noise);
              o.h = h;
-             o.covariance = parse_covariance(covariance);
+             o.covariance = parse_choice(covariance_updates, "covariance", covariance);
              o.decay = decay;
              o.reuse = reuse;
              o.cma = to_cma(cma);
