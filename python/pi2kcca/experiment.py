@@ -4,12 +4,11 @@ method × seed on a process pool into a results folder (layout in ``run_store``)
 writes the report.
 
 Each run depends only on (config, method, seed): its random seed is derived from the
-seed and the method's name, so results do not depend on the number of workers or on
-which runs were already finished when an experiment is resumed.
+seed alone (the same stream for every method), so results do not depend on the number
+of workers or on which runs were already finished when an experiment is resumed.
 """
 from __future__ import annotations
 
-import zlib
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
@@ -121,17 +120,17 @@ def _check_sizes(config: ExperimentConfig, dofs: int, robot: Optional[Any], sour
         raise ConfigError(source, "learner.kcca.reference_joint", f"must be below the number of DOFs ({dofs})")
 
 
-def run_seed(seed: int, method: str) -> int:
-    """The learner's seed for (seed, method): independent streams per method, and the
-    same on every machine (crc32, not Python's salted hash)."""
-    state = np.random.SeedSequence([seed, zlib.crc32(method.encode())]).generate_state(1)
-    return int(state[0])
+def run_seed(seed: int) -> int:
+    """The learner's seed for experiment seed ``seed``. Every method gets the same stream
+    (common random numbers): pi2-kcca is PI2-CMA plus guidance, so with one stream a
+    pair of runs differs only by the guidance, and the methods compare seed by seed."""
+    return int(np.random.SeedSequence([seed]).generate_state(1)[0])
 
 
 def run_one(experiment: Experiment, method: str, seed: int, out: Path) -> tuple[float, float]:
     """Runs and saves one (method, seed); returns (final cost, seconds)."""
     started = perf_counter()
-    history = experiment.learner(method).run(seed=run_seed(seed, method))
+    history = experiment.learner(method).run(seed=run_seed(seed))
     run_store.save_run(out, method, seed, history, experiment.tool_path(history.final["position"]))
     return float(history.cost[-1]), perf_counter() - started
 
