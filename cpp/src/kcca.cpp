@@ -78,6 +78,14 @@ KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eig
   return model;
 }
 
+// K̃(new, train) · coefficients, centred with the training statistics.
+Eigen::MatrixXd variates_of(const Eigen::MatrixXd& samples, const Eigen::MatrixXd& train, double width,
+                            const KernelCentring& centring, const Eigen::MatrixXd& coefficients) {
+  Eigen::MatrixXd variates;
+  variates.noalias() = centre_test_gram(gaussian_kernel(samples, train, width), centring) * coefficients;
+  return variates;
+}
+
 Eigen::MatrixXd without_row(const Eigen::MatrixXd& m, Eigen::Index i) {
   Eigen::MatrixXd out(m.rows() - 1, m.cols());
   out << m.topRows(i), m.bottomRows(m.rows() - 1 - i);
@@ -122,11 +130,16 @@ CanonicalVariates transform(const KccaModel& model, const Eigen::MatrixXd& x, co
   check_columns_match(x, model.x_train, "x");
   check_columns_match(y, model.y_train, "y");
   CanonicalVariates variates;
-  variates.u.noalias() =
-      centre_test_gram(gaussian_kernel(x, model.x_train, model.width_x), model.centring_x) * model.alpha;
-  variates.v.noalias() =
-      centre_test_gram(gaussian_kernel(y, model.y_train, model.width_y), model.centring_y) * model.beta;
+  variates.u = variates_of(x, model.x_train, model.width_x, model.centring_x, model.alpha);
+  variates.v = variates_of(y, model.y_train, model.width_y, model.centring_y, model.beta);
   return variates;
+}
+
+Eigen::MatrixXd transform_x(const KccaModel& model, const Eigen::MatrixXd& x) {
+  if (x.rows() < 1) throw InvalidArgument("transform_x: at least one sample needed");
+  require_finite(x, "transform_x: x");
+  check_columns_match(x, model.x_train, "x");
+  return variates_of(x, model.x_train, model.width_x, model.centring_x, model.alpha);
 }
 
 Eigen::VectorXd columnwise_pearson(const Eigen::MatrixXd& u, const Eigen::MatrixXd& v) {

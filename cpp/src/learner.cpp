@@ -1,9 +1,10 @@
-// The learning loop shared by PI², PI²-CMA and PI^BB (DESIGN.md §2).
+// The learning loop shared by PI², PI²-CMA, PI^BB and PI²-KCCA (DESIGN.md §2).
 #include "pi2kcca/learner.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "pi2kcca/checks.hpp"
@@ -29,6 +30,7 @@ struct Workspace {
   TrajectoryBatch trajectories;
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
+  Eigen::VectorXd probabilities;              // P̄_k of the rollouts the last update used
 };
 
 Eigen::VectorXd per_dof(const Eigen::VectorXd& sigma, int dofs) {
@@ -53,6 +55,7 @@ class Run {
         exploration_(per_dof(options.sigma, dmp.n_dofs()), dmp.n_basis()),
         theta_(dmp.weights().transpose()),
         gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
+    if (o_.method == Method::pi2_kcca) guidance_.emplace(o_.kcca, dofs_);
     task_.check(dofs_, grid_);
   }
 
@@ -70,12 +73,12 @@ class Run {
     h.correlations = Eigen::MatrixXd::Constant(u_count, dofs_, std::nan(""));
     record_mean(h, 0);
     for (int u = 1; u <= u_count; ++u) {
-      const int fresh = sample_and_evaluate(u);
+      const int fresh = sample_and_evaluate(u, h.log);
       update(u, fresh, h);
       record_mean(h, u);
       const double before = h.cost[u - 1];
       h.trate[u - 1] = before != 0.0 ? (before - h.cost[u]) / before : 0.0;
-      h.mode.push_back(ExplorationMode::random);
+      conclude_guidance(u, h);
     }
     h.grid = grid_;
     dmp_.rollout_batch(grid_, theta_, h.final_trajectory);
@@ -98,6 +101,18 @@ class Run {
     h.weights.push_back(std::move(w));
   }
 
+  // PI²-KCCA (Fig. 2): this update's mode, and the PCM and correlations in force after it.
+  void conclude_guidance(int u, History& h) {
+    if (!guidance_) {
+      h.mode.push_back(ExplorationMode::random);
+      return;
+    }
+    h.mode.push_back(guidance_->conclude(u, h.trate[u - 1], batch_.eps, batch_.probabilities, h.log));
+    const std::optional<PseudoCovariance>& pcm = guidance_->pcm();
+    h.pcm.push_back(pcm ? pcm->matrix : Eigen::MatrixXd());
+    if (pcm) h.correlations.row(u - 1) = pcm->heldout_correlations().transpose();
+  }
+
   void check_finite(const Eigen::MatrixXd& terms, int u, const std::string& what) const {
     for (int t = 0; t < n_cost_terms; ++t)
       for (Eigen::Index r = 0; r < terms.rows(); ++r)
@@ -109,12 +124,13 @@ class Run {
 
   // Draws the update's noise, rolls out, evaluates state and control costs, appends the
   // re-used elites. Returns the number of fresh rollouts.
-  int sample_and_evaluate(int u) {
+  int sample_and_evaluate(int u, std::vector<std::string>& log) {
     const int r_fresh = o_.rollouts;
     const int r_total = r_fresh + static_cast<int>(elites_.size());
     Workspace& w = batch_;
     if (o_.noise == NoiseMode::per_rollout) {
       exploration_.sample(rng_, r_fresh, w.eps);
+      if (guidance_) guidance_->explore(u, exploration_, w.eps, log);
       w.weights = theta_.replicate(1, r_fresh) + w.eps;
       dmp_.rollout_batch(grid_, w.weights, w.trajectories);
     } else {
@@ -205,6 +221,7 @@ class Run {
     const Eigen::VectorXd p_rollout =
         episodic ? episode_probabilities(totals, o_.h) : time_averaged_probabilities(p);
     const int r_total = static_cast<int>(totals.size());
+    w.probabilities = p_rollout;
     keep_elites(totals, r_total);
 
     Eigen::MatrixXd eps_d(basis_, r_total);
@@ -296,6 +313,7 @@ class Run {
   Eigen::VectorXd gg_;     // gᵀg per step
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
+  std::optional<KccaGuidance> guidance_;  // PI²-KCCA only
 };
 
 }  // namespace
@@ -303,8 +321,6 @@ class Run {
 Learner::Learner(Dmp dmp, Task task, LearnerOptions options)
     : dmp_(std::move(dmp)), task_(std::move(task)), options_(std::move(options)) {
   options_.validate(dmp_.n_dofs());
-  if (options_.method == Method::pi2_kcca)
-    throw InvalidArgument("method pi2-kcca is not available in this build yet");
 }
 
 History Learner::run(std::uint64_t seed) const {

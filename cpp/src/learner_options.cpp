@@ -23,15 +23,6 @@ std::string method_name(Method method) {
   return "?";
 }
 
-std::string mode_name(ExplorationMode mode) {
-  switch (mode) {
-    case ExplorationMode::random: return "random";
-    case ExplorationMode::record: return "record";
-    case ExplorationMode::guided: return "guided";
-  }
-  return "?";
-}
-
 void LearnerOptions::validate(int dofs) const {
   if (rollouts < 2) throw InvalidArgument("rollouts must be >= 2, got " + std::to_string(rollouts));
   if (updates < 0) throw InvalidArgument("updates must be >= 0, got " + std::to_string(updates));
@@ -54,6 +45,11 @@ void LearnerOptions::validate(int dofs) const {
     throw InvalidArgument("cma.learning_rate must be in (0, 1], got " +
                           std::to_string(cma.learning_rate));
   cma.bounds.validate();
+  if (method == Method::pi2_kcca) {
+    if (noise != NoiseMode::per_rollout)
+      throw InvalidArgument("pi2-kcca needs noise per rollout: the PCM pairs one ε per joint and rollout");
+    kcca.validate(dofs);
+  }
 }
 
 }  // namespace pi2kcca

@@ -84,6 +84,10 @@ KccaModel fit_kcca(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y,
 CanonicalVariates transform(const KccaModel& model, const Eigen::MatrixXd& x,
                             const Eigen::MatrixXd& y);
 
+/// Canonical variates u = K̃x(new, train) α of x samples alone (t × m), e.g. to predict
+/// the partner view from x (PI²-KCCA guidance, paper §3.3).
+Eigen::MatrixXd transform_x(const KccaModel& model, const Eigen::MatrixXd& x);
+
 /// Pearson correlation of each column of u with the same column of v (0 where a column
 /// has zero variance).
 Eigen::VectorXd columnwise_pearson(const Eigen::MatrixXd& u, const Eigen::MatrixXd& v);

@@ -1,5 +1,5 @@
 #pragma once
-// Reinforcement learning of DMP weights: PI², PI²-CMA, PI^BB (DESIGN.md §2). One call runs
+// Reinforcement learning of DMP weights: PI², PI²-CMA, PI^BB, PI²-KCCA (DESIGN.md §2). One call runs
 // a whole learning run in C++; the History holds everything a report needs.
 #include <Eigen/Core>
 #include <cstdint>
@@ -8,6 +8,7 @@
 
 #include "pi2kcca/dmp.hpp"
 #include "pi2kcca/exploration.hpp"
+#include "pi2kcca/guidance.hpp"
 #include "pi2kcca/task.hpp"
 
 namespace pi2kcca {
@@ -30,10 +31,6 @@ struct CmaOptions {
   EigenvalueBounds bounds;
 };
 
-/// How the exploration noise of an update was produced (PI²-KCCA records its mode).
-enum class ExplorationMode { random, record, guided };
-std::string mode_name(ExplorationMode mode);
-
 struct LearnerOptions {
   Method method = Method::pi2_cma;
   int rollouts = 10;             ///< K rollouts per update
@@ -47,6 +44,7 @@ struct LearnerOptions {
   double decay = 0.99;           ///< Σ ← decay·Σ per update when the covariance decays
   int reuse = 0;                 ///< best earlier rollouts re-used in each update
   CmaOptions cma;
+  KccaGuidanceOptions kcca;      ///< recording and guidance; used by pi2_kcca only
 
   /// Throws InvalidArgument naming the first option out of range for a `dofs`-DOF DMP.
   void validate(int dofs) const;
@@ -66,7 +64,7 @@ struct History {
   std::vector<Eigen::MatrixXd> weights;  ///< θ (D × K) per entry (updates + 1)
   Eigen::VectorXd trate;              ///< (J_{u−1} − J_u)/J_{u−1} per update (updates)
   std::vector<ExplorationMode> mode;  ///< per update
-  Eigen::MatrixXd correlations;       ///< PI²-KCCA: held-out correlation ref vs joint, updates × D (NaN if none)
+  Eigen::MatrixXd correlations;       ///< PI²-KCCA: held-out correlation ref vs joint of the PCM in force after each update, updates × D (NaN: none / the reference)
   std::vector<Eigen::MatrixXd> pcm;   ///< PI²-KCCA: the PCM in force after each update (empty if none yet)
   std::vector<std::string> log;       ///< notable events (e.g. a guidance fallback and why)
   PhaseGrid grid;                     ///< the time grid of every rollout
