@@ -1,6 +1,9 @@
-// One PI²-CMA update (10 rollouts, UR5, 500 steps, Cartesian via-point) and a whole
-// 100-update run (DESIGN.md §6 targets: ≤ 50 µs per batch with costs, ≤ 50 ms per run).
+// One PI²-CMA update (10 rollouts, UR5, 500 steps, Cartesian via-point) and whole
+// 100-update PI²-CMA and PI²-KCCA runs (DESIGN.md §6 targets: ≤ 50 µs per batch with
+// costs, ≤ 50 ms per PI²-KCCA run).
+#include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "pi2kcca/learner.hpp"
 #include "pi2kcca/robot.hpp"
@@ -54,5 +57,20 @@ int main() {
               " update (incl. 2 noise-free rollouts)\n", (per_update) * 1e6 / 1.0);
   std::printf("learner_run     UR5 PI2-CMA, 100 updates: %.2f ms per run (%.1f us per update)\n",
               per_run * 1e3, per_run * 1e6 / 100);
+
+  // PI²-KCCA with the paper's thresholds, and with one threshold 0.1 for both (every
+  // update records or guides) as the KCCA-heavy case; each line says how often it fitted.
+  o.method = Method::pi2_kcca;
+  for (const auto& [trate_max, trate_min] : {std::pair{0.4, 0.2}, std::pair{0.1, 0.1}}) {
+    o.kcca.trate_max = trate_max;
+    o.kcca.trate_min = trate_min;
+    const Learner kcca(dmp, task, o);
+    const History h = kcca.run(1);
+    const auto count = [&](ExplorationMode m) { return std::count(h.mode.begin(), h.mode.end(), m); };
+    const double seconds = bench::best_seconds_per_call([&] { kcca.run(1); }, 3, 5);
+    std::printf("learner_run     UR5 PI2-KCCA, 100 updates, Trate %.2g/%.2g: %.2f ms per run"
+                " (%ld record, %ld guided updates)\n", o.kcca.trate_max, o.kcca.trate_min, seconds * 1e3,
+                static_cast<long>(count(ExplorationMode::record)), static_cast<long>(count(ExplorationMode::guided)));
+  }
   return 0;
 }

@@ -71,6 +71,23 @@ CmaOptions to_cma(const py::object& obj) {
   return cma;
 }
 
+KccaGuidanceOptions to_kcca(const py::object& obj, Method method) {
+  if (!obj.is_none() && method != Method::pi2_kcca)
+    throw InvalidArgument("kcca options are for method pi2-kcca, not " + method_name(method));
+  KccaGuidanceOptions k;
+  OptionDict d(obj, "kcca");
+  d.read("trate_max", k.trate_max);
+  d.read("trate_min", k.trate_min);
+  d.read("n_max", k.n_max);
+  d.read("reference_joint", k.reference_joint);
+  d.read("kappa", k.kcca.kappa);
+  d.read("reference_width", k.kcca.width_x);
+  d.read("joint_width", k.kcca.width_y);
+  d.read("significance", k.significance);
+  d.finish();
+  return k;
+}
+
 Eigen::VectorXd to_sigma(const py::object& obj) {
   if (py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj))
     return Eigen::VectorXd::Constant(1, obj.cast<double>());
@@ -170,12 +187,12 @@ void bind_learner(py::module_& m) {
       });
 
   py::class_<Learner>(m, "Learner",
-                      "PI2 / PI2-CMA / PI^BB learner of a DMP's weights for a task. run(seed)\n"
+                      "PI2 / PI2-CMA / PI^BB / PI2-KCCA learner of a DMP's weights for a task. run(seed)\n"
                       "executes a whole run in C++ with the GIL released.")
       .def(py::init([](const Dmp& dmp, const Task& task, const std::string& method, int rollouts,
                        int updates, double dt, std::optional<int> n_steps, const py::object& sigma,
                        const std::string& noise, double h, const std::string& covariance,
-                       double decay, int reuse, const py::object& cma) {
+                       double decay, int reuse, const py::object& cma, const py::object& kcca) {
              LearnerOptions o;
              o.method = parse_method(method);
              o.rollouts = rollouts;
@@ -189,16 +206,20 @@ void bind_learner(py::module_& m) {
              o.decay = decay;
              o.reuse = reuse;
              o.cma = to_cma(cma);
+             o.kcca = to_kcca(kcca, o.method);
              return Learner(dmp, task, o);
            }),
            py::arg("dmp"), py::arg("task"), py::arg("method") = "pi2-cma", py::arg("rollouts") = 10,
            py::arg("updates") = 100, py::arg("dt") = 0.001, py::arg("n_steps") = py::none(),
            py::arg("sigma") = 10.0, py::arg("noise") = "per_rollout", py::arg("h") = 10.0,
            py::arg("covariance") = "default", py::arg("decay") = 0.99, py::arg("reuse") = 0,
-           py::arg("cma") = py::none(),
-           "method: pi2 | pi2-cma | pi2bb; sigma: initial exploration std (scalar or per DOF);\n"
-           "noise: per_rollout | per_step; covariance: default | decay | adapt; cma: dict with\n"
-           "learning_rate, min_relative_eigenvalue, min_eigenvalue, max_eigenvalue.")
+           py::arg("cma") = py::none(), py::arg("kcca") = py::none(),
+           "method: pi2 | pi2-cma | pi2bb | pi2-kcca; sigma: initial exploration std (scalar or\n"
+           "per DOF); noise: per_rollout | per_step; covariance: default | decay | adapt; cma: dict\n"
+           "with learning_rate, min_relative_eigenvalue, min_eigenvalue, max_eigenvalue; kcca\n"
+           "(pi2-kcca only): dict with trate_max (0.4), trate_min (0.2), n_max (100),\n"
+           "reference_joint (0), kappa (0.01), reference_width and joint_width (0: median\n"
+           "heuristic), significance (0.05).")
       .def_property_readonly("method", [](const Learner& l) { return method_name(l.options().method); })
       .def(
           "run",

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import os
-from typing import Literal, Optional, Union
+from typing import Literal, Optional, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -200,11 +200,23 @@ class History:
     exploration: _Array
     weights: _Array
     trate: _Array
-    mode: list[str]
-    correlations: _Array
-    pcm: _Array
+    mode: list[Literal["random", "record", "guided"]]  # per update
+    correlations: _Array  # (updates, dofs): held-out correlation of the PCM in force; NaN: none / reference
+    pcm: _Array  # pi2-kcca: (updates, dofs, dofs), NaN before the first fit; other methods: (0, dofs, dofs)
     log: list[str]
     final: dict[str, _Array]
+
+class KccaGuidanceOptions(TypedDict, total=False):
+    """PI2-KCCA (method="pi2-kcca" only); any other key raises InvalidArgument."""
+
+    trate_max: float  # record when Trate > trate_max (0.4)
+    trate_min: float  # guide the next update when Trate < trate_min and a PCM exists (0.2)
+    n_max: int  # resampled pairs kept, newest (100, >= 7)
+    reference_joint: int  # (0)
+    kappa: float  # KCCA regularisation, ridge n·kappa (0.01)
+    reference_width: float  # kernel width of the reference joint (0: median heuristic)
+    joint_width: float  # kernel width of the other joint (0: median heuristic)
+    significance: float  # level of the one-sided held-out Fisher-z test (0.05)
 
 class Learner:
     def __init__(
@@ -223,6 +235,7 @@ class Learner:
         decay: float = 0.99,
         reuse: int = 0,
         cma: Optional[dict[str, float]] = None,
+        kcca: Optional[KccaGuidanceOptions] = None,
     ) -> None: ...
     @property
     def method(self) -> str: ...
