@@ -57,10 +57,10 @@ learner:                      # PI² and its variants
   decay: 0.99                 # Σ × decay per update when it decays (pi2), in (0, 1]
   reuse: 0                    # best earlier rollouts re-used per update (< rollouts)
   cma:                        # covariance adaptation (pi2-cma, pi2bb, pi2-kcca)
-    learning_rate: 1.0        # η in (0, 1]: Σ ← (1 − η)Σ + η Σ_new
+    learning_rate: 0.5        # η in (0, 1]: Σ ← (1 − η)Σ + η Σ_new (1: follow a 10-sample estimate)
     min_relative_eigenvalue: 0.001   # eigenvalue floor relative to the largest, in [0, 1)
     min_eigenvalue: 1e-10     # absolute eigenvalue floor (> 0)
-    max_eigenvalue: 1e12      # absolute eigenvalue ceiling (≥ min_eigenvalue)
+    max_eigenvalue: 1e12      # absolute eigenvalue ceiling (> min_eigenvalue)
   kcca:                       # pi2-kcca: KCCA of the joints' noise and PCM guidance (§3)
     trate_max: 0.4            # Trate above this: record (fit KCCA, update the PCM)
     trate_min: 0.2            # Trate below this (≤ trate_max): guided exploration

@@ -11,10 +11,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import AVAILABLE_METHODS, CONFIGS, EXPERIMENT_CONFIGS, HAS_KCCA
+from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS
 from pi2kcca.cli import main
 
-SMALL = ["--seeds", "2", "--updates", "4", "--methods", ",".join(AVAILABLE_METHODS)]
+SMALL = ["--seeds", "2", "--updates", "4", "--methods", ",".join(METHODS)]
 
 
 def run_cli(config: Path, out: Path, *extra: str) -> int:
@@ -47,9 +47,9 @@ def test_each_experiment_runs_and_writes_every_file(name, tmp_path, capsys):
     assert "reached the lowest median final cost" in capsys.readouterr().out
     expected = ["config.yaml", "demonstration.npz", "summary.json", "summary.md",
                 "plots/learning_curves.png", "plots/joint_trajectories.png", "plots/tool_path.png"]
-    for top in expected + (["plots/pcm.png"] if HAS_KCCA else []):
+    for top in expected + ["plots/pcm.png"]:
         assert (out / top).is_file(), top
-    for method in AVAILABLE_METHODS:
+    for method in METHODS:
         for seed in range(2):
             folder = out / "runs" / method / f"seed_{seed}"
             assert sorted(p.name for p in folder.iterdir()) == ["final.npz", "history.csv", "history.npz"]
@@ -84,7 +84,7 @@ def test_via_error_is_the_tool_distance_at_the_via_time(scara_out):
 def test_resumed_run_gives_the_same_summary(scara_out, tmp_path):
     resumed = tmp_path / "resumed"
     shutil.copytree(scara_out, resumed)
-    shutil.rmtree(resumed / "runs" / AVAILABLE_METHODS[-1] / "seed_1")
+    shutil.rmtree(resumed / "runs" / METHODS[-1] / "seed_1")
     (resumed / "summary.json").unlink()
     assert run_cli(CONFIGS / "scara_via_one.yaml", resumed, "--workers", "1") == 0
     assert result_files(resumed) == result_files(scara_out)

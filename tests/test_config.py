@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import AVAILABLE_METHODS, CONFIGS, EXPERIMENT_CONFIGS, needs_kcca
+from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS
 from pi2kcca.cli import main
 from pi2kcca.config import ConfigError, load_config
 from pi2kcca.experiment import build
@@ -19,12 +19,11 @@ SHIPPED = EXPERIMENT_CONFIGS + ["template.yaml"]
 
 @pytest.mark.parametrize("name", SHIPPED)
 def test_shipped_configs_build(name):
-    config = load_config(CONFIGS / name).with_overrides(methods=AVAILABLE_METHODS)
+    config = load_config(CONFIGS / name).with_overrides(methods=METHODS)
     experiment = build(config, CONFIGS / name)
     assert experiment.demonstration.shape[1] == experiment.robot.n_joints
 
 
-@needs_kcca
 @pytest.mark.parametrize("name", SHIPPED)
 def test_validate_command_accepts_shipped_configs(name, capsys):
     assert main(["validate", str(CONFIGS / name)]) == 0
@@ -50,7 +49,7 @@ def write_variant(tmp_path: Path, change) -> Path:
     data = yaml.safe_load((CONFIGS / "scara_via_one.yaml").read_text())
     data["robot"]["urdf"] = str(CONFIGS.parent / "robots" / "scara.urdf")
     data["task"]["via_points"][0]["weight"] = 1e8
-    data["learner"]["methods"] = AVAILABLE_METHODS
+    data["learner"]["methods"] = METHODS
     change(data)
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump(data))

@@ -193,3 +193,11 @@ def test_use_before_fit_and_wrong_test_columns():
         model.transform(GOOD[:, 0], GOOD[:, 0])
     with pytest.raises(pi2kcca.InvalidArgument):
         model.heldout_correlation(GOOD[:2], GOOD[:2, 0])
+
+
+@pytest.mark.parametrize("solver", ["fast", "generalized_eigen"])
+def test_constant_view_with_given_widths_has_zero_correlation(solver):
+    """A constant view's centred kernel is zero: nothing correlates with it (and no crash)."""
+    y = np.random.default_rng(0).uniform(size=(50, 1))
+    model = pi2kcca.Kcca(width_x=1.0, width_y=1.0, solver=solver).fit(np.ones((50, 1)), y)
+    np.testing.assert_allclose(model.correlations, 0.0, atol=1e-12)

@@ -76,3 +76,38 @@ def test_bad_task_input_raises(scara):
         pi2kcca.Task([pi2kcca.ViaPoint(-1.0, VIA)], robot)
     with pytest.raises(pi2kcca.InvalidArgument):
         pi2kcca.ViaPoint(0.3, VIA, space="polar")
+
+
+@pytest.mark.parametrize("time", [3e6, 1e300])
+def test_via_time_far_beyond_the_movement_is_rejected(scara, time):
+    _, dmp, _ = scara
+    task = pi2kcca.Task([pi2kcca.ViaPoint(time, [0.0] * 4, "joint")])
+    with pytest.raises(pi2kcca.InvalidArgument, match="after the end of the movement"):
+        pi2kcca.Learner(dmp, task, updates=1).run(0)
+
+
+def test_short_grid_leaves_inactive_basis_functions_alone(scara):
+    """n_steps covering only part of the movement: basis functions never active on the grid
+    get no update instead of 0/0."""
+    _, dmp, task_full = scara
+    task = pi2kcca.Task([pi2kcca.ViaPoint(0.1, [0.1, 0.1, 0.0, 0.0], "joint", 1e4)])
+    h = pi2kcca.Learner(dmp, task, method="pi2", updates=3, n_steps=200, sigma=20.0).run(0)
+    assert np.isfinite(h.weights).all()
+    np.testing.assert_array_equal(h.weights[-1][:, -1], h.weights[0][:, -1])
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [(dict(cma={"learning_rate": "x"}), "cma.learning_rate"), (dict(cma=[1]), "cma must be a dict"),
+     (dict(updates=20_000_000), "updates"), (dict(n_steps=-5), "n_steps")],
+)
+def test_option_errors_name_the_option(scara, kwargs, message):
+    _, dmp, task = scara
+    with pytest.raises(pi2kcca.InvalidArgument, match=message):
+        pi2kcca.Learner(dmp, task, **kwargs).run(0)
+
+
+def test_numpy_scalar_sigma_applies_to_every_dof(scara):
+    _, dmp, task = scara
+    h = pi2kcca.Learner(dmp, task, sigma=np.float64(3.0), updates=0).run(0)
+    np.testing.assert_allclose(h.exploration[0], 3.0)

@@ -65,3 +65,19 @@ def test_weighted_covariance_and_clamping():
     lam = np.linalg.eigvalsh(clamped)
     assert lam.min() == pytest.approx(0.01 * 14.0, rel=1e-9)
     assert lam.max() == pytest.approx(14.0, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: pi2.path_probabilities(np.zeros((3, 0))),
+        lambda: pi2.path_probabilities(np.zeros((0, 3))),
+        lambda: pi2.path_probabilities(np.ones((3, 2)), h=float("nan")),
+        lambda: pi2.episode_probabilities(np.zeros(0)),
+        lambda: pi2.clamp_eigenvalues(np.ones((2, 3))),
+        lambda: pi2.clamp_eigenvalues(np.zeros((0, 0))),
+    ],
+)
+def test_empty_or_malformed_input_is_an_error_not_a_crash(call):
+    with pytest.raises(pi2kcca.InvalidArgument):
+        call()

@@ -28,14 +28,21 @@ constexpr std::array<Choice<CovarianceUpdate>, 3> covariance_updates{
 class OptionDict {
  public:
   OptionDict(const py::object& obj, std::string name) : name_(std::move(name)) {
-    if (!obj.is_none()) dict_ = obj.cast<py::dict>();
+    if (obj.is_none()) return;
+    if (!py::isinstance<py::dict>(obj))
+      throw InvalidArgument(name_ + " must be a dict, got " + std::string(py::str(py::type::of(obj).attr("__name__"))));
+    dict_ = obj.cast<py::dict>();
   }
   template <typename T>
   void read(const char* key, T& value) {
-    if (dict_.contains(key)) {
+    if (!dict_.contains(key)) return;
+    try {
       value = dict_[key].cast<T>();
-      used_.push_back(key);
+    } catch (const py::cast_error&) {
+      throw InvalidArgument(name_ + "." + key + " has the wrong type: " +
+                            std::string(py::str(py::repr(dict_[key]))));
     }
+    used_.push_back(key);
   }
   void finish() const {
     for (const auto& item : dict_) {
@@ -79,9 +86,10 @@ KccaGuidanceOptions to_kcca(const py::object& obj, Method method) {
   return k;
 }
 
+// A scalar (Python or 0-d numpy) applies to every DOF; otherwise one entry per DOF.
 Eigen::VectorXd to_sigma(const py::object& obj) {
-  if (py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj))
-    return Eigen::VectorXd::Constant(1, obj.cast<double>());
+  const py::array a = py::array::ensure(obj);
+  if (a && a.ndim() == 0) return to_vector(a.attr("reshape")(1), "sigma");
   return to_vector(obj, "sigma");
 }
 

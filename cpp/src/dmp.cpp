@@ -28,6 +28,15 @@ void TrajectoryBatch::resize(int rollouts, int dofs, int steps) {
   acceleration.resize(channels, steps);
 }
 
+int steps_covering(double duration, double dt) {
+  // Checked in floating point first: a tiny dt would overflow the integer step count.
+  const double steps = std::round(duration / dt) + 1.0;
+  if (!(steps <= static_cast<double>(max_steps)))
+    throw InvalidArgument("duration/dt = " + std::to_string(duration / dt) + " is more than " +
+                          std::to_string(max_steps) + " steps");
+  return static_cast<int>(steps);
+}
+
 Dmp::Dmp(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, double tau,
          const DmpOptions& options)
     : options_(options), start_(start), goal_(goal), tau_(tau) {
@@ -60,12 +69,12 @@ void Dmp::set_weights(const Eigen::MatrixXd& weights) {
 
 int Dmp::default_steps(double dt) const {
   require_positive(dt, "dt");
-  return static_cast<int>(std::lround(tau_ / dt)) + 1;
+  return steps_covering(tau_, dt);
 }
 
 PhaseGrid Dmp::grid(double dt, int n_steps) const {
   return PhaseGrid::make(basis_, options_.alpha_s(), tau_, dt,
-                         n_steps < 0 ? default_steps(dt) : n_steps);
+                         n_steps == -1 ? default_steps(dt) : n_steps);
 }
 
 Eigen::VectorXd Dmp::forcing_scale() const {
@@ -188,7 +197,7 @@ Eigen::MatrixXd minimum_jerk(const Eigen::VectorXd& start, const Eigen::VectorXd
   require_finite(goal, "goal");
   require_positive(duration, "duration");
   require_positive(dt, "dt");
-  const int steps = static_cast<int>(std::lround(duration / dt)) + 1;
+  const int steps = steps_covering(duration, dt);
   Eigen::MatrixXd y(start.size(), steps);
   for (int n = 0; n < steps; ++n) {
     const double u = std::min(1.0, n * dt / duration);

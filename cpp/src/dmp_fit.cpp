@@ -36,7 +36,7 @@ Eigen::VectorXd fit_lwr(const PhaseGrid& grid, const Eigen::ArrayXd& xi,
   for (int i = 0; i < grid.n_basis(); ++i) {
     const Eigen::ArrayXd psi = grid.activations.col(i).array();
     const double denominator = (psi * xi * xi).sum();
-    if (denominator > 1e-14 * psi.sum()) w[i] = (psi * xi * f_target).sum() / denominator;
+    if (denominator > 0.0) w[i] = (psi * xi * f_target).sum() / denominator;
   }
   return w;
 }

@@ -18,6 +18,11 @@ void EigenvalueBounds::validate() const {
 }
 
 Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
+  if (covariance.rows() == 0 || covariance.rows() != covariance.cols())
+    throw InvalidArgument("covariance must be a non-empty square matrix, got (" +
+                          std::to_string(covariance.rows()) + ", " +
+                          std::to_string(covariance.cols()) + ")");
+  require_finite(covariance, "covariance");
   const Eigen::MatrixXd symmetric = 0.5 * (covariance + covariance.transpose());
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric);
   const Eigen::VectorXd& lambda = eig.eigenvalues();

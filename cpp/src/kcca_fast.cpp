@@ -40,12 +40,17 @@ SpectralFactor spectral_factor(const Eigen::MatrixXd& centred_gram, double ridge
   // Past n/2 columns the factor costs more than it saves: then eigendecompose K̃ itself.
   const Eigen::Index max_rank = centred_gram.rows() / 2;
   const Eigen::MatrixXd g = pivoted_cholesky(centred_gram, cut, max_rank);
+  SpectralFactor f;
+  // A constant view: K̃ = 0, nothing to factor (and no 0 × 0 eigenproblem to solve).
+  if (g.cols() == 0) {
+    f.basis.resize(centred_gram.rows(), 0);
+    return f;
+  }
   const bool low_rank = g.cols() < max_rank;
   // Low rank: GᵀG = VΛVᵀ ⇒ K̃ ≈ (GV)Λ⁻¹(GV)ᵀ with GV = UΛ^½. Eigenvalues ascend.
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(low_rank ? gram_of_columns(g) : centred_gram);
   const auto& lambda = eigen.eigenvalues();
   const Eigen::Index kept = (lambda.array() > cut).count();
-  SpectralFactor f;
   f.eigenvalues = lambda.tail(kept).array();
   if (low_rank)
     f.basis.noalias() = g * eigen.eigenvectors().rightCols(kept);
@@ -64,6 +69,9 @@ struct SingularTriplets {
 // cheaper than an SVD of the large cores of high-dimensional views. σ² is accurate to
 // ε‖A‖², ample for the leading correlations; σ at rounding level counts as 0.
 SingularTriplets top_triplets_of_wide(const Eigen::MatrixXd& a, Eigen::Index k) {
+  // A constant view has a zero centred kernel and rank 0: no correlation to find.
+  if (a.rows() == 0 || a.cols() == 0)
+    return {Eigen::MatrixXd::Zero(a.rows(), k), Eigen::MatrixXd::Zero(a.cols(), k), Eigen::VectorXd::Zero(k)};
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram_of_columns(a.transpose()));
   const Eigen::Index size = a.rows();
   const double floor = static_cast<double>(size) * std::numeric_limits<double>::epsilon() *

@@ -21,7 +21,8 @@ struct Elite {
   Eigen::RowVectorXd state_terms;  // n_cost_terms
 };
 
-// Buffers of one update, reused across updates so the loop allocates nothing per step.
+// Buffers of one update, reused across updates (the rollouts and costs are written into
+// them; a few small per-update temporaries remain, none per time step).
 struct Workspace {
   Eigen::MatrixXd eps;                      // K × (R·D), per-rollout noise
   std::vector<Eigen::MatrixXd> eps_steps;   // per-step noise: one K × (R·D) per step

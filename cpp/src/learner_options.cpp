@@ -25,7 +25,10 @@ std::string method_name(Method method) {
 
 void LearnerOptions::validate(int dofs) const {
   if (rollouts < 2) throw InvalidArgument("rollouts must be >= 2, got " + std::to_string(rollouts));
-  if (updates < 0) throw InvalidArgument("updates must be >= 0, got " + std::to_string(updates));
+  if (updates < 0 || updates > 10'000'000)
+    throw InvalidArgument("updates must be in [0, 10000000], got " + std::to_string(updates));
+  if (rollouts > 100'000)
+    throw InvalidArgument("rollouts must be at most 100000, got " + std::to_string(rollouts));
   require_positive(dt, "dt");
   if (n_steps != -1 && n_steps < 2)
     throw InvalidArgument("n_steps must be >= 2 (or -1), got " + std::to_string(n_steps));

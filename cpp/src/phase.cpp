@@ -32,7 +32,9 @@ PhaseGrid PhaseGrid::make(const BasisFunctions& basis, double alpha_s, double ta
                           int n_steps) {
   require_positive(tau, "tau");
   require_positive(dt, "dt");
-  if (n_steps < 2) throw InvalidArgument("n_steps must be >= 2, got " + std::to_string(n_steps));
+  if (n_steps < 2 || n_steps > max_steps)
+    throw InvalidArgument("n_steps must be in [2, " + std::to_string(max_steps) + "], got " +
+                          std::to_string(n_steps));
   const Eigen::Index k = basis.centers.size();
   Eigen::VectorXd time = Eigen::VectorXd::LinSpaced(n_steps, 0.0, dt * (n_steps - 1));
   Eigen::VectorXd phase = (-alpha_s / tau * time.array()).exp();
@@ -60,7 +62,9 @@ PhaseGrid PhaseGrid::from_activations(double tau, double dt, Eigen::VectorXd tim
   // (N−i)ψ_j(t_i), normalised per basis function j, times g_{i,j}.
   const Eigen::ArrayXd remaining = Eigen::ArrayXd::LinSpaced(steps, steps, 1);
   Eigen::MatrixXd w = (g.activations.array().colwise() * remaining).matrix();
-  w.array().rowwise() /= w.colwise().sum().array();
+  // A basis function that is never active on this grid gets no update (its row stays 0).
+  const Eigen::ArrayXd totals = w.colwise().sum().array();
+  w.array().rowwise() *= (totals > 0.0).select(totals.inverse(), 0.0).transpose();
   g.averaging = (w.array() * g.basis_t.transpose().array()).matrix().transpose();
   return g;
 }

@@ -1,5 +1,7 @@
 #include "pi2kcca/pi2.hpp"
 
+#include "pi2kcca/checks.hpp"
+
 namespace pi2kcca {
 
 Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
@@ -12,6 +14,10 @@ Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
 }
 
 Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) {
+  require_positive(h, "h");
+  if (cost_to_go.rows() == 0 || cost_to_go.cols() == 0)
+    throw InvalidArgument("probabilities need at least one step and one rollout");
+  require_finite(cost_to_go, "costs");
   // Column by column (contiguous, vectorised exp): P = exp(−h (S − min)/(max − min)).
   const Eigen::ArrayXd lo = cost_to_go.rowwise().minCoeff().array();
   const Eigen::ArrayXd range = cost_to_go.rowwise().maxCoeff().array() - lo;

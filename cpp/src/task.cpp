@@ -51,6 +51,13 @@ Task::Task(std::vector<ViaPoint> via_points, CostWeights weights, PositionKinema
   if (lower_.size() != upper_.size())
     throw InvalidArgument("joint limits: lower has " + std::to_string(lower_.size()) +
                           " entries, upper " + std::to_string(upper_.size()));
+  if (lower_.size() != 0) {
+    // ±inf is a joint without that limit (continuous); NaN is an error.
+    if (lower_.array().isNaN().any() || upper_.array().isNaN().any())
+      throw InvalidArgument("joint limits contain NaN");
+    if ((lower_.array() > upper_.array()).any())
+      throw InvalidArgument("joint limits: a lower limit is above its upper limit");
+  }
   if (weights_.joint_limits > 0.0 && lower_.size() == 0)
     throw InvalidArgument("weights.joint_limits > 0 but the task has no joint limits");
 }
@@ -63,7 +70,8 @@ void Task::check(int dofs, const PhaseGrid& grid) const {
   for (size_t v = 0; v < via_points_.size(); ++v) {
     const ViaPoint& via = via_points_[v];
     const std::string name = "via_points[" + std::to_string(v) + "]";
-    if (via_step(via, grid) >= grid.n_steps())
+    // Compared in time, before rounding to a step, so a huge time cannot overflow the index.
+    if (!(via.time <= grid.time[grid.n_steps() - 1] + 0.5 * grid.dt))
       throw InvalidArgument(name + ".time = " + std::to_string(via.time) +
                             " s is after the end of the movement (" +
                             std::to_string(grid.time[grid.n_steps() - 1]) + " s)");

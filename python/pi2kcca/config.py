@@ -104,7 +104,7 @@ class TaskConfig(Strict):
 
 
 class CmaConfig(Strict):
-    learning_rate: float = Field(1.0, gt=0, le=1)
+    learning_rate: float = Field(0.5, gt=0, le=1)
     min_relative_eigenvalue: float = Field(1e-3, ge=0, lt=1)
     min_eigenvalue: PositiveFloat = 1e-10
     max_eigenvalue: PositiveFloat = 1e12
@@ -120,8 +120,8 @@ class KccaConfig(Strict):
 
 class LearnerConfig(Strict):
     methods: list[Method] = Field(["pi2", "pi2-cma", "pi2-kcca"], min_length=1)
-    rollouts: int = Field(10, ge=2)
-    updates: int = Field(100, ge=1)
+    rollouts: int = Field(10, ge=2, le=10_000)
+    updates: int = Field(100, ge=1, le=1_000_000)
     sigma: Annotated[list[PositiveFloat], BeforeValidator(_scalar_as_list), Field(min_length=1)]
     noise: Literal["per_rollout", "per_step"] = "per_rollout"
     h: PositiveFloat = 10.0
@@ -232,8 +232,8 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
         problems.append(("learner.reuse", "must be smaller than learner.rollouts"))
     if learner.kcca.trate_min > learner.kcca.trate_max:
         problems.append(("learner.kcca.trate_min", "must not exceed learner.kcca.trate_max"))
-    if learner.cma.min_eigenvalue > learner.cma.max_eigenvalue:
-        problems.append(("learner.cma.min_eigenvalue", "must not exceed learner.cma.max_eigenvalue"))
+    if learner.cma.min_eigenvalue >= learner.cma.max_eigenvalue:
+        problems.append(("learner.cma.min_eigenvalue", "must be below learner.cma.max_eigenvalue"))
     return problems
 
 

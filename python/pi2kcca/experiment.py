@@ -70,12 +70,8 @@ def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Ex
         fit_method=config.dmp.fit_method)))
     task = _core_call(source, "task", lambda: _build_task(config, robot))
     experiment = Experiment(config, source, robot, demonstration, dmp, task)
-    for i, method in enumerate(config.learner.methods):
-        try:
-            _core_call(source, "learner", lambda: experiment.learner(method))
-        except TypeError as exc:  # the core's Learner lacks this method's options
-            raise ConfigError(source, f"learner.methods[{i}]", f"{method} is not offered by this build "
-                              f"of the core ({str(exc).splitlines()[0]})") from None
+    for method in config.learner.methods:
+        _core_call(source, "learner", lambda: experiment.learner(method))
     return experiment
 
 

@@ -81,7 +81,7 @@ class Dmp {
 
   /// Number of steps that covers [0, τ] with step dt: round(τ/dt) + 1.
   int default_steps(double dt) const;
-  /// Phase and basis on the grid of `n_steps` steps of `dt` (default: default_steps).
+  /// Phase and basis on the grid of `n_steps` steps of `dt` (−1: default_steps).
   PhaseGrid grid(double dt, int n_steps = -1) const;
 
   /// Rolls out the DMP's own weights.
@@ -112,6 +112,9 @@ class Dmp {
   double tau_;
   Eigen::MatrixXd weights_;  // D × K
 };
+
+/// Steps of `dt` that cover [0, duration]: round(duration/dt) + 1 (at most max_steps).
+int steps_covering(double duration, double dt);
 
 /// Minimum-jerk trajectory from `start` to `goal` over `duration`, sampled every `dt`
 /// (D × steps, steps = round(duration/dt) + 1): y = y0 + (g − y0)(10u³ − 15u⁴ + 6u⁵).

@@ -5,6 +5,9 @@
 
 namespace pi2kcca {
 
+/// Largest number of steps a time grid may have (0.8 GB per DOF and buffer at the limit).
+inline constexpr int max_steps = 100'000'000;
+
 /// Gaussian basis functions ψ_i(s) = exp(−h_i (s − c_i)²) in phase space.
 struct BasisFunctions {
   Eigen::VectorXd centers;  ///< c_i = exp(−α_s t_i/τ), t_i evenly spaced over [0, τ]
