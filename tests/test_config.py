@@ -14,7 +14,8 @@ from pi2kcca.cli import main
 from pi2kcca.config import ConfigError, load_config
 from pi2kcca.experiment import build
 
-SHIPPED = EXPERIMENT_CONFIGS + ["template.yaml"]
+SHIPPED = EXPERIMENT_CONFIGS + ["template.yaml", "sensitivity/scara_via_one_trate_0.1.yaml",
+                                "sensitivity/ur5_via_one_trate_0.1.yaml"]
 
 
 @pytest.mark.parametrize("name", SHIPPED)
