@@ -31,6 +31,7 @@ struct Workspace {
   TrajectoryBatch trajectories;
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
+  Eigen::MatrixXd control;                    // control cost per step, steps × R
   Eigen::VectorXd probabilities;              // P̄_k of the rollouts the last update used
 };
 
@@ -91,9 +92,10 @@ class Run {
   void record_mean(History& h, int u) {
     dmp_.rollout_batch(grid_, theta_, mean_.trajectories);
     task_.evaluate(mean_.trajectories, grid_, dmp_.goal(), mean_.costs);
-    // With ε = 0 the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
-    const double control = 0.5 * task_.weights().control * theta_.squaredNorm() * grid_.n_steps();
-    mean_.costs.terms(0, control_term) = control;
+    // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
+    const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
+    mean_.costs.terms(0, control_term) =
+        control_costs(grid_, theta_, no_noise, task_.weights().control).sum();
     check_finite(mean_.costs.terms, u, "the noise-free rollout");
     h.cost_terms.row(u) = mean_.costs.terms.row(0);
     h.cost[u] = mean_.costs.terms.row(0).sum();
@@ -142,7 +144,7 @@ class Run {
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);
     compute_coefficients(r_total);
-    add_control_cost(r_total);
+    add_control_cost();
     check_finite(w.costs.terms, u, "rollout");
     return r_fresh;
   }
@@ -192,23 +194,13 @@ class Run {
     }
   }
 
-  // eq. 4's control cost ½(θ + Mε)ᵀR(θ + Mε) per step, R = r·I, with Mε = a·g:
-  // ‖θ_d + a g‖² = ‖θ_d‖² + 2a gᵀθ_d + a² gᵀg.
-  void add_control_cost(int r_total) {
-    const double r_weight = task_.weights().control;
+  // eq. 4's control cost of every rollout (control_costs), kept in w.control so that
+  // keep_elites can take it out again.
+  void add_control_cost() {
     Workspace& w = batch_;
-    w.costs.terms.col(control_term).setZero();
-    if (r_weight == 0.0) return;
-    Eigen::MatrixXd control = Eigen::MatrixXd::Zero(grid_.n_steps(), r_total);
-    for (int d = 0; d < dofs_; ++d) {
-      const Eigen::VectorXd g_theta = grid_.basis_t.transpose() * theta_.col(d);
-      const Eigen::ArrayXXd a = w.coefficients[d].array();
-      control.array() += theta_.col(d).squaredNorm() +
-                         2.0 * (a.colwise() * g_theta.array()) + (a.square().colwise() * gg_.array());
-    }
-    control *= 0.5 * r_weight;
-    w.costs.per_step += control;
-    w.costs.terms.col(control_term) = control.colwise().sum().transpose();
+    w.control = control_costs(grid_, theta_, w.coefficients, task_.weights().control);
+    w.costs.per_step += w.control;
+    w.costs.terms.col(control_term) = w.control.colwise().sum().transpose();
   }
 
   void update(int u, int r_fresh, History& h) {
@@ -284,23 +276,12 @@ class Run {
       Elite e;
       e.weights = theta_ + w.eps.middleCols(static_cast<Eigen::Index>(r) * dofs_, dofs_);
       // State costs only: the control cost depends on ε relative to the next mean.
-      e.state_per_step = w.costs.per_step.col(r) - control_column(r);
+      e.state_per_step = w.costs.per_step.col(r) - w.control.col(r);
       e.state_terms = w.costs.terms.row(r);
       e.state_terms[control_term] = 0.0;
       kept.push_back(std::move(e));
     }
     elites_ = std::move(kept);
-  }
-
-  Eigen::VectorXd control_column(int r) const {
-    if (task_.weights().control == 0.0) return Eigen::VectorXd::Zero(grid_.n_steps());
-    Eigen::VectorXd c = Eigen::VectorXd::Zero(grid_.n_steps());
-    for (int d = 0; d < dofs_; ++d) {
-      const Eigen::VectorXd g_theta = grid_.basis_t.transpose() * theta_.col(d);
-      const Eigen::ArrayXd a = batch_.coefficients[d].col(r).array();
-      c.array() += theta_.col(d).squaredNorm() + 2.0 * a * g_theta.array() + a.square() * gg_.array();
-    }
-    return 0.5 * task_.weights().control * c;
   }
 
   const Dmp& dmp_;

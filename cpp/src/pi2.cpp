@@ -46,6 +46,29 @@ Eigen::MatrixXd projection_coefficients(const PhaseGrid& grid, const Eigen::Matr
   return a;
 }
 
+Eigen::MatrixXd control_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta,
+                              const std::vector<Eigen::MatrixXd>& coefficients, double r) {
+  const Eigen::Index steps = grid.n_steps(), dofs = theta.cols();
+  if (theta.rows() != grid.n_basis())
+    throw InvalidArgument("control cost: theta has " + std::to_string(theta.rows()) +
+                          " rows, the grid " + std::to_string(grid.n_basis()) + " basis functions");
+  if (static_cast<Eigen::Index>(coefficients.size()) != dofs)
+    throw InvalidArgument("control cost: " + std::to_string(coefficients.size()) +
+                          " coefficient matrices for " + std::to_string(dofs) + " DOFs");
+  const Eigen::Index rollouts = dofs > 0 ? coefficients.front().cols() : 0;
+  Eigen::MatrixXd cost = Eigen::MatrixXd::Zero(steps, rollouts);
+  if (r == 0.0) return cost;
+  const Eigen::ArrayXd gg = grid.basis_t.colwise().squaredNorm().transpose().array();
+  for (Eigen::Index d = 0; d < dofs; ++d) {
+    require_shape(coefficients[d], steps, rollouts, "control cost coefficients");
+    const Eigen::ArrayXd g_theta = (grid.basis_t.transpose() * theta.col(d)).array();
+    const Eigen::ArrayXXd a = coefficients[d].array();
+    cost.array() += theta.col(d).squaredNorm() + 2.0 * (a.colwise() * g_theta) +
+                    (a.square().colwise() * gg);
+  }
+  return 0.5 * r * cost;
+}
+
 Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
                                      const Eigen::MatrixXd& coefficients) {
   // δθ_{t_i} = g_i·c_i with c_i = Σ_k P_{i,k} a_{i,k}; the (N−i)ψ_j(t_i) time average of

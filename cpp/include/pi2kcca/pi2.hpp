@@ -3,6 +3,7 @@
 // covariance (Stulp & Sigaud 2012) and their episodic black-box forms (PI^BB), as pure
 // functions of costs and exploration noise.
 #include <Eigen/Core>
+#include <vector>
 
 #include "pi2kcca/phase.hpp"
 
@@ -26,6 +27,14 @@ Eigen::VectorXd remaining_steps(int n_steps);
 /// activations at step i, so that M_{t_i}ε_{i,k} = a_{i,k}·g_i (R = r·I: the rank-one
 /// projection is never formed as a K × K matrix). `eps` is K × R, constant in time.
 Eigen::MatrixXd projection_coefficients(const PhaseGrid& grid, const Eigen::MatrixXd& eps);
+
+/// Control cost of eq. 4 per step and rollout, summed over DOFs: Σ_d ½(θ_d + M_tε_{t,k,d})ᵀ
+/// R (θ_d + M_tε_{t,k,d}) with R = r·I and M_t = g_t g_tᵀ/(g_tᵀg_t). `theta` is K × D (the
+/// current mean), `coefficients[d]` (steps × R) the a_{t,k} of DOF d, so that M_tε = a·g_t
+/// (projection_coefficients, or the per-step-noise equivalent). Evaluated without forming
+/// M_t: ‖θ_d + a g‖² = ‖θ_d‖² + 2a gᵀθ_d + a² gᵀg. Returns steps × R (zeros when r = 0).
+Eigen::MatrixXd control_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta,
+                              const std::vector<Eigen::MatrixXd>& coefficients, double r);
 
 /// δθ of one DOF (K): δθ_{t_i} = Σ_k P_{i,k} M_{t_i} ε_{i,k} (eq. 6), then
 /// δθ_j = Σ_i (N−i) ψ_j(t_i) δθ_{t_i,j} / Σ_i (N−i) ψ_j(t_i). `coefficients` are the
