@@ -9,6 +9,7 @@
 #include "pi2kcca/learner.hpp"
 #include "pi2kcca/pi2.hpp"
 #include "scara_task.hpp"
+#include "toy_problem.hpp"
 
 using namespace pi2kcca;
 using namespace pi2kcca::testing;
@@ -84,10 +85,30 @@ TEST(Learner, HistoryHasOneEntryPerUpdate) {
   for (int u = 0; u < 5; ++u) EXPECT_NEAR(h.cost_terms.row(u).sum(), h.cost[u], 1e-9 * h.cost[u]);
   for (int u = 0; u < 4; ++u) {
     EXPECT_LE(h.rollout_min_cost[u], h.rollout_mean_cost[u]);
-    EXPECT_NEAR(h.trate[u], (h.cost[u] - h.cost[u + 1]) / h.cost[u], 1e-12);
+    // Trate = 1 − J_u/J_{u−1}, written as a ratio rather than the learner's difference.
+    EXPECT_NEAR(h.trate[u], 1.0 - h.cost[u + 1] / h.cost[u], 1e-12);
+    EXPECT_EQ(h.trate[u] > 0.0, h.cost[u + 1] < h.cost[u]) << "update " << u + 1;
   }
   // Plain PI² decays exploration on its schedule: Σ_u = decay^u Σ_0, so σ_u = σ_0·decay^{u/2}.
   EXPECT_NEAR(h.exploration(4, 0), 20.0 * std::pow(0.99, 2.0), 1e-9);
+}
+
+// Trate's sign on a run whose cost both falls and rises (the toy PI^BB run with one-hot P
+// follows the best fresh rollout, which can be worse than the current mean): positive
+// exactly when the cost fell, negative exactly when it rose, 0 only when it is unchanged.
+TEST(Learner, TrateIsPositiveExactlyWhenTheCostFell) {
+  const History h = Learner(toy_dmp(), toy_terminal_task(), toy_options(Method::pi2bb, 30)).run(3);
+  int fell = 0, rose = 0;
+  for (int u = 1; u <= 30; ++u) {
+    const double before = h.cost[u - 1], after = h.cost[u];
+    EXPECT_EQ(h.trate[u - 1] > 0.0, after < before) << "update " << u;
+    EXPECT_EQ(h.trate[u - 1] < 0.0, after > before) << "update " << u;
+    EXPECT_NEAR(h.trate[u - 1] * before, before - after, 1e-12 * before) << "update " << u;
+    fell += after < before;
+    rose += after > before;
+  }
+  EXPECT_GT(fell, 0);
+  EXPECT_GT(rose, 0);
 }
 
 TEST(Learner, NanCostStopsTheRunNamingUpdateAndTerm) {
