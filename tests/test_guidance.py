@@ -5,20 +5,15 @@ import pytest
 
 import pi2kcca
 
-DT = 0.001
-VIA = np.array([0.164, 0.112, 0.0])
+
 # One threshold for both (no dead band): on this fixture the paper's 0.4/0.2 never form a
 # PCM (PI2-CMA's Trate exceeds 0.4 at most once per run); see cpp/tests/test_guidance.cpp.
 BAND = dict(trate_max=0.1, trate_min=0.1)
 
 
 @pytest.fixture(scope="module")
-def scara():
-    robot = pi2kcca.Robot.from_urdf(pi2kcca.robot_path("scara"))
-    demo = pi2kcca.minimum_jerk([0, 0, 0, 0], [0.7068, 1.1796, 0, 0], 0.5, DT)
-    dmp = pi2kcca.Dmp.fit(demo, DT)
-    task = pi2kcca.Task([pi2kcca.ViaPoint(0.3, VIA, "cartesian", 1e6)], robot,
-                        acceleration_weight=0.01, goal_weight=1e4)
+def scara(scara_experiment):
+    _, dmp, task = scara_experiment
     return dmp, task
 
 

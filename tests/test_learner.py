@@ -5,19 +5,12 @@ import numpy as np
 import pytest
 
 import pi2kcca
-
-DT = 0.001
-VIA = np.array([0.164, 0.112, 0.0])
+from conftest import DT, VIA
 
 
 @pytest.fixture(scope="module")
-def scara():
-    robot = pi2kcca.Robot.from_urdf(pi2kcca.robot_path("scara"))
-    demo = pi2kcca.minimum_jerk([0, 0, 0, 0], [0.7068, 1.1796, 0, 0], 0.5, DT)
-    dmp = pi2kcca.Dmp.fit(demo, DT)
-    task = pi2kcca.Task([pi2kcca.ViaPoint(0.3, VIA, "cartesian", 1e6)], robot,
-                        acceleration_weight=0.01, goal_weight=1e4)
-    return robot, dmp, task
+def scara(scara_experiment):
+    return scara_experiment
 
 
 def test_pi2_cma_passes_the_via_point_closer_than_the_demo(scara):
