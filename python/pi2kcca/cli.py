@@ -13,7 +13,10 @@ from .errors import BadInput
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="pi2kcca-cli", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="pi2kcca-cli",
+        description="Robot motor skills from one demonstration: DMPs improved by PI2, PI2-CMA "
+        "and PI2-KCCA. Exit codes: 0 done, 2 bad input, 1 other errors.")
     sub = parser.add_subparsers(dest="command", required=True)
     for module in commands.ALL:
         module.register(sub)

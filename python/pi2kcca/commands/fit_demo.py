@@ -1,4 +1,4 @@
-"""``pi2kcca-cli demo``: fit a DMP to the built-in demonstration (a minimum-jerk SCARA
+"""``pi2kcca-cli fit-demo``: fit a DMP to the built-in demonstration (a minimum-jerk SCARA
 movement from the paper's start to its goal) and write a CSV and a plot of both."""
 from __future__ import annotations
 
@@ -17,7 +17,8 @@ DT = 0.001
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("demo", help="fit a DMP to the built-in demonstration; write CSV and plot")
+    p = sub.add_parser("fit-demo", help="fit a DMP to the built-in SCARA demonstration (no learning);"
+                                    " write a CSV and a plot")
     p.add_argument("--out", type=Path, default=Path("results/demo"), help="output folder")
     p.set_defaults(handler=run)
 
