@@ -38,14 +38,25 @@ int main() {
       dmp.weights().transpose().replicate(1, 10) + Eigen::MatrixXd::Random(dmp.n_basis(), 60) * 20.0;
   TrajectoryBatch rollouts;
   CostBatch costs;
-  const double per_batch = bench::best_seconds_per_call(
+  const double per_stored_batch = bench::best_seconds_per_call(
       [&] {
         dmp.rollout_batch(grid, weights, rollouts);
         task.evaluate(rollouts, grid, dmp.goal(), costs);
       },
       2000);
-  std::printf("rollouts+costs  UR5, 10 rollouts x 6 DOF x 500 steps, Cartesian via: %.1f us per batch\n",
-              per_batch * 1e6);
+  // What the learner does: stream the rollouts into the costs, keeping no trajectory.
+  const double per_batch = bench::best_seconds_per_call(
+      [&] {
+        Task::CostStream stream(task, 10, 6, grid, dmp.goal(), costs);
+        dmp.stream_batch(grid, weights, [&](int n, const double* p, const double* v, const double* a) {
+          stream.step(n, p, v, a);
+        });
+      },
+      2000);
+  std::printf("rollouts+costs  UR5, 10 rollouts x 6 DOF x 500 steps, Cartesian via: %.1f us per batch"
+              " stored then evaluated\n", per_stored_batch * 1e6);
+  std::printf("rollouts+costs  UR5, 10 rollouts x 6 DOF x 500 steps, Cartesian via: %.1f us per batch"
+              " streamed (the learner's path)\n", per_batch * 1e6);
 
   o.updates = 1;
   const Learner one(dmp, task, o);

@@ -1,6 +1,7 @@
 #include "pi2kcca/dmp.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "pi2kcca/checks.hpp"
@@ -99,31 +100,61 @@ TrajectoryBatch Dmp::rollout(const PhaseGrid& grid) const {
   return out;
 }
 
-void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
-                        TrajectoryBatch& out) const {
-  check_grid(grid);
+int Dmp::check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights) const {
   const int d = n_dofs();
   if (weights.rows() != n_basis() || weights.cols() == 0 || weights.cols() % d != 0)
     throw InvalidArgument("weights have shape (" + std::to_string(weights.rows()) + ", " +
                           std::to_string(weights.cols()) + "), expected (" +
                           std::to_string(n_basis()) + ", R·" + std::to_string(d) + ")");
   require_finite(weights, "weights");
-  out.resize(static_cast<int>(weights.cols() / d), d, grid.n_steps());
-  // Mixture of step n for every channel: Σ_i w_i·(ψ_i/Σψ)(t_n), as K axpys over the
-  // channels of a channel-major copy of the weights (contiguous, vectorisable).
-  const Eigen::MatrixXd by_channel = weights.transpose();  // (R·D) × K
-  const Eigen::Index channels = by_channel.rows(), k_count = by_channel.cols();
-  integrate(grid, out, [&](int n, double* __restrict mixture) {
-    const double* __restrict b = grid.basis_t.col(n).data();
-    const double* __restrict w0 = by_channel.data();
-    const double b0 = b[0];
-    for (Eigen::Index c = 0; c < channels; ++c) mixture[c] = w0[c] * b0;
-    for (Eigen::Index k = 1; k < k_count; ++k) {
-      const double* __restrict wk = by_channel.col(k).data();
-      const double bk = b[k];
-      for (Eigen::Index c = 0; c < channels; ++c) mixture[c] += wk[c] * bk;
-    }
-  });
+  return static_cast<int>(weights.cols() / d);
+}
+
+namespace {
+
+// Mixture Σ_i w_i·(ψ_i/Σψ)(t_n) of every channel and step, from one matrix product for
+// the whole grid (one large product is far cheaper than a small one per step).
+struct WeightMixture {
+  Eigen::MatrixXd all;  // (R·D) × steps
+
+  WeightMixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights)
+      : all(weights.transpose() * grid.basis_t) {}
+  void operator()(int n, double* mixture) const {
+    std::copy_n(all.col(n).data(), all.rows(), mixture);
+  }
+};
+
+// Where each step goes when the whole trajectory is kept: the step's columns.
+auto stored_columns(TrajectoryBatch& out) {
+  return [&out](int n) {
+    return std::array<double*, 3>{out.position.col(n).data(), out.velocity.col(n).data(),
+                                  out.acceleration.col(n).data()};
+  };
+}
+
+void nothing_after(int) {}
+
+}  // namespace
+
+void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
+                        TrajectoryBatch& out) const {
+  check_grid(grid);
+  const int rollouts = check_weights(weights);
+  out.resize(rollouts, n_dofs(), grid.n_steps());
+  integrate(grid, rollouts, WeightMixture(grid, weights), stored_columns(out),
+            nothing_after);
+}
+
+void Dmp::stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
+                       const StepVisitor& visit) const {
+  check_grid(grid);
+  const int rollouts = check_weights(weights);
+  // One step's worth of buffers, overwritten step after step.
+  Eigen::MatrixXd step(weights.cols(), 3);
+  const std::array<double*, 3> columns{step.col(0).data(), step.col(1).data(), step.col(2).data()};
+  integrate(
+      grid, rollouts, WeightMixture(grid, weights), [&](int) { return columns; },
+      [&](int n) { visit(n, columns[0], columns[1], columns[2]); });
 }
 
 void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
@@ -134,11 +165,15 @@ void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::M
     throw InvalidArgument("mixture has shape (" + std::to_string(mixture.rows()) + ", " +
                           std::to_string(mixture.cols()) + "), expected (R·" + std::to_string(d) +
                           ", " + std::to_string(grid.n_steps()) + ")");
-  out.resize(static_cast<int>(mixture.rows() / d), d, grid.n_steps());
+  const int rollouts = static_cast<int>(mixture.rows() / d);
+  out.resize(rollouts, d, grid.n_steps());
   const Eigen::Index channels = mixture.rows();
-  integrate(grid, out, [&](int n, double* m) {
-    for (Eigen::Index c = 0; c < channels; ++c) m[c] = mixture(c, n);
-  });
+  integrate(
+      grid, rollouts,
+      [&](int n, double* m) {
+        for (Eigen::Index c = 0; c < channels; ++c) m[c] = mixture(c, n);
+      },
+      stored_columns(out), nothing_after);
 }
 
 namespace {
@@ -167,12 +202,13 @@ void step_channels(Eigen::Index channels, const SpringConstants& k, double gate,
 
 }  // namespace
 
-template <typename MixtureAt>
-void Dmp::integrate(const PhaseGrid& grid, TrajectoryBatch& out, MixtureAt&& mixture_at) const {
+template <typename MixtureAt, typename Columns, typename After>
+void Dmp::integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, Columns&& columns,
+                    After&& after) const {
   // Every channel (rollout, DOF) is an independent 1-D system: integrate all of them at
   // once, one time step (a contiguous column) at a time, in one fused pass per step.
-  const int rollouts = out.n_rollouts, steps = grid.n_steps();
-  const Eigen::Index channels = out.position.rows();
+  const int steps = grid.n_steps();
+  const Eigen::Index channels = static_cast<Eigen::Index>(rollouts) * n_dofs();
   const Eigen::VectorXd scale = forcing_scale().replicate(rollouts, 1);
   const Eigen::VectorXd goal = goal_.replicate(rollouts, 1);
   Eigen::VectorXd y = start_.replicate(rollouts, 1);
@@ -183,9 +219,10 @@ void Dmp::integrate(const PhaseGrid& grid, TrajectoryBatch& out, MixtureAt&& mix
                           inv_tau * inv_tau, grid.dt * tau_, grid.dt * inv_tau};
   for (int n = 0; n < steps; ++n) {
     mixture_at(n, mixture.data());
+    const std::array<double*, 3> out = columns(n);
     step_channels(channels, k, grid.phase[n], goal.data(), scale.data(), mixture.data(), y.data(),
-                  z.data(), out.position.col(n).data(), out.velocity.col(n).data(),
-                  out.acceleration.col(n).data());
+                  z.data(), out[0], out[1], out[2]);
+    after(n);
   }
 }
 

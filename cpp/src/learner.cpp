@@ -135,12 +135,16 @@ class Run {
       exploration_.sample(rng_, r_fresh, w.eps);
       if (guidance_) guidance_->explore(u, exploration_, w.eps, log);
       w.weights = theta_.replicate(1, r_fresh) + w.eps;
-      dmp_.rollout_batch(grid_, w.weights, w.trajectories);
+      // Only the costs of the rollouts are needed: stream them, store no trajectory.
+      Task::CostStream costs(task_, r_fresh, dofs_, grid_, dmp_.goal(), w.costs);
+      dmp_.stream_batch(grid_, w.weights, [&](int n, const double* p, const double* v, const double* a) {
+        costs.step(n, p, v, a);
+      });
     } else {
       sample_per_step(r_fresh);
       dmp_.rollout_mixture(grid_, w.mixture, w.trajectories);
+      task_.evaluate(w.trajectories, grid_, dmp_.goal(), w.costs);
     }
-    task_.evaluate(w.trajectories, grid_, dmp_.goal(), w.costs);
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);
     compute_coefficients(r_total);

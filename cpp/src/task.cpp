@@ -94,48 +94,80 @@ Eigen::MatrixXd Task::positions_in_space(const ViaPoint& via, const Eigen::Matri
 
 void Task::evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
                     const Eigen::VectorXd& goal, CostBatch& out) const {
-  const int r_count = rollouts.n_rollouts, dofs = rollouts.n_dofs, steps = rollouts.n_steps();
-  out.per_step.resize(steps, r_count);
-  out.terms.setZero(r_count, n_cost_terms);
-  const double acc_gain = weights_.acceleration * grid.dt;
-  // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): a step's column holds every rollout's
-  // accelerations, D per rollout, contiguous.
-  for (int n = 0; n < steps; ++n) {
-    const Eigen::Map<const Eigen::MatrixXd> acc(rollouts.acceleration.col(n).data(), dofs, r_count);
-    out.per_step.row(n) = acc_gain * acc.colwise().squaredNorm();
+  CostStream stream(*this, rollouts.n_rollouts, rollouts.n_dofs, grid, goal, out);
+  for (int n = 0; n < rollouts.n_steps(); ++n)
+    stream.step(n, rollouts.position.col(n).data(), rollouts.velocity.col(n).data(),
+                rollouts.acceleration.col(n).data());
+}
+
+Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const PhaseGrid& grid,
+                             const Eigen::VectorXd& goal, CostBatch& out)
+    : task_(task),
+      rollouts_(rollouts),
+      dofs_(dofs),
+      last_(grid.n_steps() - 1),
+      acc_gain_(task.weights_.acceleration * grid.dt),
+      limit_gain_(task.weights_.joint_limits * grid.dt),
+      goal_(goal),
+      out_(out) {
+  out.terms.setZero(rollouts, n_cost_terms);
+  by_step_.resize(rollouts, grid.n_steps());
+  acceleration_total_.setZero(rollouts);
+  limits_total_.setZero(rollouts);
+  for (const ViaPoint& via : task.via_points_) via_steps_.emplace_back(task.via_step(via, grid), &via);
+  std::stable_sort(via_steps_.begin(), via_steps_.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+void Task::CostStream::step(int n, const double* position, const double* velocity,
+                            const double* acceleration) {
+  // Plain loops over the step's channels (channel r·D + d): this runs once per time step
+  // of every rollout, so it allocates nothing and writes contiguously.
+  double* costs = by_step_.col(n).data();
+  for (int r = 0; r < rollouts_; ++r) {
+    const double* acc = acceleration + static_cast<Eigen::Index>(r) * dofs_;
+    double squares = 0.0;
+    for (int d = 0; d < dofs_; ++d) squares += acc[d] * acc[d];
+    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost).
+    costs[r] = acc_gain_ * squares;
+    acceleration_total_[r] += costs[r];
   }
-  out.terms.col(acceleration_term) = out.per_step.colwise().sum().transpose();
-  if (weights_.joint_limits > 0.0) {
-    for (int r = 0; r < r_count; ++r) {
-      const auto pos = rollouts.position_of(r);
+  if (limit_gain_ > 0.0) {
+    for (int r = 0; r < rollouts_; ++r) {
       // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
-      const Eigen::VectorXd violation =
-          weights_.joint_limits * grid.dt *
-          ((pos.colwise() - upper_).cwiseMax(0.0).colwise().squaredNorm() +
-           ((-pos).colwise() + lower_).cwiseMax(0.0).colwise().squaredNorm())
-              .transpose();
-      out.per_step.col(r) += violation;
-      out.terms(r, limits_term) = violation.sum();
+      const double* q = position + static_cast<Eigen::Index>(r) * dofs_;
+      double outside = 0.0;
+      for (int d = 0; d < dofs_; ++d) {
+        const double beyond = std::max({q[d] - task_.upper_[d], task_.lower_[d] - q[d], 0.0});
+        outside += beyond * beyond;
+      }
+      costs[r] += limit_gain_ * outside;
+      limits_total_[r] += limit_gain_ * outside;
     }
   }
-  for (const ViaPoint& via : via_points_) {
-    const int n = via_step(via, grid);
-    const Eigen::Map<const Eigen::MatrixXd> q(rollouts.position.col(n).data(), dofs, r_count);
-    const Eigen::MatrixXd x = positions_in_space(via, q.transpose());
-    for (int r = 0; r < r_count; ++r) {
+  using Channels = Eigen::Map<const Eigen::MatrixXd>;  // D × R: a column per rollout
+  const Channels pos(position, dofs_, rollouts_);
+  for (; next_via_ < via_steps_.size() && via_steps_[next_via_].first == n; ++next_via_) {
+    const ViaPoint& via = *via_steps_[next_via_].second;
+    const Eigen::MatrixXd x = task_.positions_in_space(via, pos.transpose());
+    for (int r = 0; r < rollouts_; ++r) {
       const double c = via.weight * (x.row(r).transpose() - via.target).squaredNorm();
-      out.per_step(n, r) += c;
-      out.terms(r, via_term) += c;
+      costs[r] += c;
+      out_.terms(r, via_term) += c;
     }
   }
+  if (n < last_) return;
   // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
-  for (int r = 0; r < r_count; ++r) {
-    const double terminal =
-        weights_.goal * (rollouts.position_of(r).col(steps - 1) - goal).squaredNorm() +
-        weights_.goal_velocity * rollouts.velocity_of(r).col(steps - 1).squaredNorm();
-    out.per_step(steps - 1, r) += terminal;
-    out.terms(r, goal_term) = terminal;
+  const Channels vel(velocity, dofs_, rollouts_);
+  for (int r = 0; r < rollouts_; ++r) {
+    const double terminal = task_.weights_.goal * (pos.col(r) - goal_).squaredNorm() +
+                            task_.weights_.goal_velocity * vel.col(r).squaredNorm();
+    costs[r] += terminal;
+    out_.terms(r, goal_term) = terminal;
   }
+  out_.terms.col(acceleration_term) = acceleration_total_;
+  out_.terms.col(limits_term) = limits_total_;
+  out_.per_step = by_step_.transpose();
 }
 
 }  // namespace pi2kcca

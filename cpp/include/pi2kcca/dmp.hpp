@@ -5,6 +5,7 @@
 // Layout convention of the C++ core: a trajectory is DOFs × steps (one column per time
 // step, contiguous in memory); the Python bindings present it as steps × DOFs.
 #include <Eigen/Core>
+#include <functional>
 
 #include "pi2kcca/phase.hpp"
 
@@ -91,6 +92,15 @@ class Dmp {
   /// reusing its storage; nothing is allocated per time step.
   void rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                      TrajectoryBatch& out) const;
+  /// What a streamed rollout shows after each step n: the step's position, velocity and
+  /// acceleration of all R·D channels (channel r·D + d), valid during the call only.
+  using StepVisitor = std::function<void(int n, const double* position, const double* velocity,
+                                         const double* acceleration)>;
+  /// rollout_batch without storing the trajectories: each step is handed to `visit` and
+  /// overwritten by the next, so a consumer that needs only per-step sums (the task
+  /// costs) never touches the (R·D) × steps buffers.
+  void stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
+                    const StepVisitor& visit) const;
   /// Rolls out R rollouts whose forcing mixture Σψ_i w_i/Σψ_i is given per step:
   /// `mixture` is (R·D) × steps. This serves weights that change along the movement (PI²
   /// with per-step noise); rollout_batch is the case of constant weights.
@@ -102,9 +112,14 @@ class Dmp {
 
  private:
   void check_grid(const PhaseGrid& grid) const;
-  // Integrates every channel of `out`; mixture_at(n, m) writes step n's mixture into m.
-  template <typename MixtureAt>
-  void integrate(const PhaseGrid& grid, TrajectoryBatch& out, MixtureAt&& mixture_at) const;
+  // Checks a K × (R·D) weight batch; returns R.
+  int check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights) const;
+  // Integrates `channels` = R·D channels: mixture_at(n, m) writes step n's mixture into m;
+  // columns(n) gives where step n's position, velocity and acceleration go; after(n) is
+  // called once they are written.
+  template <typename MixtureAt, typename Columns, typename After>
+  void integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, Columns&& columns,
+                 After&& after) const;
 
   DmpOptions options_;
   BasisFunctions basis_;

@@ -72,6 +72,27 @@ class Task {
   void evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
                 const Eigen::VectorXd& goal, CostBatch& out) const;
 
+  /// The same costs fed one time step at a time, e.g. by Dmp::stream_batch: step(n, …)
+  /// takes step n's position, velocity and acceleration of all R·D channels (channel
+  /// r·D + d), for n = 0 … steps−1 in order; `out` is complete after the last step.
+  class CostStream {
+   public:
+    CostStream(const Task& task, int rollouts, int dofs, const PhaseGrid& grid,
+               const Eigen::VectorXd& goal, CostBatch& out);
+    void step(int n, const double* position, const double* velocity, const double* acceleration);
+
+   private:
+    const Task& task_;
+    const int rollouts_, dofs_, last_;
+    const double acc_gain_, limit_gain_;
+    const Eigen::VectorXd& goal_;
+    CostBatch& out_;
+    std::vector<std::pair<int, const ViaPoint*>> via_steps_;  // sorted by step
+    size_t next_via_ = 0;
+    Eigen::MatrixXd by_step_;  // R × steps: a step's costs contiguous, transposed at the end
+    Eigen::VectorXd acceleration_total_, limits_total_;  // R each
+  };
+
 
  private:
   int via_step(const ViaPoint& via, const PhaseGrid& grid) const;
