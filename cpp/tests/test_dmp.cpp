@@ -173,3 +173,22 @@ TEST(BadInput, EachRaisesInvalidArgument) {
   EXPECT_THROW(dmp.rollout_batch(dmp.grid(dt), Eigen::MatrixXd::Zero(9, 1), out),
                InvalidArgument);
 }
+
+TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
+  const double dt = 0.002;
+  const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, dt), dt);
+  const PhaseGrid grid = dmp.grid(dt);
+  const Eigen::MatrixXd batch = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2) * 30.0;
+  TrajectoryBatch stored;
+  dmp.rollout_batch(grid, batch, stored);
+  int visited = 0;
+  dmp.stream_batch(grid, batch, [&](int n, const double* p, const double* v, const double* a) {
+    ASSERT_EQ(n, visited++);
+    for (Eigen::Index c = 0; c < stored.position.rows(); ++c) {
+      EXPECT_EQ(p[c], stored.position(c, n));
+      EXPECT_EQ(v[c], stored.velocity(c, n));
+      EXPECT_EQ(a[c], stored.acceleration(c, n));
+    }
+  });
+  EXPECT_EQ(visited, grid.n_steps());
+}
