@@ -45,7 +45,7 @@ int main() {
   std::printf("UR5, pi2kcca::Robot over KDL, per call (best of 7 repeats):\n");
   std::printf("  fk_position, own workspace   %8.3f us   (%.2fx the 0.45 us KDL anchor)\n", fk_ws, fk_ws / kDesignFkMicroseconds);
   std::printf("  fk_frame, own workspace      %8.3f us\n", frame_ws);
-  std::printf("  fk_position, no workspace    %8.3f us   (makes a workspace per call)\n", fk_temp);
+  std::printf("  fk_position, no workspace    %8.3f us   (the thread's cached workspace)\n", fk_temp);
   std::printf("  fk_positions, 1000-row batch %8.3f us per row\n", fk_batch);
   std::printf("  jacobian, own workspace      %8.3f us\n", jac_ws);
   std::printf("  ik_position, random seeds    %8.1f us\n", ik);

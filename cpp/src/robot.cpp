@@ -97,24 +97,34 @@ Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q, RobotWorkspace& worksp
   return ws.jacobian.data;
 }
 
+RobotWorkspace& Robot::thread_workspace() const {
+  // Calls without a workspace reuse one per thread, made for the robot this thread used
+  // last, instead of copying the chain and building KDL's solvers on every call. The
+  // cached workspace holds that robot's model alive until the thread uses another robot
+  // or ends; none of the calls that use it call each other, so it is never re-entered.
+  thread_local std::unique_ptr<RobotWorkspace> cached;
+  if (!cached || cached->impl_->model != model_) cached = std::make_unique<RobotWorkspace>(*this);
+  return *cached;
+}
+
 Eigen::Matrix4d Robot::fk_frame(const Eigen::VectorXd& q) const {
-  RobotWorkspace workspace(*this);
+  RobotWorkspace& workspace = thread_workspace();
   return fk_frame(q, workspace);
 }
 
 Eigen::Vector3d Robot::fk_position(const Eigen::VectorXd& q) const {
-  RobotWorkspace workspace(*this);
+  RobotWorkspace& workspace = thread_workspace();
   return fk_position(q, workspace);
 }
 
 Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q) const {
-  RobotWorkspace workspace(*this);
+  RobotWorkspace& workspace = thread_workspace();
   return jacobian(q, workspace);
 }
 
 Eigen::MatrixXd Robot::fk_positions(const Eigen::MatrixXd& joints) const {
   require_shape(joints, -1, n_joints(), "joint batch");
-  RobotWorkspace workspace(*this);
+  RobotWorkspace& workspace = thread_workspace();
   Eigen::MatrixXd positions(joints.rows(), 3);
   Eigen::VectorXd q(n_joints());
   for (Eigen::Index i = 0; i < joints.rows(); ++i) {
@@ -126,7 +136,7 @@ Eigen::MatrixXd Robot::fk_positions(const Eigen::MatrixXd& joints) const {
 
 std::vector<Eigen::Matrix4d> Robot::fk_frames(const Eigen::MatrixXd& joints) const {
   require_shape(joints, -1, n_joints(), "joint batch");
-  RobotWorkspace workspace(*this);
+  RobotWorkspace& workspace = thread_workspace();
   std::vector<Eigen::Matrix4d> frames(static_cast<std::size_t>(joints.rows()));
   Eigen::VectorXd q(n_joints());
   for (Eigen::Index i = 0; i < joints.rows(); ++i) {

@@ -7,9 +7,9 @@
 // be called from several threads at once. KDL's joints cache their last pose in
 // `mutable` members, so a KDL chain must never be shared between threads; each
 // computation therefore runs on a RobotWorkspace (its own copy of the chain and its
-// solvers). Methods without a workspace argument make a temporary one (a few
-// allocations); the hot path (rollout evaluation) keeps one workspace per thread and
-// passes it in, which allocates nothing per call.
+// solvers). Methods without a workspace argument use one kept per thread for the robot
+// that thread used last (rebuilt when it switches robots); passing a workspace in
+// allocates nothing per call.
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -140,6 +140,8 @@ class Robot {
   friend class RobotWorkspace;
   explicit Robot(std::shared_ptr<const detail::UrdfChain> model);
   void check_joint_vector(const Eigen::VectorXd& q, const char* what) const;
+  /// This thread's reusable workspace for the calls made without one.
+  RobotWorkspace& thread_workspace() const;
   /// The workspace's insides, after checking that it was made for this robot.
   RobotWorkspace::Impl& checked(RobotWorkspace& workspace) const;
   Eigen::VectorXd solve_ik(const Eigen::Matrix4d& target, bool position_only,
