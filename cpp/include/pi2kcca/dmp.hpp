@@ -98,7 +98,8 @@ class Dmp {
                                          const double* acceleration)>;
   /// rollout_batch without storing the trajectories: each step is handed to `visit` and
   /// overwritten by the next, so a consumer that needs only per-step sums (the task
-  /// costs) never touches the (R·D) × steps buffers.
+  /// costs) needs no position, velocity or acceleration buffers of (R·D) × steps (only
+  /// the forcing mixture of every step is computed up front, in one product).
   void stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                     const StepVisitor& visit) const;
   /// Rolls out R rollouts whose forcing mixture Σψ_i w_i/Σψ_i is given per step:
