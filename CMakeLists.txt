@@ -14,6 +14,14 @@ option(PI2KCCA_BUILD_PYTHON "Build the pybind11 module pi2kcca._core" OFF)
 option(PI2KCCA_BUILD_BENCH "Build the C++ benchmarks in bench/" OFF)
 option(PI2KCCA_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 
+# The extension (pip) and the test build (ctest) compile the same core sources in two build
+# folders: with ccache the second compile is a cache hit. The base dir makes the cached
+# commands relative to the checkout, so that sibling build folders and other clones share them.
+find_program(PI2KCCA_CCACHE ccache)
+if(PI2KCCA_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND};-E;env;CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR};CCACHE_NOHASHDIR=1;${PI2KCCA_CCACHE}")
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Pi2kccaDependencies)
 

@@ -25,9 +25,12 @@ paper: setup
 			--workers $(JOBS) --out results/$$name || exit $$?; \
 	done
 
+# The same generator (Ninja) and flags as the extension's build, so that ccache serves the
+# core's objects from that build instead of compiling them a second time.
 cpp-test:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPI2KCCA_BUILD_TESTS=ON
-	cmake --build $(BUILD) -j $(JOBS)
+	$(VENV)/bin/cmake -G Ninja -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPI2KCCA_BUILD_TESTS=ON \
+		-DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja
+	$(VENV)/bin/cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS)
 
 py-test:

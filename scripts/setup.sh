@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-DEB_PACKAGES=(build-essential cmake libeigen3-dev liborocos-kdl-dev liburdfdom-dev libgtest-dev python3-venv python3-dev)
+DEB_PACKAGES=(build-essential cmake libeigen3-dev liborocos-kdl-dev liburdfdom-dev libgtest-dev libspectra-dev ccache chromium python3-venv python3-dev)
 missing=()
 for pkg in "${DEB_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
