@@ -6,11 +6,7 @@ namespace py = pybind11;
 
 namespace pi2kcca::bindings {
 
-namespace {
-
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-DoubleArray as_double_array(const py::handle& obj, const std::string& name) {
+RealArray to_real_array(const py::handle& obj, const std::string& name) {
   if (obj.is_none()) throw InvalidArgument(name + " is None, expected an array");
   py::array raw = py::array::ensure(obj);
   if (!raw) throw InvalidArgument(name + " is not an array of numbers");
@@ -18,8 +14,16 @@ DoubleArray as_double_array(const py::handle& obj, const std::string& name) {
   if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
     throw InvalidArgument(name + " has dtype " + std::string(py::str(raw.dtype())) +
                           ", expected a real number type");
-  return DoubleArray::ensure(raw);
+  return RealArray::ensure(raw);
 }
+
+void require_finite(const RealArray& a, const std::string& name) {
+  const double* data = a.data();
+  for (py::ssize_t i = 0; i < a.size(); ++i)
+    if (!std::isfinite(data[i])) throw InvalidArgument(name + " contains NaN or inf");
+}
+
+namespace {
 
 std::string shape_of(const py::array& a) {
   std::string s = "(";
@@ -27,32 +31,27 @@ std::string shape_of(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-void check_finite(const double* data, py::ssize_t n, const std::string& name) {
-  for (py::ssize_t i = 0; i < n; ++i)
-    if (!std::isfinite(data[i])) throw InvalidArgument(name + " contains NaN or inf");
-}
-
 std::string dim(Eigen::Index n) { return n < 0 ? "any" : std::to_string(n); }
 
 }  // namespace
 
 Eigen::VectorXd to_vector(const py::handle& obj, const std::string& name, Eigen::Index size) {
-  DoubleArray a = as_double_array(obj, name);
+  RealArray a = to_real_array(obj, name);
   if (a.ndim() != 1 || (size >= 0 && a.shape(0) != size))
     throw InvalidArgument(name + " has shape " + shape_of(a) + ", expected (" + dim(size) + ",)");
-  check_finite(a.data(), a.size(), name);
+  require_finite(a, name);
   return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
 }
 
 Eigen::MatrixXd to_matrix(const py::handle& obj, const std::string& name, Eigen::Index rows,
                           Eigen::Index cols) {
-  DoubleArray a = as_double_array(obj, name);
+  RealArray a = to_real_array(obj, name);
   const Eigen::Index r = a.ndim() >= 1 ? a.shape(0) : 0;
   const Eigen::Index c = a.ndim() == 2 ? a.shape(1) : 1;
   if (a.ndim() < 1 || a.ndim() > 2 || (rows >= 0 && r != rows) || (cols >= 0 && c != cols))
     throw InvalidArgument(name + " has shape " + shape_of(a) + ", expected (" + dim(rows) +
                           ", " + dim(cols) + ")");
-  check_finite(a.data(), a.size(), name);
+  require_finite(a, name);
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   return Eigen::Map<const RowMajor>(a.data(), r, c);
 }

@@ -20,17 +20,15 @@ constexpr std::array<Choice<FitMethod>, 2> fit_methods{
 
 /// Weights of R rollouts given as an R × D × K array, in the core's K × (R·D) layout.
 Eigen::MatrixXd to_weight_batch(const py::handle& obj, const Dmp& dmp) {
-  using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-  DoubleArray a = DoubleArray::ensure(obj);
-  if (!a || a.ndim() != 3 || a.shape(1) != dmp.n_dofs() || a.shape(2) != dmp.n_basis())
+  const RealArray a = to_real_array(obj, "weights");
+  if (a.ndim() != 3 || a.shape(1) != dmp.n_dofs() || a.shape(2) != dmp.n_basis())
     throw InvalidArgument("weights must be an array of shape (rollouts, " +
                           std::to_string(dmp.n_dofs()) + ", " + std::to_string(dmp.n_basis()) +
                           ")");
   const Eigen::Index rollouts = a.shape(0);
   // A C-ordered R × D × K array is, in memory, a column-major K × (R·D) matrix.
-  Eigen::MatrixXd w = Eigen::Map<const Eigen::MatrixXd>(a.data(), dmp.n_basis(), rollouts * dmp.n_dofs());
-  if (!w.allFinite()) throw InvalidArgument("weights contain NaN or inf");
-  return w;
+  require_finite(a, "weights");
+  return Eigen::Map<const Eigen::MatrixXd>(a.data(), dmp.n_basis(), rollouts * dmp.n_dofs());
 }
 
 int steps_or_default(const Dmp& dmp, double dt, std::optional<int> n_steps) {

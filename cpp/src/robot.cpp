@@ -1,7 +1,7 @@
 #include "pi2kcca/robot.hpp"
 
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "kdl_eigen.hpp"
 #include "pi2kcca/checks.hpp"
@@ -23,20 +23,50 @@ std::string to_string(JointType type) {
 
 Robot::Robot(std::shared_ptr<const detail::UrdfChain> model) : model_(std::move(model)) {}
 
+namespace {
+
+void check_urdf_size(std::uintmax_t bytes, const std::string& source) {
+  if (bytes > max_urdf_bytes)
+    throw UrdfError(source + ": more than " + std::to_string(max_urdf_bytes) +
+                    " bytes, too large for a URDF");
+}
+
+// The file's text, refused before reading when it is not a regular file (a device or a
+// pipe could be endless) or larger than max_urdf_bytes.
+std::string read_urdf_file(const std::string& path) {
+  if (path.find('\0') != std::string::npos) throw UrdfError("URDF path contains a NUL byte");
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) throw UrdfError(path + ": cannot open URDF file");
+  if (!std::filesystem::is_regular_file(status)) throw UrdfError(path + ": not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) throw UrdfError(path + ": cannot open URDF file");
+  check_urdf_size(size, path);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw UrdfError(path + ": cannot open URDF file");
+  // At most one byte more than the size seen, so a file that grows meanwhile cannot make
+  // the read unbounded (and is still refused when it passed the limit).
+  std::string text(static_cast<std::size_t>(size) + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  check_urdf_size(text.size(), path);
+  return text;
+}
+
+}  // namespace
+
 Robot Robot::from_urdf_string(const std::string& xml, const std::string& base,
                               const std::string& tip) {
+  check_urdf_size(xml.size(), "URDF string");
   return Robot(std::make_shared<const detail::UrdfChain>(
       detail::chain_from_urdf(xml, base, tip, "URDF string")));
 }
 
 Robot Robot::from_urdf_file(const std::string& path, const std::string& base,
                             const std::string& tip) {
-  std::ifstream file(path);
-  if (!file) throw UrdfError(path + ": cannot open URDF file");
-  std::ostringstream text;
-  text << file.rdbuf();
+  const std::string text = read_urdf_file(path);
   return Robot(std::make_shared<const detail::UrdfChain>(
-      detail::chain_from_urdf(text.str(), base, tip, path)));
+      detail::chain_from_urdf(text, base, tip, path)));
 }
 
 RobotWorkspace::RobotWorkspace(const Robot& robot) : impl_(std::make_unique<Impl>(robot.model_)) {}
@@ -78,15 +108,28 @@ RobotWorkspace::Impl& Robot::checked(RobotWorkspace& workspace) const {
 
 // --- kinematics ---------------------------------------------------------------------
 
+namespace {
+
+// Finite joint values can still overflow forward kinematics (prismatic joints at 1e308):
+// a result leaves the core finite or not at all.
+template <typename Matrix>
+Matrix finite_kinematics(Matrix result, const char* what) {
+  if (!result.allFinite())
+    throw InvalidArgument(std::string(what) + " is too large: the kinematics overflowed");
+  return result;
+}
+
+}  // namespace
+
 Eigen::Matrix4d Robot::fk_frame(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
   check_joint_vector(q, "joint vector");
-  return detail::to_eigen(checked(workspace).tip_frame(q));
+  return finite_kinematics(detail::to_eigen(checked(workspace).tip_frame(q)), "joint vector");
 }
 
 Eigen::Vector3d Robot::fk_position(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
   check_joint_vector(q, "joint vector");
   const KDL::Vector& p = checked(workspace).tip_frame(q).p;
-  return {p.x(), p.y(), p.z()};
+  return finite_kinematics(Eigen::Vector3d(p.x(), p.y(), p.z()), "joint vector");
 }
 
 Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
@@ -94,7 +137,7 @@ Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q, RobotWorkspace& worksp
   RobotWorkspace::Impl& ws = checked(workspace);
   if (ws.jacobian_solver.JntToJac(ws.joints(q), ws.jacobian) < 0)
     throw Error("KDL Jacobian failed");
-  return ws.jacobian.data;
+  return finite_kinematics(Eigen::MatrixXd(ws.jacobian.data), "joint vector");
 }
 
 RobotWorkspace& Robot::thread_workspace() const {

@@ -4,10 +4,13 @@
 #include <kdl/tree.hpp>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <limits>
 #include <mutex>
+#include <unordered_set>
 
 #include "pi2kcca/errors.hpp"
+#include "utf8.hpp"
 
 namespace pi2kcca::detail {
 namespace {
@@ -28,6 +31,18 @@ class CollectErrors : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
+// Every name that may reach a message or Python must be UTF-8 text; a model beyond
+// max_urdf_links is refused before anything walks it.
+void check_model(const urdf::ModelInterface& model, const std::string& source) {
+  if (model.links_.size() > static_cast<std::size_t>(max_urdf_links))
+    throw UrdfError(source + ": " + std::to_string(model.links_.size()) + " links, more than the " +
+                    std::to_string(max_urdf_links) + " a model may have");
+  for (const auto& [name, link] : model.links_)
+    if (!is_utf8(name)) throw UrdfError(source + ": link name '" + printable(name) + "' is not UTF-8 text");
+  for (const auto& [name, joint] : model.joints_)
+    if (!is_utf8(name)) throw UrdfError(source + ": joint name '" + printable(name) + "' is not UTF-8 text");
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
   // console_bridge's output handler is process-wide: one parse at a time.
   static std::mutex parse_mutex;
@@ -41,13 +56,22 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   }
   if (!model)
     throw UrdfError(source + ": not a valid URDF" +
-                    (errors.first_error.empty() ? "" : ": " + errors.first_error));
+                    (errors.first_error.empty() ? "" : ": " + printable(errors.first_error)));
+  check_model(*model, source);
   return model;
 }
 
-KDL::Frame to_kdl(const urdf::Pose& pose) {
+// A joint origin; its offset is bounded (max_urdf_offset) so that forward kinematics of
+// finite joint values stays finite.
+KDL::Frame to_kdl(const urdf::Pose& pose, const std::string& joint, const std::string& source) {
   const urdf::Rotation& r = pose.rotation;
   const urdf::Vector3& p = pose.position;
+  for (double v : {p.x, p.y, p.z})
+    if (!(std::abs(v) <= max_urdf_offset))
+      throw UrdfError(source + ": joint '" + joint + "' has an origin offset beyond " +
+                      std::to_string(max_urdf_offset) + " m or not finite");
+  for (double v : {r.x, r.y, r.z, r.w})
+    if (!std::isfinite(v)) throw UrdfError(source + ": joint '" + joint + "' has a non-finite origin rotation");
   return KDL::Frame(KDL::Rotation::Quaternion(r.x, r.y, r.z, r.w), KDL::Vector(p.x, p.y, p.z));
 }
 
@@ -73,22 +97,39 @@ KDL::Joint to_kdl(const urdf::Joint& joint, const KDL::Frame& origin, const std:
     throw UrdfError(source + ": joint '" + joint.name + "' is " + type_name(joint) +
                     "; only revolute, continuous, prismatic and fixed joints are supported");
   const KDL::Vector axis(joint.axis.x, joint.axis.y, joint.axis.z);
-  if (axis.Norm() < 1e-12) throw UrdfError(source + ": joint '" + joint.name + "' has a zero axis");
-  return KDL::Joint(joint.name, origin.p, origin.M * (axis / axis.Norm()),
+  const double norm = axis.Norm();
+  if (!(norm >= 1e-12 && norm <= 1e12))
+    throw UrdfError(source + ": joint '" + joint.name + "' has a zero, huge or non-finite axis");
+  return KDL::Joint(joint.name, origin.p, origin.M * (axis / norm),
                     rotary ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
 }
 
-// Adds every link below `link` to the tree, and collects the leaves reached through at
-// least one moving joint (the candidates for a default tip).
-void add_subtree(const urdf::Link& link, bool moved, const std::string& source, KDL::Tree& tree,
+// Adds every link below `base` to the tree, and collects the leaves reached through at
+// least one moving joint (the candidates for a default tip). Iterative (depth-first with
+// an explicit stack), so a long chain cannot overflow the call stack; a link met twice
+// means the links form a cycle, which urdfdom does not reject on its own.
+void add_subtree(const urdf::Link& base, const std::string& source, KDL::Tree& tree,
                  std::vector<std::string>& moving_leaves) {
-  for (const urdf::LinkSharedPtr& child : link.child_links) {
-    const urdf::Joint& joint = *child->parent_joint;
-    const KDL::Frame origin = to_kdl(joint.parent_to_joint_origin_transform);
-    tree.addSegment(KDL::Segment(child->name, to_kdl(joint, origin, source), origin), link.name);
-    add_subtree(*child, moved || joint.type != urdf::Joint::FIXED, source, tree, moving_leaves);
+  struct Pending {
+    const urdf::Link* link;
+    bool moved;  // reached through a moving joint
+  };
+  std::vector<Pending> stack{{&base, false}};
+  std::unordered_set<const urdf::Link*> seen{&base};
+  while (!stack.empty()) {
+    const Pending at = stack.back();
+    stack.pop_back();
+    if (at.link->child_links.empty() && at.moved) moving_leaves.push_back(at.link->name);
+    // Children in reverse, so that they come off the stack in the file's order.
+    for (auto child = at.link->child_links.rbegin(); child != at.link->child_links.rend(); ++child) {
+      if (!seen.insert(child->get()).second)
+        throw UrdfError(source + ": the links form a cycle through link '" + (*child)->name + "'");
+      const urdf::Joint& joint = *(*child)->parent_joint;
+      const KDL::Frame origin = to_kdl(joint.parent_to_joint_origin_transform, joint.name, source);
+      tree.addSegment(KDL::Segment((*child)->name, to_kdl(joint, origin, source), origin), at.link->name);
+      stack.push_back({child->get(), at.moved || joint.type != urdf::Joint::FIXED});
+    }
   }
-  if (link.child_links.empty() && moved) moving_leaves.push_back(link.name);
 }
 
 std::string choose_tip(const std::vector<std::string>& moving_leaves, const std::string& base,
@@ -98,6 +139,8 @@ std::string choose_tip(const std::vector<std::string>& moving_leaves, const std:
     throw UrdfError(source + ": no link below base link '" + base + "' moves; nothing to control");
   std::string names;
   for (const std::string& leaf : moving_leaves) names += (names.empty() ? "" : ", ") + leaf;
+  // The list of many leaves is cut short: the message stays one readable line.
+  if (names.size() > 300) names = names.substr(0, 300) + ", ...";
   throw UrdfError(source + ": several tip links below base link '" + base + "' (" + names +
                   "); choose one as tip");
 }
@@ -111,7 +154,8 @@ JointType joint_type(const urdf::Joint& joint) {
 }
 
 // Names, types and limits of the chain's moving joints, in chain order.
-void describe_joints(const std::vector<urdf::JointConstSharedPtr>& joints, UrdfChain& out) {
+void describe_joints(const std::vector<urdf::JointConstSharedPtr>& joints, const std::string& source,
+                     UrdfChain& out) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const Eigen::Index n = static_cast<Eigen::Index>(joints.size());
   out.limits = {Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
@@ -125,6 +169,12 @@ void describe_joints(const std::vector<urdf::JointConstSharedPtr>& joints, UrdfC
     out.limits.lower[i] = continuous ? -inf : joint.limits->lower;
     out.limits.upper[i] = continuous ? inf : joint.limits->upper;
     out.limits.velocity[i] = joint.limits ? joint.limits->velocity : inf;
+    if (!(out.limits.lower[i] <= out.limits.upper[i]) || std::isnan(out.limits.lower[i]))
+      throw UrdfError(source + ": joint '" + joint.name + "' has limit lower = " +
+                      std::to_string(out.limits.lower[i]) + " above upper = " +
+                      std::to_string(out.limits.upper[i]) + " (or not a number)");
+    if (!(out.limits.velocity[i] >= 0.0))
+      throw UrdfError(source + ": joint '" + joint.name + "' has a negative or NaN velocity limit");
   }
 }
 
@@ -134,18 +184,18 @@ UrdfChain chain_from_urdf(const std::string& xml, const std::string& base, const
                           const std::string& source) {
   const urdf::ModelInterfaceSharedPtr model = parse(xml, source);
   const urdf::LinkConstSharedPtr base_link = base.empty() ? model->getRoot() : model->getLink(base);
-  if (!base_link) throw UrdfError(source + ": unknown base link '" + base + "'");
+  if (!base_link) throw UrdfError(source + ": unknown base link '" + printable(base) + "'");
 
   // Only the subtree below the base becomes a KDL tree: what hangs elsewhere (a
   // floating joint above an arm's base, say) does not matter to this chain.
   KDL::Tree tree(base_link->name);
   std::vector<std::string> moving_leaves;
-  add_subtree(*base_link, false, source, tree, moving_leaves);
+  add_subtree(*base_link, source, tree, moving_leaves);
 
   UrdfChain out;
   out.base = base_link->name;
   out.tip = tip.empty() ? choose_tip(moving_leaves, out.base, source) : tip;
-  if (!model->getLink(out.tip)) throw UrdfError(source + ": unknown tip link '" + out.tip + "'");
+  if (!model->getLink(out.tip)) throw UrdfError(source + ": unknown tip link '" + printable(out.tip) + "'");
   if (out.tip == out.base || tree.getSegments().count(out.tip) == 0)
     throw UrdfError(source + ": tip link '" + out.tip + "' is not below base link '" + out.base + "'");
   tree.getChain(out.base, out.tip, out.chain);
@@ -154,7 +204,7 @@ UrdfChain chain_from_urdf(const std::string& xml, const std::string& base, const
   for (const KDL::Segment& segment : out.chain.segments)
     if (segment.getJoint().getType() != KDL::Joint::Fixed)
       moving_joints.push_back(model->getJoint(segment.getJoint().getName()));
-  describe_joints(moving_joints, out);
+  describe_joints(moving_joints, source, out);
   return out;
 }
 

@@ -9,6 +9,7 @@ of workers or on which runs were already finished when an experiment is resumed.
 """
 from __future__ import annotations
 
+import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
@@ -161,14 +162,41 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
                                    updates=updates, output=str(out))
     experiment = build(config, source)
-    _claim_output(out, config)
-    run_store.save_demonstration(out, experiment.time, experiment.demonstration,
-                                 experiment.tool_path(experiment.demonstration))
-    pending = [(m, s) for m in config.learner.methods for s in range(config.seeds)
-               if not run_store.is_finished(out, m, s)]
+    if _is_finished(out, config, report):
+        return out  # nothing to do, so nothing is written (a read-only folder reruns fine)
+    with run_store.writer_lock(out):
+        _claim_output(out, config)
+        if not (out / run_store.DEMONSTRATION_FILE).is_file():
+            run_store.save_demonstration(out, experiment.time, experiment.demonstration,
+                                         experiment.tool_path(experiment.demonstration))
+        _run_pending(experiment, out, workers, progress, source)
+        if report:
+            from .report import write_report  # matplotlib only when a report is wanted
+
+            write_report(out)
+    return out
+
+
+def _pending_runs(out: Path, config: ExperimentConfig) -> list[tuple[str, int]]:
+    return [(m, s) for m in config.learner.methods for s in range(config.seeds)
+            if not run_store.is_finished(out, m, s)]
+
+
+def _is_finished(out: Path, config: ExperimentConfig, report: bool) -> bool:
+    """True when ``out`` holds this config's every run (and its report, if wanted)."""
+    if not _saved_config_matches(out, config):
+        return False
+    return not _pending_runs(out, config) and (not report or (out / "summary.json").is_file())
+
+
+def _run_pending(experiment: Experiment, out: Path, workers: int, progress: bool, source: Path) -> None:
+    config = experiment.config
+    pending = _pending_runs(out, config)
     bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
     bar.skip(bar.total - len(pending))
-    if workers <= 1:
+    # More processes than runs or cores would only cost start-up time and memory.
+    workers = max(1, min(workers, len(pending), os.cpu_count() or 1))
+    if workers == 1:
         for method, seed in pending:
             bar.advance(method, seed, *run_one(experiment, method, seed, out))
     else:
@@ -177,28 +205,29 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
             for future in as_completed(futures):
                 bar.advance(*futures[future], *future.result())
     bar.close()
-    if report:
-        from .report import write_report  # matplotlib only when a report is wanted
 
-        write_report(out)
-    return out
+
+def _saved_config_matches(out: Path, config: ExperimentConfig) -> bool:
+    """Whether ``out`` already holds this config: False when it holds none; raises
+    BadInput when it holds a different one (apart from where the folder is), so that a
+    rerun only resumes the same experiment."""
+    saved_path = out / run_store.CONFIG_FILE
+    if not saved_path.is_file():
+        return False
+    saved = yaml.safe_load(saved_path.read_text())
+    difference = first_difference(_without_output(saved), _without_output(config.model_dump(mode="json")))
+    if difference is not None:
+        key, there, here = difference
+        raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
+                       f"{here!r} now); choose another --out or remove the folder")
+    return True
 
 
 def _claim_output(out: Path, config: ExperimentConfig) -> None:
-    """Writes the resolved config into ``out``, or checks that the one there is the same
-    (apart from where the folder is), so that a rerun only resumes the same experiment."""
-    saved_path = out / run_store.CONFIG_FILE
-    resolved = config.model_dump(mode="json")
-    if saved_path.is_file():
-        saved = yaml.safe_load(saved_path.read_text())
-        difference = first_difference(_without_output(saved), _without_output(resolved))
-        if difference is not None:
-            key, there, here = difference
-            raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
-                           f"{here!r} now); choose another --out or remove the folder")
-    else:
-        out.mkdir(parents=True, exist_ok=True)
-        run_store.write_text_atomically(saved_path, dump_config(config))
+    """With the writer lock held: writes the resolved config into ``out`` unless the
+    same one is there, and removes what an interrupted writer left half-done."""
+    if not _saved_config_matches(out, config):
+        run_store.write_text_atomically(out / run_store.CONFIG_FILE, dump_config(config))
     run_store.remove_partial_runs(out)
 
 

@@ -10,23 +10,62 @@
 
 A run's folder is written under a temporary name and renamed when complete, so an
 interrupted experiment leaves only finished runs (and temporary folders, removed by the
-next run).
+next run that holds the folder's lock).
+
+One writer at a time: a process writes into DIR only while it holds the advisory lock
+``DIR/.writer.lock`` (:func:`writer_lock`, ``flock``). The kernel releases it when the
+holder exits in any way, kill -9 included, so a lock left by a dead process is simply
+taken over; the file's text only names the holder for the refusal message.
 """
 from __future__ import annotations
 
 import csv
+import fcntl
 import os
 import shutil
+import socket
+import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Iterator, Optional
 
 import numpy as np
+
+from .errors import BadInput
 
 RUNS_DIR = "runs"
 CONFIG_FILE = "config.yaml"
 DEMONSTRATION_FILE = "demonstration.npz"
+LOCK_FILE = ".writer.lock"
 _TEMPORARY_MARK = ".partial-"
+
+
+@contextmanager
+def writer_lock(out: Path) -> Iterator[None]:
+    """Holds DIR's writer lock for the block; raises BadInput at once, naming the holder,
+    when another process holds it. Creates DIR if needed."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise BadInput(f"{out}: is a file, not a results folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        fd = os.open(out / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise BadInput(f"{out}: cannot write the results folder: {exc.strerror}") from None
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.pread(fd, 500, 0).decode("utf-8", "replace").strip() or "another process"
+            raise BadInput(f"{out}: another run is writing this folder ({holder}); wait for it "
+                           f"to finish or choose another --out") from None
+        os.ftruncate(fd, 0)
+        started = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
+        os.pwrite(fd, f"pid {os.getpid()} on {socket.gethostname()} since {started}\n".encode(), 0)
+        yield
+    finally:
+        os.close(fd)  # closing the only descriptor releases the lock
 
 
 @dataclass(frozen=True)
@@ -60,7 +99,8 @@ def is_finished(out: Path, method: str, seed: int) -> bool:
 
 
 def remove_partial_runs(out: Path) -> None:
-    """Removes the temporary folders that an interrupted experiment left behind."""
+    """Removes the temporary folders that an interrupted experiment left behind. Call it
+    only while holding :func:`writer_lock`: another writer's folders are in progress."""
     for partial in (out / RUNS_DIR).glob(f"*/{_TEMPORARY_MARK}*"):
         shutil.rmtree(partial, ignore_errors=True)
 

@@ -11,12 +11,20 @@
 // that thread used last (rebuilt when it switches robots); passing a workspace in
 // allocates nothing per call.
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace pi2kcca {
+
+/// Limits of what a URDF may hold, checked before (size) or right after parsing, so that
+/// no input can exhaust memory or the stack: a robot description is kilobytes with tens
+/// of links, these are orders of magnitude beyond.
+inline constexpr std::size_t max_urdf_bytes = 16u << 20;  ///< 16 MiB of URDF text
+inline constexpr int max_urdf_links = 10'000;             ///< links in one model
+inline constexpr double max_urdf_offset = 1e6;            ///< |joint origin offset| in m
 
 /// URDF joint types that a chain may contain as moving joints (fixed joints are folded
 /// into the link frames; floating and planar joints are rejected).
@@ -83,8 +91,11 @@ class Robot {
   /// single leaf link below `base` that is reached through at least one moving joint
   /// (frames hung on the base by fixed joints alone, such as the UR5's "base", are not
   /// candidates); when there are several such leaves the error lists them.
-  /// Throws UrdfError for a missing file, malformed XML, an unknown base or tip, a tip
-  /// not below the base, or an unsupported joint type (floating, planar) on the chain.
+  /// Throws UrdfError for a missing file, a path with a NUL byte, a file that is not a
+  /// regular file or exceeds max_urdf_bytes, malformed XML, a model beyond max_urdf_links
+  /// or whose links form a cycle, names that are not UTF-8, an unknown base or tip, a tip
+  /// not below the base, an unsupported joint type (floating, planar) on the chain, a
+  /// non-finite or huge origin or axis, or a limit with lower > upper.
   static Robot from_urdf_file(const std::string& path, const std::string& base = "",
                               const std::string& tip = "");
   /// Same as from_urdf_file for URDF text.
