@@ -138,5 +138,84 @@ TEST(UrdfErrors, ChainWithoutMovingJoints) {
   expect_urdf_error([&] { Robot::from_urdf_string(xml); }, "moves");
 }
 
+// A serial chain of `joints` revolute joints l0 -> l1 -> ... -> l<joints>.
+std::string serial_chain(int joints) {
+  std::string links = "<link name='l0'/>", chain;
+  for (int i = 0; i < joints; ++i) {
+    const std::string parent = "l" + std::to_string(i), child = "l" + std::to_string(i + 1);
+    links += "<link name='" + child + "'/>";
+    chain += joint_xml("j" + std::to_string(i), "revolute", parent, child,
+                       "<origin xyz='0.001 0 0'/><axis xyz='0 0 1'/>" + kLimit);
+  }
+  return robot_xml(links, chain);
+}
+
+TEST(UrdfLimits, LongChainIsConvertedWithoutRecursion) {
+  // 9000 joints overflowed the stack of the recursive conversion; the explicit stack
+  // handles them, and FK at q = 0 is the sum of the offsets along x.
+  const Robot robot = Robot::from_urdf_string(serial_chain(9000));
+  EXPECT_EQ(robot.n_joints(), 9000);
+  EXPECT_NEAR(robot.fk_position(Eigen::VectorXd::Zero(9000)).x(), 9.0, 1e-9);
+}
+
+TEST(UrdfLimits, ModelBeyondTheLinkLimitIsRefused) {
+  expect_urdf_error([] { Robot::from_urdf_string(serial_chain(max_urdf_links)); },
+                    "more than the 10000 a model may have");
+}
+
+TEST(UrdfLimits, TextBeyondTheSizeLimitIsRefusedBeforeParsing) {
+  const std::string huge = robot_xml("<link name='a'/>", "") + std::string(max_urdf_bytes, ' ');
+  expect_urdf_error([&] { Robot::from_urdf_string(huge); }, "too large for a URDF");
+}
+
+TEST(UrdfErrors, CycleOfLinksIsRefused) {
+  // The SCARA's first joint hung on its tool: from link1 the links go round in a cycle.
+  std::ifstream file(test::robot_file("scara"));
+  std::string xml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  xml.replace(xml.find("<parent link=\"base_link\"/>"), 26, "<parent link=\"tool0\"/>");
+  expect_urdf_error([&] { Robot::from_urdf_string(xml, "link1"); }, "the links form a cycle");
+}
+
+TEST(UrdfErrors, DevicesDirectoriesAndNulPathsAreRefused) {
+  expect_urdf_error([] { Robot::from_urdf_file("/dev/zero"); }, "/dev/zero: not a regular file");
+  expect_urdf_error([] { Robot::from_urdf_file("/tmp"); }, "/tmp: not a regular file");
+  expect_urdf_error([] { Robot::from_urdf_file(test::robot_file("scara") + std::string(1, '\0') + "x"); },
+                    "NUL byte");
+}
+
+TEST(UrdfErrors, NamesThatAreNotUtf8AreRefused) {
+  const std::string xml = robot_xml("<link name='a'/><link name='b\xE9'/>",
+                                    joint_xml("j", "revolute", "a", "b\xE9", "<axis xyz='0 0 1'/>" + kLimit));
+  expect_urdf_error([&] { Robot::from_urdf_string(xml); }, "link name 'b\\xE9' is not UTF-8 text");
+}
+
+TEST(UrdfErrors, LimitsAndGeometryThatGiveNoFiniteKinematics) {
+  const auto one_joint = [](const std::string& inner) {
+    return robot_xml("<link name='a'/><link name='b'/>", joint_xml("j", "revolute", "a", "b", inner));
+  };
+  const std::string axis = "<axis xyz='0 0 1'/>";
+  expect_urdf_error([&] { Robot::from_urdf_string(one_joint(axis + "<limit lower='1' upper='-1' velocity='1' effort='0'/>")); },
+                    "joint 'j' has limit lower = 1.000000 above upper = -1.000000");
+  expect_urdf_error([&] { Robot::from_urdf_string(one_joint(axis + "<limit lower='-1' upper='1' velocity='-1' effort='0'/>")); },
+                    "negative or NaN velocity limit");
+  expect_urdf_error([&] { Robot::from_urdf_string(one_joint("<origin xyz='1e300 0 0'/>" + axis + kLimit)); },
+                    "origin offset beyond");
+  expect_urdf_error([&] { Robot::from_urdf_string(one_joint("<axis xyz='1e300 1e300 0'/>" + kLimit)); },
+                    "has a zero, huge or non-finite axis");
+}
+
+TEST(UrdfKinematics, OverflowingJointValuesAreAnError) {
+  // Two prismatic joints pushed to 1e308 each: the tool point would be inf.
+  const std::string slide = "<axis xyz='1 0 0'/><limit lower='-1' upper='1' velocity='1' effort='0'/>";
+  const Robot robot = Robot::from_urdf_string(robot_xml(
+      "<link name='a'/><link name='b'/><link name='c'/>",
+      joint_xml("s1", "prismatic", "a", "b", slide) + joint_xml("s2", "prismatic", "b", "c", slide)));
+  const Eigen::Vector2d q(1e308, 1e308);
+  EXPECT_THROW(robot.fk_position(q), InvalidArgument);
+  EXPECT_THROW(robot.fk_frame(q), InvalidArgument);
+  EXPECT_THROW(robot.jacobian(q), InvalidArgument);  // KDL refers it to the tool point
+  EXPECT_TRUE(robot.fk_position(Eigen::Vector2d(1.0, 2.0)).isApprox(Eigen::Vector3d(3, 0, 0)));
+}
+
 }  // namespace
 }  // namespace pi2kcca

@@ -7,13 +7,22 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import NoReturn
 
 from . import commands
 from .errors import BadInput
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """Bad arguments are reported like every other bad input: one line, exit code 2
+    (argparse's own report is the whole usage text); ``--help`` still shows it."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="pi2kcca-cli",
         description="Robot motor skills from one demonstration: DMPs improved by PI2, PI2-CMA "
         "and PI2-KCCA. Exit codes: 0 done, 2 bad input, 1 other errors.")
