@@ -188,15 +188,20 @@ def load_config(path: Path | str) -> ExperimentConfig:
     """Reads and validates a config file; raises ConfigError (a BadInput) naming the file
     and the key path of the first problem."""
     path = Path(path)
+    return parse_config(load_yaml(path), path)
+
+
+def load_yaml(path: Path) -> Any:
+    """The YAML data of a file; raises ConfigError naming the file on unreadable files
+    and bad syntax."""
     try:
-        data = yaml.load(path.read_text(), Loader=_YamlLoader)
+        return yaml.load(path.read_text(), Loader=_YamlLoader)
     except OSError as exc:
         raise ConfigError(path, None, f"cannot read: {exc.strerror}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}: " if mark else ""
         raise ConfigError(path, None, f"{where}invalid YAML: {getattr(exc, 'problem', exc)}") from None
-    return parse_config(data, path)
 
 
 def parse_config(data: Any, path: Path) -> ExperimentConfig:

@@ -9,10 +9,8 @@ of workers or on which runs were already finished when an experiment is resumed.
 """
 from __future__ import annotations
 
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
-from time import perf_counter
 from typing import Any, Optional, Sequence, Union
 
 import numpy as np
@@ -123,25 +121,10 @@ def run_seed(seed: int) -> int:
     return int(np.random.SeedSequence([seed]).generate_state(1)[0])
 
 
-def run_one(experiment: Experiment, method: str, seed: int, out: Path) -> tuple[float, float]:
-    """Runs and saves one (method, seed); returns (final cost, seconds)."""
-    started = perf_counter()
+def compute_run(experiment: Experiment, method: str, seed: int) -> run_store.RunFiles:
+    """Runs one (method, seed) and returns its files without writing them."""
     history = experiment.learner(method).run(seed=run_seed(seed))
-    run_store.save_run(out, method, seed, history, experiment.tool_path(history.final["position"]))
-    return float(history.cost[-1]), perf_counter() - started
-
-
-# One Experiment per worker process, built once by the pool's initializer.
-_worker_experiment: Optional[Experiment] = None
-
-
-def _init_worker(config: ExperimentConfig, source: Path) -> None:
-    global _worker_experiment
-    _worker_experiment = build(config, source)
-
-
-def _run_in_worker(method: str, seed: int, out: Path) -> tuple[float, float]:
-    return run_one(_worker_experiment, method, seed, out)
+    return run_store.run_files(history, experiment.tool_path(history.final["position"]))
 
 
 def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional[Sequence[str]] = None,
@@ -161,27 +144,38 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
                                    updates=updates, output=str(out))
     experiment = build(config, source)
-    _claim_output(out, config)
-    run_store.save_demonstration(out, experiment.time, experiment.demonstration,
-                                 experiment.tool_path(experiment.demonstration))
-    pending = [(m, s) for m in config.learner.methods for s in range(config.seeds)
-               if not run_store.is_finished(out, m, s)]
+    pending = open_results(experiment, out)
+    from .backends import run_local  # built on this module
+    from .run_tasks import make_tasks
+
     bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
     bar.skip(bar.total - len(pending))
-    if workers <= 1:
-        for method, seed in pending:
-            bar.advance(method, seed, *run_one(experiment, method, seed, out))
-    else:
-        with ProcessPoolExecutor(workers, initializer=_init_worker, initargs=(config, source)) as pool:
-            futures = {pool.submit(_run_in_worker, m, s, out): (m, s) for m, s in pending}
-            for future in as_completed(futures):
-                bar.advance(*futures[future], *future.result())
+
+    def write(_: str, finished: list) -> None:
+        for run in finished:
+            run_store.write_run(out, run.method, run.seed, run.files)
+            bar.advance(run.method, run.seed, run.files.final_cost, run.seconds)
+
+    # One run per task: the runs of one config are few enough that shipping each costs
+    # nothing next to its time, and progress shows each run.
+    run_local(make_tasks(str(out), config, source, pending, 1), workers, write)
     bar.close()
     if report:
         from .report import write_report  # matplotlib only when a report is wanted
 
         write_report(out)
     return out
+
+
+def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
+    """Claims ``out`` for the experiment (a new folder, or one of the same config to
+    resume) and returns the (method, seed) runs not finished there yet."""
+    config = experiment.config
+    _claim_output(out, config)
+    run_store.save_demonstration(out, experiment.time, experiment.demonstration,
+                                 experiment.tool_path(experiment.demonstration))
+    return [(m, s) for m in config.learner.methods for s in range(config.seeds)
+            if not run_store.is_finished(out, m, s)]
 
 
 def _claim_output(out: Path, config: ExperimentConfig) -> None:

@@ -88,16 +88,36 @@ def history_columns(history: Any) -> dict[str, list]:
     return columns
 
 
-def save_run(out: Path, method: str, seed: int, history: Any, tool: Optional[np.ndarray]) -> Path:
-    """Writes one run's files atomically; returns its folder."""
+@dataclass(frozen=True)
+class RunFiles:
+    """One run's content as plain data (picklable), ready to be written: what a worker
+    process or a cluster node sends back to the one process that writes the folder."""
+
+    columns: dict[str, list]         # history.csv
+    arrays: dict[str, np.ndarray]    # history.npz
+    final: dict[str, np.ndarray]     # final.npz
+
+    @property
+    def final_cost(self) -> float:
+        return self.columns["cost"][-1]
+
+
+def run_files(history: Any, tool: Optional[np.ndarray]) -> RunFiles:
+    """The files of a core History (and the tool path of its final movement)."""
+    arrays = {"weights": np.asarray(history.weights), "pcm": np.asarray(history.pcm)}
+    return RunFiles(history_columns(history), arrays, _final_arrays(history.final, tool))
+
+
+def write_run(out: Path, method: str, seed: int, files: RunFiles) -> Path:
+    """Writes one run's files under a temporary name, then renames the folder; returns it."""
     final_dir = run_dir(out, method, seed)
     final_dir.parent.mkdir(parents=True, exist_ok=True)
     partial = final_dir.parent / f"{_TEMPORARY_MARK}{final_dir.name}-{os.getpid()}"
     shutil.rmtree(partial, ignore_errors=True)
     partial.mkdir()
-    _write_csv(partial / "history.csv", history_columns(history))
-    np.savez(partial / "history.npz", weights=history.weights, pcm=history.pcm)
-    np.savez(partial / "final.npz", **_final_arrays(history.final, tool))
+    _write_csv(partial / "history.csv", files.columns)
+    np.savez(partial / "history.npz", **files.arrays)
+    np.savez(partial / "final.npz", **files.final)
     os.rename(partial, final_dir)
     return final_dir
 
