@@ -9,7 +9,8 @@ computes, a retried task gives the very same runs.
 from __future__ import annotations
 
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from typing import Any, Callable, Optional, Sequence
+from contextlib import contextmanager
+from typing import Any, Callable, Iterator, Optional, Sequence
 
 from .errors import BadInput
 from .run_tasks import FinishedRun, Task, execute
@@ -41,18 +42,12 @@ def import_ray() -> Any:
     return ray
 
 
-def ray_workers(address: Optional[str], workers: int) -> int:
-    """CPUs of the cluster that ``run_ray`` will use (for sizing tasks); starts nothing."""
-    ray = import_ray()
-    if ray.is_initialized():
-        return int(ray.cluster_resources().get("CPU", 1))
-    return workers if address is None else 0
-
-
-def run_ray(tasks: Sequence[Task], address: Optional[str], workers: int, deliver: Deliver) -> None:
-    """Executes tasks on a Ray cluster: the one this process is already connected to,
-    the one at ``address`` ("auto" or HOST:PORT), or, with no address, a local one of
-    ``workers`` CPUs started here and stopped at the end. One CPU per task."""
+@contextmanager
+def ray_session(address: Optional[str], workers: int) -> Iterator[int]:
+    """Connects to a Ray cluster for the ``with`` block and yields its number of CPUs:
+    the cluster this process is already connected to, the one at ``address`` ("auto" or
+    HOST:PORT), or, with no address, a local one of ``workers`` CPUs started here and
+    stopped at the end."""
     ray = import_ray()
     started_here = not ray.is_initialized()
     if started_here:
@@ -62,11 +57,17 @@ def run_ray(tasks: Sequence[Task], address: Optional[str], workers: int, deliver
         except (ConnectionError, ValueError) as exc:
             raise BadInput(f"--address {address}: cannot connect to a Ray cluster: {exc}") from None
     try:
-        remote = ray.remote(num_cpus=1, max_retries=RAY_TASK_RETRIES, retry_exceptions=False)(execute)
-        pending = [remote.remote(task) for task in tasks]
-        while pending:
-            done, pending = ray.wait(pending, num_returns=1)
-            deliver(*ray.get(done[0]))
+        yield int(ray.cluster_resources().get("CPU", 1))
     finally:
         if started_here:
             ray.shutdown()
+
+
+def run_ray(tasks: Sequence[Task], deliver: Deliver) -> None:
+    """Executes tasks on the connected Ray cluster (``ray_session``), one CPU each."""
+    ray = import_ray()
+    remote = ray.remote(num_cpus=1, max_retries=RAY_TASK_RETRIES, retry_exceptions=False)(execute)
+    pending = [remote.remote(task) for task in tasks]
+    while pending:
+        done, pending = ray.wait(pending, num_returns=1)
+        deliver(*ray.get(done[0]))

@@ -174,6 +174,11 @@ def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
     _claim_output(out, config)
     run_store.save_demonstration(out, experiment.time, experiment.demonstration,
                                  experiment.tool_path(experiment.demonstration))
+    return pending_runs(config, out)
+
+
+def pending_runs(config: ExperimentConfig, out: Path) -> list[tuple[str, int]]:
+    """The (method, seed) runs of ``config`` not finished in ``out``."""
     return [(m, s) for m in config.learner.methods for s in range(config.seeds)
             if not run_store.is_finished(out, m, s)]
 

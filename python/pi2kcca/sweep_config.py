@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Optional
 
-import yaml
 from pydantic import Field, ValidationError, ValidationInfo, field_validator
 
 from .config import ExperimentConfig, Method, Strict, load_config, load_yaml, parse_config
@@ -184,7 +183,8 @@ def _point(path: Path, where: str, values: dict[str, Any], base: ExperimentConfi
         config = parse_config(data, Path(sweep.base))
     except ConfigError as exc:
         setting = ", ".join(f"{key}={value!r}" for key, value in values.items())
-        key = f".{exc.location}" if exc.location in values else ""
+        varied = [k for k in values if exc.location and re.match(re.escape(k) + r"(?:$|[.\[])", exc.location)]
+        key = f".{varied[0]}" if varied else ""
         raise ConfigError(path, where + key, f"at {setting}: {exc.location or 'config'}: {exc.message}") from None
     return Point(name, dict(values), config)
 
@@ -213,6 +213,3 @@ def _value_text(value: Any) -> str:
         return "-".join(f"{k}_{_value_text(v)}" for k, v in value.items())
     return re.sub(r"[^A-Za-z0-9.+\-_]", "_", str(value))
 
-
-def dump_sweep(sweep: Sweep) -> str:
-    return yaml.safe_dump(sweep.describe(), sort_keys=False)
