@@ -34,6 +34,7 @@ if [[ ! -x $VENV/bin/python ]]; then
 fi
 "$VENV/bin/python" -m pip install -q --upgrade pip
 "$VENV/bin/python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" "cmake>=3.18" ninja
-# No build isolation: the build directory build/python is reused between installs.
-"$VENV/bin/python" -m pip install -q --no-build-isolation ".[test]"
+# No build isolation: the build directory build/python is reused between installs. The
+# extra "ray" (the sweep's distributed backend) is installed so that its tests run too.
+"$VENV/bin/python" -m pip install -q --no-build-isolation ".[test,ray]"
 echo "setup: ready ($VENV)"

@@ -173,3 +173,18 @@ def test_sweep_json_lists_the_points(local_sweep):
     saved = yaml.safe_load((out / "sweep.json").read_text())
     assert saved["parameters"] == ["learner.sigma", "learner.kcca.trate_max"]
     assert [p["name"] for p in saved["points"]] == [p.name for p in sweep.points]
+
+
+def test_the_template_is_valid_and_documents_every_key():
+    from pi2kcca.sweep_config import SeedsConfig, SweepConfig
+
+    path = CONFIGS / "sweeps" / "template.yaml"
+    assert len(load_sweep(path).points) == 4
+    text = path.read_text()
+    for key in list(SweepConfig.model_fields) + list(SeedsConfig.model_fields):
+        assert f"\n{key}:" in text or f"  {key}:" in text or f"# {key}:" in text, key
+
+
+def test_the_worked_example_is_valid():
+    sweep = load_sweep(CONFIGS / "sweeps" / "scara_kcca_thresholds.yaml")
+    assert sweep.runs == 9 * 2 * 30
