@@ -1,5 +1,5 @@
 """Subcommands of pi2kcca-cli; each module has ``register(subparsers)`` that sets
 ``handler`` on its parser."""
-from . import fit_demo, report, robot, run, table, validate
+from . import export, fit_demo, report, robot, run, table, validate
 
-ALL = [fit_demo, run, validate, report, table, robot]
+ALL = [fit_demo, run, validate, report, table, robot, export]
