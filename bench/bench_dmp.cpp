@@ -1,4 +1,4 @@
-// A batch of 10 rollouts × 6 DOF × 10 basis functions × 500 steps (DESIGN.md §6).
+// A batch of 10 rollouts × 6 DOF × 10 basis functions × 500 steps (docs/design.md §6).
 #include <cstdio>
 
 #include "pi2kcca/dmp.hpp"

@@ -1,5 +1,5 @@
 """Batch of 10 rollouts x 6 DOF x 10 basis functions x 500 steps: pi2kcca from Python
-beside the Python DMP libraries pydmps and movement_primitives (DESIGN.md §6).
+beside the Python DMP libraries pydmps and movement_primitives (docs/design.md §6).
 
 Run through bench/run.sh (it makes a venv with the peers). Prints per-batch times and
 the ratios; never part of the test verdict.

@@ -1,6 +1,6 @@
 // One PI²-CMA update (10 rollouts, UR5, 500 steps, Cartesian via-point) and whole
-// 100-update PI²-CMA and PI²-KCCA runs (DESIGN.md §6 targets: ≤ 50 µs per batch with
-// costs, ≤ 50 ms per PI²-KCCA run).
+// 100-update PI²-CMA and PI²-KCCA runs (targets in docs/design.md §6: ≤ 40 µs per batch
+// with costs, ≤ 10 ms per run).
 #include <algorithm>
 #include <cstdio>
 #include <utility>

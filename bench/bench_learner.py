@@ -1,5 +1,5 @@
 """One PI2-CMA update and a whole 100-update run on the UR5 (10 rollouts, 500 steps,
-Cartesian via-point), called from Python (DESIGN.md §6: <= 50 ms per run). The same
+Cartesian via-point), called from Python (docs/design.md §6: <= 10 ms per run). The same
 work as bench_learner.cpp, so the two show the cost of the Python call. Not a test."""
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 // Per-call times of UR5 forward kinematics and Jacobian (KDL behind pi2kcca::Robot).
-// Reference: DESIGN.md section 6 quotes KDL FK at about 0.45 us per UR5 call.
+// Reference: docs/design.md §6 quotes KDL FK at about 0.5 us per UR5 call.
 // Run through bench/run.sh, or alone:
 //   cmake -S . -B build/bench -DPI2KCCA_BUILD_BENCH=ON && cmake --build build/bench -j2
 //   build/bench/bench/bench_robot

@@ -1,4 +1,4 @@
-# System dependencies from Debian (see DESIGN.md §4). Included by the build and by the
+# System dependencies from Debian (docs/design.md §4). Included by the build and by the
 # installed package config, so a C++ user gets the same targets.
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.3 NO_MODULE)

@@ -1,5 +1,5 @@
 # Paper §4.1, Experiment 1: the SCARA passes one via-point.
-# Facts from DESIGN.md §5; every key is explained in template.yaml.
+# Facts from docs/design.md §5; every key is explained in template.yaml.
 #
 # Cost weights (the project's choice, not the paper's, and not tuned to its figures):
 #   acceleration 1      cost in rad²/s³ (Σ_dof ÿ²·dt); the demonstration's is ≈ 2.6e2.

@@ -1,5 +1,5 @@
 # Paper §4.2, Experiment 2: the SCARA passes two via-points, FK of joints (0.4, 0.2) and
-# (0.4, 0.8) (DESIGN.md §5), at 0.15 s and 0.23 s of the 0.5 s movement.
+# (0.4, 0.8) (docs/design.md §5), at 0.15 s and 0.23 s of the 0.5 s movement.
 # Cost weights as in scara_via_one.yaml (same meaning per via-point).
 name: scara_via_two
 robot:

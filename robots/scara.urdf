@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- SCARA of the PI2-KCCA paper, kinematics only (DESIGN.md section 5): q1 and q2 turn
+<!-- SCARA of the PI2-KCCA paper, kinematics only (docs/design.md §5): q1 and q2 turn
      about z with link lengths l1 = l2 = 0.10 m, q3 rolls the tool about its own vertical
      axis (the tool point stays put), q4 slides the tool down (along -z). At q = 0 the
      tool point, the origin of tool0, is at (0.20, 0, 0) m in base_link.

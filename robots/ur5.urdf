@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Universal Robots UR5, kinematics only (DESIGN.md section 5), with the link and joint
+<!-- Universal Robots UR5, kinematics only (docs/design.md §5), with the link and joint
      names and joint origins of ur_description. DH parameters (m): d1 = 0.089159,
      a2 = -0.425, a3 = -0.39225, d4 = 0.10915, d5 = 0.09465, d6 = 0.0823.
      base_link, the root and the default chain base, is the DH base frame; "base" is

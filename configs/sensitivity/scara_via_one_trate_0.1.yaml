@@ -2,7 +2,7 @@
 # Trate thresholds of 0.1, so that the guidance acts far more often than with the paper's
 # 0.4 / 0.2. Only PI2-CMA and PI2-KCCA are compared.
 # Paper §4.1, Experiment 1: the SCARA passes one via-point.
-# Facts from DESIGN.md §5; every key is explained in template.yaml.
+# Facts from docs/design.md §5; every key is explained in template.yaml.
 #
 # Cost weights (the project's choice, not the paper's, and not tuned to its figures):
 #   acceleration 1      cost in rad²/s³ (Σ_dof ÿ²·dt); the demonstration's is ≈ 2.6e2.

@@ -1,4 +1,4 @@
-// Gaussian kernels and their centring (paper §3.2; DESIGN §2 "KCCA").
+// Gaussian kernels and their centring (paper §3.2; docs/design.md §2 "KCCA").
 #include "pi2kcca/gaussian_kernel.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // KCCA front door: input checks, kernels, the chosen solver, transform and correlations
-// (paper §3.2, eqs. 10–14; DESIGN §2 "KCCA").
+// (paper §3.2, eqs. 10–14; docs/design.md §2 "KCCA").
 #include "pi2kcca/kcca.hpp"
 
 #include <cmath>

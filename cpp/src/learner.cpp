@@ -1,4 +1,4 @@
-// The learning loop shared by PI², PI²-CMA, PI^BB and PI²-KCCA (DESIGN.md §2).
+// The learning loop shared by PI², PI²-CMA, PI^BB and PI²-KCCA (docs/design.md §2).
 #include "pi2kcca/learner.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the robot tests: the packaged URDFs and independent closed-form kinematics
-// of the SCARA and the UR5 (written from DESIGN.md section 5, not from the URDFs).
+// of the SCARA and the UR5 (written from docs/design.md §5, not from the URDFs).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>

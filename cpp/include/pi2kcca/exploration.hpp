@@ -1,5 +1,5 @@
 #pragma once
-// Per-DOF Gaussian exploration of the DMP weights (PI², DESIGN.md §2): ε_d ~ N(0, Σ_d),
+// Per-DOF Gaussian exploration of the DMP weights (PI², docs/design.md §2): ε_d ~ N(0, Σ_d),
 // drawn once per rollout (default) or afresh at every time step (the paper's ε_{t,k}).
 #include <Eigen/Core>
 #include <random>

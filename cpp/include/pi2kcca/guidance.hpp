@@ -1,5 +1,5 @@
 #pragma once
-// PI²-KCCA (paper §3.3, Fig. 2; DESIGN.md §2 "PCM and guidance"): after each update the
+// PI²-KCCA (paper §3.3, Fig. 2; docs/design.md §2 "PCM and guidance"): after each update the
 // cost-decrease rate Trate decides whether the update's noise is recorded into the PCM
 // (Trate > Trate_max), whether the next update's noise is guided by it (Trate < Trate_min
 // and a PCM exists), or neither.
@@ -30,7 +30,8 @@
 
 namespace pi2kcca {
 
-/// Options of PI²-KCCA's recording and guidance; defaults from the paper (§3.3) and DESIGN.md.
+/// Options of PI²-KCCA's recording and guidance; defaults from the paper (§3.3) and
+/// docs/design.md §2.
 struct KccaGuidanceOptions {
   double trate_max = 0.4;   ///< record an update's noise when its Trate > trate_max (+inf: never)
   double trate_min = 0.2;   ///< guide the next update when Trate < trate_min (−inf: never)

@@ -1,5 +1,5 @@
 #pragma once
-// Regularised kernel canonical correlation analysis (paper §3.2, eqs. 10–14; DESIGN §2).
+// Regularised kernel canonical correlation analysis (paper §3.2, eqs. 10–14; docs/design.md §2).
 //
 // Two views X (n × p) and Y (n × q) of n paired samples (rows). Each view gets a Gaussian
 // kernel with its own width and is centred (K̃ = HKH). The paper's eq. 14 is degenerate

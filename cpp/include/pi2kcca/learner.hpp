@@ -1,5 +1,5 @@
 #pragma once
-// Reinforcement learning of DMP weights: PI², PI²-CMA, PI^BB, PI²-KCCA (DESIGN.md §2). One call runs
+// Reinforcement learning of DMP weights: PI², PI²-CMA, PI^BB, PI²-KCCA (docs/design.md §2). One call runs
 // a whole learning run in C++; the History holds everything a report needs.
 #include <Eigen/Core>
 #include <cstdint>

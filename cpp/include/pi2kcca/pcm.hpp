@@ -1,7 +1,7 @@
 #pragma once
 // The pseudo covariance matrix (PCM, paper eq. 9) of the recorded exploration noise: a
 // KCCA fit (eqs. 10–14) between the reference joint and each other joint, with a held-out
-// test of whether the coupling generalises (DESIGN.md §2 "PCM and guidance").
+// test of whether the coupling generalises (docs/design.md §2 "PCM and guidance").
 //
 // Split: the recorded rollouts with even id train, those with odd id test. Training keeps
 // the multiplicities of the resampling (they carry the PI² probabilities); the test uses

@@ -1,5 +1,5 @@
 #pragma once
-// The perturbations PI²-KCCA records (paper §3.2; DESIGN.md §2 "PCM and guidance"): when an
+// The perturbations PI²-KCCA records (paper §3.2; docs/design.md §2 "PCM and guidance"): when an
 // update lowered the cost fast (Trate > Trate_max), the noise of its rollouts is kept,
 // resampled in proportion to the PI² probabilities so that the set reflects what worked.
 #include <Eigen/Core>

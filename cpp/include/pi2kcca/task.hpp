@@ -1,5 +1,5 @@
 #pragma once
-// Via-point tasks and their costs (paper eq. 4; DESIGN.md §2 "Task cost").
+// Via-point tasks and their costs (paper eq. 4; docs/design.md §2 "Task cost").
 #include <Eigen/Core>
 #include <array>
 #include <functional>
