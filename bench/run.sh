@@ -12,7 +12,7 @@ VENV=build/bench-venv
 [[ -x $VENV/bin/python ]] || python3 -m venv "$VENV"
 "$VENV/bin/python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" numpy
 "$VENV/bin/python" -m pip install -q -r bench/requirements.txt
-"$VENV/bin/python" -m pip install -q --no-build-isolation .
+"$VENV/bin/python" -m pip install -q --no-build-isolation ".[ray]"
 # One thread each: the targets are single-core numbers.
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 for script in bench/bench_*.py; do
