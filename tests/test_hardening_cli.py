@@ -7,7 +7,7 @@ import os
 import pytest
 
 from conftest import CONFIGS
-from pi2kcca import experiment
+from pi2kcca import backends
 from pi2kcca.cli import main
 
 
@@ -39,9 +39,8 @@ class RecordingPool:
 
     workers: list[int] = []
 
-    def __init__(self, workers, initializer, initargs):
+    def __init__(self, workers):
         RecordingPool.workers.append(workers)
-        initializer(*initargs)
 
     def __enter__(self):
         return self
@@ -64,7 +63,7 @@ def run_tiny(out, seeds: int) -> int:
 
 def test_workers_are_capped_to_the_pending_runs_and_the_cores(tmp_path, monkeypatch):
     RecordingPool.workers = []
-    monkeypatch.setattr(experiment, "ProcessPoolExecutor", RecordingPool)
+    monkeypatch.setattr(backends, "ProcessPoolExecutor", RecordingPool)
     assert run_tiny(tmp_path / "one", seeds=1) == 0
     assert RecordingPool.workers == []  # one pending run: no pool at all
     assert run_tiny(tmp_path / "three", seeds=3) == 0

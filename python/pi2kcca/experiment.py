@@ -9,11 +9,8 @@ of workers or on which runs were already finished when an experiment is resumed.
 """
 from __future__ import annotations
 
-import os
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
-from time import perf_counter
 from typing import Any, Optional, Sequence, Union
 
 import numpy as np
@@ -124,25 +121,10 @@ def run_seed(seed: int) -> int:
     return int(np.random.SeedSequence([seed]).generate_state(1)[0])
 
 
-def run_one(experiment: Experiment, method: str, seed: int, out: Path) -> tuple[float, float]:
-    """Runs and saves one (method, seed); returns (final cost, seconds)."""
-    started = perf_counter()
+def compute_run(experiment: Experiment, method: str, seed: int) -> run_store.RunFiles:
+    """Runs one (method, seed) and returns its files without writing them."""
     history = experiment.learner(method).run(seed=run_seed(seed))
-    run_store.save_run(out, method, seed, history, experiment.tool_path(history.final["position"]))
-    return float(history.cost[-1]), perf_counter() - started
-
-
-# One Experiment per worker process, built once by the pool's initializer.
-_worker_experiment: Optional[Experiment] = None
-
-
-def _init_worker(config: ExperimentConfig, source: Path) -> None:
-    global _worker_experiment
-    _worker_experiment = build(config, source)
-
-
-def _run_in_worker(method: str, seed: int, out: Path) -> tuple[float, float]:
-    return run_one(_worker_experiment, method, seed, out)
+    return run_store.run_files(history, experiment.tool_path(history.final["position"]))
 
 
 def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional[Sequence[str]] = None,
@@ -162,14 +144,25 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
                                    updates=updates, output=str(out))
     experiment = build(config, source)
-    if _is_finished(out, config, report):
+    if is_finished(out, config, report):
         return out  # nothing to do, so nothing is written (a read-only folder reruns fine)
     with run_store.writer_lock(out):
-        _claim_output(out, config)
-        if not (out / run_store.DEMONSTRATION_FILE).is_file():
-            run_store.save_demonstration(out, experiment.time, experiment.demonstration,
-                                         experiment.tool_path(experiment.demonstration))
-        _run_pending(experiment, out, workers, progress, source)
+        pending = open_results(experiment, out)
+        from .backends import run_local  # built on this module
+        from .run_tasks import make_tasks
+
+        bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
+        bar.skip(bar.total - len(pending))
+
+        def write(_: str, finished: list) -> None:
+            for run in finished:
+                run_store.write_run(out, run.method, run.seed, run.files)
+                bar.advance(run.method, run.seed, run.files.final_cost, run.seconds)
+
+        # One run per task: the runs of one config are few enough that shipping each costs
+        # nothing next to its time, and progress shows each run.
+        run_local(make_tasks(str(out), config, source, pending, 1), workers, write)
+        bar.close()
         if report:
             from .report import write_report  # matplotlib only when a report is wanted
 
@@ -177,34 +170,30 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     return out
 
 
-def _pending_runs(out: Path, config: ExperimentConfig) -> list[tuple[str, int]]:
+def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
+    """Claims ``out`` for the experiment (a new folder, or one of the same config to
+    resume) and returns the (method, seed) runs not finished there yet. Call it while
+    holding ``run_store.writer_lock(out)``."""
+    config = experiment.config
+    _claim_output(out, config)
+    if not (out / run_store.DEMONSTRATION_FILE).is_file():
+        run_store.save_demonstration(out, experiment.time, experiment.demonstration,
+                                     experiment.tool_path(experiment.demonstration))
+    return pending_runs(config, out)
+
+
+def pending_runs(config: ExperimentConfig, out: Path) -> list[tuple[str, int]]:
+    """The (method, seed) runs of ``config`` not finished in ``out``."""
     return [(m, s) for m in config.learner.methods for s in range(config.seeds)
             if not run_store.is_finished(out, m, s)]
 
 
-def _is_finished(out: Path, config: ExperimentConfig, report: bool) -> bool:
-    """True when ``out`` holds this config's every run (and its report, if wanted)."""
+def is_finished(out: Path, config: ExperimentConfig, report: bool = True) -> bool:
+    """True when ``out`` holds this config's every run (and its report, if wanted);
+    reads only. Raises BadInput when ``out`` holds a different config."""
     if not _saved_config_matches(out, config):
         return False
-    return not _pending_runs(out, config) and (not report or (out / "summary.json").is_file())
-
-
-def _run_pending(experiment: Experiment, out: Path, workers: int, progress: bool, source: Path) -> None:
-    config = experiment.config
-    pending = _pending_runs(out, config)
-    bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
-    bar.skip(bar.total - len(pending))
-    # More processes than runs or cores would only cost start-up time and memory.
-    workers = max(1, min(workers, len(pending), os.cpu_count() or 1))
-    if workers == 1:
-        for method, seed in pending:
-            bar.advance(method, seed, *run_one(experiment, method, seed, out))
-    else:
-        with ProcessPoolExecutor(workers, initializer=_init_worker, initargs=(config, source)) as pool:
-            futures = {pool.submit(_run_in_worker, m, s, out): (m, s) for m, s in pending}
-            for future in as_completed(futures):
-                bar.advance(*futures[future], *future.result())
-    bar.close()
+    return not pending_runs(config, out) and (not report or (out / "summary.json").is_file())
 
 
 def _saved_config_matches(out: Path, config: ExperimentConfig) -> bool:
@@ -227,6 +216,7 @@ def _claim_output(out: Path, config: ExperimentConfig) -> None:
     """With the writer lock held: writes the resolved config into ``out`` unless the
     same one is there, and removes what an interrupted writer left half-done."""
     if not _saved_config_matches(out, config):
+        out.mkdir(parents=True, exist_ok=True)
         run_store.write_text_atomically(out / run_store.CONFIG_FILE, dump_config(config))
     run_store.remove_partial_runs(out)
 
