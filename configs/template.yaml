@@ -46,7 +46,11 @@ task:                         # costs of a rollout (paper eq. 4)
   joint_limit_weight: 0.0     # (≥ 0): weight of the squared joint-limit violation per step
 
 learner:                      # PI² and its variants
-  methods: [pi2, pi2-cma, pi2-kcca]   # any of pi2, pi2-cma, pi2bb, pi2-kcca, each once
+  methods: [pi2, pi2-cma, pi2-kcca]   # any of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-kcca-shuffled
+                              # (each once); pi2-kcca-shuffled is PI²-KCCA with the reference
+                              # joint's canonical variates permuted among the batch's rollouts
+                              # before they predict the other joints: the control that keeps the
+                              # guided noise's size and removes its link to joint 1
   rollouts: 10                # K rollouts per update (≥ 2)
   updates: 100                # updates per run (≥ 1)
   sigma: 10.0                 # initial exploration std of the weights: one value, or one per DOF
@@ -61,12 +65,17 @@ learner:                      # PI² and its variants
     min_relative_eigenvalue: 0.001   # eigenvalue floor relative to the largest, in [0, 1)
     min_eigenvalue: 1e-10     # absolute eigenvalue floor (> 0)
     max_eigenvalue: 1e12      # absolute eigenvalue ceiling (> min_eigenvalue)
-  kcca:                       # pi2-kcca: KCCA of the joints' noise and PCM guidance (§3)
+  kcca:                       # pi2-kcca(-shuffled): KCCA of the joints' noise and PCM guidance (§3)
     trate_max: 0.4            # Trate above this: record (fit KCCA, update the PCM)
     trate_min: 0.2            # Trate below this (≤ trate_max): guided exploration
-    n_max: 100                # most noise samples kept for KCCA (≥ 2)
-    kappa: 0.1                # KCCA regularisation κ (> 0)
+    n_max: 100                # most noise samples kept for KCCA (≥ 7: 3 train + 4 test)
+    kappa: 0.01               # KCCA regularisation κ (> 0), ridge n·κ
     reference_joint: 0        # index of the reference joint (the paper's joint 1)
+    significance: 0.05        # level of the held-out Fisher-z test of each coupling, in (0, 1)
+    recorded_steps: 10        # noise per_step: evenly spaced time steps recorded per update
+                              # (each adds `rollouts` samples weighted by that step's P)
+    diagnostic_permutations: 10   # dependence diagnostic: refits per coupling and PCM fit with
+                              # the joint's noise permuted within each update (0: none)
 
 seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
 output: ../results/template   # optional: results folder; default results/<name> in the

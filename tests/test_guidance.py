@@ -76,10 +76,28 @@ def test_other_methods_have_no_pcm(scara):
     [dict(kcca=dict(trate_maximum=0.4)), dict(kcca=dict(trate_min=0.5, trate_max=0.4)),
      dict(kcca=dict(n_max=3)), dict(kcca=dict(reference_joint=4)), dict(kcca=dict(kappa=0.0)),
      dict(kcca=dict(significance=0.0)), dict(kcca=dict(joint_width=-1.0)),
-     dict(noise="per_step"), dict(method="pi2-cma", kcca=dict(trate_max=0.4))],
+     dict(kcca=dict(recorded_steps=0)), dict(kcca=dict(diagnostic_permutations=-1)),
+     dict(method="pi2-cma", kcca=dict(trate_max=0.4))],
 )
 def test_bad_kcca_options_raise(scara, kwargs):
     dmp, task = scara
     kwargs.setdefault("method", "pi2-kcca")
     with pytest.raises(pi2kcca.InvalidArgument):
         pi2kcca.Learner(dmp, task, **kwargs)
+
+
+def test_per_step_guided_methods_store_the_dependence_diagnostic(scara):
+    dmp, task = scara
+    band = dict(trate_max=0.01, trate_min=0.01)  # per-step Trate stays near 0.01 here
+    for method in ("pi2-kcca", "pi2-kcca-shuffled"):
+        h = pi2kcca.Learner(dmp, task, method=method, sigma=20.0, updates=30, noise="per_step",
+                            kcca=band).run(0)
+        assert h.method == method and "record" in h.mode
+        d = h.dependence
+        n = len(d["update"])
+        assert n > 0 and d["permuted"].shape == (n, 10) and d["heldout"].shape == (n,)
+        assert set(d["joint"].tolist()) <= {1, 2, 3}
+        assert all(h.mode[u - 1] == "record" for u in d["update"])
+        assert ((np.abs(d["permuted"]) <= 1) & (np.abs(d["heldout"][:, None]) <= 1)).all()
+    cma = pi2kcca.Learner(dmp, task, method="pi2-cma", sigma=20.0, updates=2).run(0)
+    assert len(cma.dependence["update"]) == 0

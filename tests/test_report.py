@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from pi2kcca.statistics import curve_band, mann_whitney, mean_confidence_interval, reduction_rates, summarize
+from pi2kcca.statistics import bootstrap_interval, curve_band, mann_whitney, reduction_rates, summarize
 from pi2kcca.summary import via_step, verdict
 
 SAMPLE = [3.0, 1.0, 4.0, 1.5, 9.0, 2.6]
@@ -18,15 +18,14 @@ def test_summary_matches_numpy_and_scipy():
     assert s.mean == pytest.approx(x.mean()) and s.median == pytest.approx(np.median(x))
     assert s.std == pytest.approx(x.std(ddof=1))
     assert (s.q25, s.q75) == pytest.approx(tuple(np.percentile(x, [25, 75])))
-    low, high = stats.t.interval(0.95, df=5, loc=x.mean(), scale=stats.sem(x))
-    assert (s.ci_low, s.ci_high) == pytest.approx((low, high))
+    assert (s.ci_low, s.ci_high) == bootstrap_interval(x)
+    assert x.min() <= s.ci_low < x.mean() < s.ci_high <= x.max()
 
 
 def test_confidence_interval_edge_cases():
-    assert np.isnan(mean_confidence_interval(np.array([2.0]))).all()
-    assert mean_confidence_interval(np.array([2.0, 2.0, 2.0])) == (2.0, 2.0)
+    assert bootstrap_interval(np.array([2.0, 2.0, 2.0])) == (2.0, 2.0)
     single = summarize([5.0])
-    assert single.mean == 5.0 and np.isnan(single.std)
+    assert single.mean == 5.0 and np.isnan(single.std) and np.isnan(single.ci_low)
     with pytest.raises(ValueError):
         summarize([])
 

@@ -70,8 +70,8 @@ CmaOptions to_cma(const py::object& obj) {
 }
 
 KccaGuidanceOptions to_kcca(const py::object& obj, Method method) {
-  if (!obj.is_none() && method != Method::pi2_kcca)
-    throw InvalidArgument("kcca options are for method pi2-kcca, not " + method_name(method));
+  if (!obj.is_none() && !uses_guidance(method))
+    throw InvalidArgument("kcca options are for methods pi2-kcca and pi2-kcca-shuffled, not " + method_name(method));
   KccaGuidanceOptions k;
   OptionDict d(obj, "kcca");
   d.read("trate_max", k.trate_max);
@@ -82,6 +82,8 @@ KccaGuidanceOptions to_kcca(const py::object& obj, Method method) {
   d.read("reference_width", k.kcca.width_x);
   d.read("joint_width", k.kcca.width_y);
   d.read("significance", k.significance);
+  d.read("recorded_steps", k.recorded_steps);
+  d.read("diagnostic_permutations", k.diagnostic_permutations);
   d.finish();
   return k;
 }
@@ -91,6 +93,32 @@ Eigen::VectorXd to_sigma(const py::object& obj) {
   const py::array a = py::array::ensure(obj);
   if (a && a.ndim() == 0) return to_vector(a.attr("reshape")(1), "sigma");
   return to_vector(obj, "sigma");
+}
+
+// The dependence diagnostic as arrays, one row per (PCM fit, joint).
+py::dict dependence_arrays(const std::vector<DependenceCheck>& checks, int permutations) {
+  const auto n = static_cast<py::ssize_t>(checks.size());
+  py::array_t<int> update(n), joint(n);
+  py::array_t<double> heldout(n), permuted({n, static_cast<py::ssize_t>(permutations)});
+  py::array_t<bool> significant(n);
+  auto u = update.mutable_unchecked<1>(), j = joint.mutable_unchecked<1>();
+  auto r = heldout.mutable_unchecked<1>();
+  auto p = permuted.mutable_unchecked<2>();
+  auto s = significant.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    u(i) = checks[i].update;
+    j(i) = checks[i].joint;
+    r(i) = checks[i].heldout_correlation;
+    s(i) = checks[i].significant;
+    for (int k = 0; k < permutations; ++k) p(i, k) = checks[i].permuted[k];
+  }
+  py::dict out;
+  out["update"] = update;
+  out["joint"] = joint;
+  out["heldout"] = heldout;
+  out["significant"] = significant;
+  out["permuted"] = permuted;
+  return out;
 }
 
 py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& mats, Eigen::Index rows, Eigen::Index cols) {
@@ -173,6 +201,11 @@ void bind_learner(py::module_& m) {
         const Eigen::Index d = h.exploration.cols();
         return stack(h.pcm, d, d);
       })
+      .def_property_readonly("dependence", [](const History& h) {
+        const int permutations = h.dependence.empty() ? 0 : static_cast<int>(h.dependence.front().permuted.size());
+        return dependence_arrays(h.dependence, permutations);
+      }, "Dependence diagnostic per (PCM fit, joint): update, joint (0-based), heldout (the real\n"
+         "held-out correlation), significant, permuted (fits × permutations).")
       .def_readonly("log", &History::log)
       .def_property_readonly("final", [](const History& h) {
         py::dict out;
@@ -211,12 +244,12 @@ void bind_learner(py::module_& m) {
            py::arg("sigma") = 10.0, py::arg("noise") = "per_rollout", py::arg("h") = 10.0,
            py::arg("covariance") = "default", py::arg("decay") = 0.99, py::arg("reuse") = 0,
            py::arg("cma") = py::none(), py::arg("kcca") = py::none(),
-           "method: pi2 | pi2-cma | pi2bb | pi2-kcca; sigma: initial exploration std (scalar or\n"
+           "method: pi2 | pi2-cma | pi2bb | pi2-kcca | pi2-kcca-shuffled; sigma: initial exploration std (scalar or\n"
            "per DOF); noise: per_rollout | per_step; covariance: default | decay | adapt; cma: dict\n"
            "with learning_rate, min_relative_eigenvalue, min_eigenvalue, max_eigenvalue; kcca\n"
-           "(pi2-kcca only): dict with trate_max (0.4), trate_min (0.2), n_max (100),\n"
+           "(pi2-kcca, pi2-kcca-shuffled only): dict with trate_max (0.4), trate_min (0.2), n_max (100),\n"
            "reference_joint (0), kappa (0.01), reference_width and joint_width (0: median\n"
-           "heuristic), significance (0.05).")
+           "heuristic), significance (0.05), recorded_steps (10; per-step noise), diagnostic_permutations (10).")
       .def_property_readonly("method", [](const Learner& l) { return method_name(l.options().method); })
       .def(
           "run",

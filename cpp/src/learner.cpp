@@ -1,4 +1,4 @@
-// The learning loop shared by PI², PI²-CMA, PI^BB and PI²-KCCA (DESIGN.md §2).
+// The learning loop shared by PI², PI²-CMA, PI^BB and PI²-KCCA (docs/design.md §2).
 #include "pi2kcca/learner.hpp"
 
 #include <algorithm>
@@ -33,6 +33,7 @@ struct Workspace {
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
   Eigen::MatrixXd control;                    // control cost per step, steps × R
   Eigen::VectorXd probabilities;              // P̄_k of the rollouts the last update used
+  Eigen::MatrixXd step_probabilities;         // P(τ_{t,k}) of the last update (per-step guidance)
 };
 
 Eigen::VectorXd per_dof(const Eigen::VectorXd& sigma, int dofs) {
@@ -57,7 +58,11 @@ class Run {
         exploration_(per_dof(options.sigma, dmp.n_dofs()), dmp.n_basis()),
         theta_(dmp.weights().transpose()),
         gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
-    if (o_.method == Method::pi2_kcca) guidance_.emplace(o_.kcca, dofs_);
+    if (uses_guidance(o_.method)) {
+      KccaGuidanceOptions k = o_.kcca;
+      k.shuffle_reference = k.shuffle_reference || o_.method == Method::pi2_kcca_shuffled;
+      guidance_.emplace(k, dofs_, seed);
+    }
     task_.check(dofs_, grid_);
   }
 
@@ -82,6 +87,7 @@ class Run {
       h.trate[u - 1] = before != 0.0 ? (before - h.cost[u]) / before : 0.0;
       conclude_guidance(u, h);
     }
+    if (guidance_) h.dependence = guidance_->dependence();
     h.grid = grid_;
     dmp_.rollout_batch(grid_, theta_, h.final_trajectory);
     return h;
@@ -110,7 +116,14 @@ class Run {
       h.mode.push_back(ExplorationMode::random);
       return;
     }
-    h.mode.push_back(guidance_->conclude(u, h.trate[u - 1], batch_.eps, batch_.probabilities, h.log));
+    const Workspace& w = batch_;
+    if (o_.noise == NoiseMode::per_rollout) {
+      h.mode.push_back(guidance_->conclude(u, h.trate[u - 1], w.eps, w.probabilities, h.log));
+    } else {
+      std::vector<const Eigen::MatrixXd*> steps;
+      for (const Eigen::MatrixXd& e : w.eps_steps) steps.push_back(&e);
+      h.mode.push_back(guidance_->conclude(u, h.trate[u - 1], steps, w.step_probabilities, h.log));
+    }
     const std::optional<PseudoCovariance>& pcm = guidance_->pcm();
     h.pcm.push_back(pcm ? pcm->matrix : Eigen::MatrixXd());
     if (pcm) h.correlations.row(u - 1) = pcm->heldout_correlations().transpose();
@@ -141,7 +154,7 @@ class Run {
         costs.step(n, p, v, a);
       });
     } else {
-      sample_per_step(r_fresh);
+      sample_per_step(u, r_fresh, log);
       dmp_.rollout_mixture(grid_, w.mixture, w.trajectories);
       task_.evaluate(w.trajectories, grid_, dmp_.goal(), w.costs);
     }
@@ -153,16 +166,22 @@ class Run {
     return r_fresh;
   }
 
-  void sample_per_step(int r_fresh) {
+  // ε_{t,k} for every step (eqs. 4–6), guided step by step when PI²-KCCA asks for it,
+  // then the basis mixture of θ + ε_t at each step.
+  void sample_per_step(int u, int r_fresh, std::vector<std::string>& log) {
     Workspace& w = batch_;
     const int steps = grid_.n_steps();
     w.eps_steps.resize(steps);
     w.mixture.resize(static_cast<Eigen::Index>(r_fresh) * dofs_, steps);
-    const Eigen::MatrixXd theta_rep = theta_.replicate(1, r_fresh);
-    for (int n = 0; n < steps; ++n) {
-      exploration_.sample(rng_, r_fresh, w.eps_steps[n]);
-      w.mixture.col(n).noalias() = (theta_rep + w.eps_steps[n]).transpose() * grid_.basis_t.col(n);
+    for (int n = 0; n < steps; ++n) exploration_.sample(rng_, r_fresh, w.eps_steps[n]);
+    if (guidance_) {
+      std::vector<Eigen::MatrixXd*> batches;
+      for (Eigen::MatrixXd& e : w.eps_steps) batches.push_back(&e);
+      guidance_->explore(u, exploration_, batches, log);
     }
+    const Eigen::MatrixXd theta_rep = theta_.replicate(1, r_fresh);
+    for (int n = 0; n < steps; ++n)
+      w.mixture.col(n).noalias() = (theta_rep + w.eps_steps[n]).transpose() * grid_.basis_t.col(n);
   }
 
   void append_elites(int r_fresh, int r_total) {
@@ -219,6 +238,7 @@ class Run {
         episodic ? episode_probabilities(totals, o_.h) : time_averaged_probabilities(p);
     const int r_total = static_cast<int>(totals.size());
     w.probabilities = p_rollout;
+    if (guidance_ && o_.noise == NoiseMode::per_step) w.step_probabilities = p;
     keep_elites(totals, r_total);
 
     Eigen::MatrixXd eps_d(basis_, r_total);
@@ -299,7 +319,7 @@ class Run {
   Eigen::VectorXd gg_;     // gᵀg per step
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
-  std::optional<KccaGuidance> guidance_;  // PI²-KCCA only
+  std::optional<KccaGuidance> guidance_;  // the guided methods only
 };
 
 }  // namespace

@@ -10,7 +10,9 @@ Method parse_method(const std::string& name) {
   if (name == "pi2-cma") return Method::pi2_cma;
   if (name == "pi2bb") return Method::pi2bb;
   if (name == "pi2-kcca") return Method::pi2_kcca;
-  throw InvalidArgument("method must be one of pi2, pi2-cma, pi2bb, pi2-kcca; got '" + name + "'");
+  if (name == "pi2-kcca-shuffled") return Method::pi2_kcca_shuffled;
+  throw InvalidArgument("method must be one of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-kcca-shuffled; got '" +
+                        name + "'");
 }
 
 std::string method_name(Method method) {
@@ -19,9 +21,12 @@ std::string method_name(Method method) {
     case Method::pi2_cma: return "pi2-cma";
     case Method::pi2bb: return "pi2bb";
     case Method::pi2_kcca: return "pi2-kcca";
+    case Method::pi2_kcca_shuffled: return "pi2-kcca-shuffled";
   }
   return "?";
 }
+
+bool uses_guidance(Method method) { return method == Method::pi2_kcca || method == Method::pi2_kcca_shuffled; }
 
 void LearnerOptions::validate(int dofs) const {
   if (rollouts < 2) throw InvalidArgument("rollouts must be >= 2, got " + std::to_string(rollouts));
@@ -48,11 +53,7 @@ void LearnerOptions::validate(int dofs) const {
     throw InvalidArgument("cma.learning_rate must be in (0, 1], got " +
                           std::to_string(cma.learning_rate));
   cma.bounds.validate();
-  if (method == Method::pi2_kcca) {
-    if (noise != NoiseMode::per_rollout)
-      throw InvalidArgument("pi2-kcca needs noise per rollout: the PCM pairs one ε per joint and rollout");
-    kcca.validate(dofs);
-  }
+  if (uses_guidance(method)) kcca.validate(dofs);
 }
 
 }  // namespace pi2kcca

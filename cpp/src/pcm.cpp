@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "pi2kcca/checks.hpp"
@@ -45,6 +46,28 @@ JointCoupling fit_coupling(const Rollouts& train, const Rollouts& test, int refe
   const Eigen::VectorXd b = y_train.transpose() * c.model.train_v.col(0);
   c.direction = b.norm() > 0.0 ? Eigen::VectorXd(b.normalized()) : Eigen::VectorXd::Zero(b.size());
   return c;
+}
+
+// Split by id parity (see the file comment of pcm.hpp); the pointers refer into `rollouts`.
+template <typename Container>
+void split(const Container& rollouts, Rollouts& train, Rollouts& test) {
+  for (const RecordedRollout& r : rollouts) (r.id % 2 == 0 ? train : test).push_back(&r);
+}
+
+// A copy of the recorded samples with joint j's noise permuted among the samples of
+// each update.
+std::vector<RecordedRollout> permute_joint(const std::deque<RecordedRollout>& recorded, int joint,
+                                           std::mt19937_64& rng) {
+  std::vector<RecordedRollout> copy(recorded.begin(), recorded.end());
+  std::map<int, std::vector<size_t>> by_update;
+  for (size_t i = 0; i < copy.size(); ++i) by_update[copy[i].update].push_back(i);
+  for (auto& [update, members] : by_update) {
+    std::vector<size_t> source = members;
+    std::shuffle(source.begin(), source.end(), rng);
+    for (size_t i = 0; i < members.size(); ++i)
+      copy[members[i]].noise.col(joint) = recorded[source[i]].noise.col(joint);
+  }
+  return copy;
 }
 
 }  // namespace
@@ -97,7 +120,7 @@ std::optional<PseudoCovariance> fit_pseudo_covariance(const RecordedNoise& recor
     throw InvalidArgument("the PCM uses one canonical component; n_components must be 1, got " +
                           std::to_string(kcca.n_components));
   Rollouts train, test;
-  for (const RecordedRollout& r : recorded.rollouts()) (r.id % 2 == 0 ? train : test).push_back(&r);
+  split(recorded.rollouts(), train, test);
   if (static_cast<int>(train.size()) < pcm_min_train_rollouts ||
       static_cast<int>(test.size()) < pcm_min_test_rollouts)
     return std::nullopt;
@@ -119,6 +142,32 @@ std::optional<PseudoCovariance> fit_pseudo_covariance(const RecordedNoise& recor
     pcm.couplings[j] = std::move(c);
   }
   return pcm;
+}
+
+std::vector<DependenceCheck> dependence_diagnostic(const RecordedNoise& recorded, const PseudoCovariance& pcm,
+                                                   const KccaOptions& kcca, int permutations, int update,
+                                                   std::mt19937_64& rng) {
+  if (permutations < 1)
+    throw InvalidArgument("permutations must be >= 1, got " + std::to_string(permutations));
+  std::vector<DependenceCheck> checks;
+  for (const auto& coupling : pcm.couplings) {
+    if (!coupling) continue;
+    DependenceCheck check;
+    check.update = update;
+    check.joint = coupling->joint;
+    check.heldout_correlation = coupling->test.heldout_correlation;
+    check.significant = coupling->test.significant;
+    check.permuted.resize(permutations);
+    for (int p = 0; p < permutations; ++p) {
+      const std::vector<RecordedRollout> permuted = permute_joint(recorded.rollouts(), coupling->joint, rng);
+      Rollouts train, test;
+      split(permuted, train, test);
+      check.permuted[p] = fit_coupling(train, test, pcm.reference_joint, coupling->joint, kcca,
+                                       coupling->test.level).test.heldout_correlation;
+    }
+    checks.push_back(std::move(check));
+  }
+  return checks;
 }
 
 }  // namespace pi2kcca

@@ -35,13 +35,14 @@ RecordedNoise::RecordedNoise(int capacity) : capacity_(capacity) {
   if (capacity < 1) throw InvalidArgument("n_max must be >= 1, got " + std::to_string(capacity));
 }
 
-void RecordedNoise::record(const Eigen::MatrixXd& eps, const Eigen::VectorXd& probabilities, int dofs) {
+void RecordedNoise::record(const Eigen::MatrixXd& eps, const Eigen::VectorXd& probabilities, int dofs,
+                           int update) {
   const Eigen::Index rollouts = probabilities.size();
   require_shape(eps, -1, rollouts * dofs, "recorded noise");
   const std::vector<int> copies = proportional_allocation(probabilities, static_cast<int>(rollouts));
   for (Eigen::Index r = 0; r < rollouts; ++r) {
     if (copies[r] == 0) continue;
-    rollouts_.push_back({next_id_++, copies[r], eps.middleCols(r * dofs, dofs)});
+    rollouts_.push_back({next_id_++, update, copies[r], eps.middleCols(r * dofs, dofs)});
     n_pairs_ += copies[r];
   }
   while (n_pairs_ > capacity_) {

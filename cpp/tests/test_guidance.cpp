@@ -10,50 +10,12 @@
 #include "pi2kcca/gaussian_kernel.hpp"
 #include "pi2kcca/guidance.hpp"
 #include "pi2kcca/learner.hpp"
+#include "coupled_noise.hpp"
 #include "scara_task.hpp"
 
 using namespace pi2kcca;
 using namespace pi2kcca::testing;
 
-namespace {
-
-constexpr int kBasis = 10, kDofs = 3;
-constexpr double kSigma = 20.0;  // the SCARA fixture's exploration std
-
-// f(ε_ref) of the dependent training pairs: a saturating, reversed copy.
-Eigen::VectorXd coupling_function(const Eigen::VectorXd& eps_reference) {
-  return kSigma * (eps_reference.reverse() / kSigma).array().tanh().matrix();
-}
-
-// Rollouts whose joint 1 is f(ε_0) plus small noise when `dependent`; joint 2 is always
-// independent. Returns K × (R·D) noise in the learner's layout (column r·D + d).
-Eigen::MatrixXd coupled_noise(std::mt19937_64& rng, int rollouts, bool dependent) {
-  Eigen::MatrixXd eps(kBasis, rollouts * kDofs);
-  standard_normal(rng, eps);
-  eps *= kSigma;
-  if (!dependent) return eps;
-  for (int r = 0; r < rollouts; ++r)
-    eps.col(r * kDofs + 1) = coupling_function(eps.col(r * kDofs)) + 0.1 * eps.col(r * kDofs + 1);
-  return eps;
-}
-
-RecordedNoise record_uniformly(const Eigen::MatrixXd& eps) {
-  const int rollouts = static_cast<int>(eps.cols()) / kDofs;
-  RecordedNoise recorded(rollouts);
-  recorded.record(eps, Eigen::VectorXd::Constant(rollouts, 1.0 / rollouts), kDofs);
-  return recorded;
-}
-
-PseudoCovariance fitted_pcm(const Eigen::MatrixXd& eps) {
-  return *fit_pseudo_covariance(record_uniformly(eps), 0, KccaOptions{}, 0.05);
-}
-
-double pearson(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  const Eigen::ArrayXd da = a.array() - a.mean(), db = b.array() - b.mean();
-  return (da * db).sum() / std::sqrt(da.square().sum() * db.square().sum());
-}
-
-}  // namespace
 
 TEST(Recording, ProportionalAllocationIsLargestRemainder) {
   Eigen::VectorXd p(4);
@@ -247,9 +209,11 @@ TEST(Guidance, OptionsAreValidated) {
   KccaGuidanceOptions o;
   o.trate_min = -std::numeric_limits<double>::infinity();
   EXPECT_NO_THROW(o.validate(kDofs));
+  rejects([](auto& o) { o.recorded_steps = 0; });
+  rejects([](auto& o) { o.diagnostic_permutations = -1; });
   LearnerOptions per_step = scara_options(Method::pi2_kcca);
   per_step.noise = NoiseMode::per_step;
-  EXPECT_THROW(per_step.validate(4), InvalidArgument);
+  EXPECT_NO_THROW(per_step.validate(4));
 }
 
 // The paper's thresholds (0.4 / 0.2) come from its cost scale: on this fixture PI²-CMA's

@@ -203,11 +203,15 @@ class History:
     mode: list[Literal["random", "record", "guided"]]  # per update
     correlations: _Array  # (updates, dofs): held-out correlation of the PCM in force; NaN: none / reference
     pcm: _Array  # pi2-kcca: (updates, dofs, dofs), NaN before the first fit; other methods: (0, dofs, dofs)
+    # Dependence diagnostic, one row per (PCM fit, joint): update, joint (0-based), heldout,
+    # significant, permuted (rows × permutations): held-out correlation with joint j's noise
+    # permuted within each update.
+    dependence: dict[str, _Array]
     log: list[str]
     final: dict[str, _Array]
 
 class KccaGuidanceOptions(TypedDict, total=False):
-    """PI2-KCCA (method="pi2-kcca" only); any other key raises InvalidArgument."""
+    """PI2-KCCA (methods "pi2-kcca", "pi2-kcca-shuffled" only); any other key raises InvalidArgument."""
 
     trate_max: float  # record when Trate > trate_max (0.4)
     trate_min: float  # guide the next update when Trate < trate_min and a PCM exists (0.2)
@@ -217,13 +221,15 @@ class KccaGuidanceOptions(TypedDict, total=False):
     reference_width: float  # kernel width of the reference joint (0: median heuristic)
     joint_width: float  # kernel width of the other joint (0: median heuristic)
     significance: float  # level of the one-sided held-out Fisher-z test (0.05)
+    recorded_steps: int  # per-step noise: evenly spaced steps recorded per update (10)
+    diagnostic_permutations: int  # permuted refits per coupling and PCM fit (10; 0: none)
 
 class Learner:
     def __init__(
         self,
         dmp: Dmp,
         task: Task,
-        method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca"] = "pi2-cma",
+        method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled"] = "pi2-cma",
         rollouts: int = 10,
         updates: int = 100,
         dt: float = 0.001,

@@ -23,8 +23,10 @@ from pydantic import field_validator
 
 from .config_errors import ConfigError, format_pydantic_error
 
-METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca")
-Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca"]
+METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled")
+Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled"]
+# The methods that explore with KCCA guidance (and read learner.kcca).
+GUIDED_METHODS = ("pi2-kcca", "pi2-kcca-shuffled")
 PositiveFloat = Annotated[float, Field(gt=0)]
 NonNegativeFloat = Annotated[float, Field(ge=0)]
 Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
@@ -113,9 +115,12 @@ class CmaConfig(Strict):
 class KccaConfig(Strict):
     trate_max: float = Field(0.4, ge=0, le=1)
     trate_min: float = Field(0.2, ge=0, le=1)
-    n_max: int = Field(100, ge=2)
-    kappa: PositiveFloat = 0.1
+    n_max: int = Field(100, ge=7)
+    kappa: PositiveFloat = 0.01
     reference_joint: int = Field(0, ge=0)
+    significance: float = Field(0.05, gt=0, lt=1)
+    recorded_steps: int = Field(10, ge=1)
+    diagnostic_permutations: int = Field(10, ge=0, le=1000)
 
 
 class LearnerConfig(Strict):
@@ -275,6 +280,7 @@ def dump_config(config: ExperimentConfig) -> str:
 __all__ = [
     "ConfigError",
     "ExperimentConfig",
+    "GUIDED_METHODS",
     "METHODS",
     "dump_config",
     "load_config",

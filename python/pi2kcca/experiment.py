@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 
 from . import _core, run_store
-from .config import ExperimentConfig, dump_config, load_config
+from .config import GUIDED_METHODS, ExperimentConfig, dump_config, load_config
 from .config_errors import ConfigError, format_location
 from .demonstration import build_demonstration
 from .errors import BadInput
@@ -48,8 +48,8 @@ class Experiment:
     def learner(self, method: str) -> Any:
         settings = self.config.learner
         sigma = settings.sigma[0] if len(settings.sigma) == 1 else list(settings.sigma)
-        # The KCCA settings mean something to pi2-kcca only.
-        kcca = {"kcca": settings.kcca.model_dump()} if method == "pi2-kcca" else {}
+        # The KCCA settings mean something to the guided methods only.
+        kcca = {"kcca": settings.kcca.model_dump()} if method in GUIDED_METHODS else {}
         return _core.Learner(
             self.dmp, self.task, method=method, rollouts=settings.rollouts,
             updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,

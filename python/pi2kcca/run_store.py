@@ -4,7 +4,9 @@
     DIR/demonstration.npz              time, position (steps × dofs), tool (steps × 3)
     DIR/runs/<method>/seed_<k>/
         history.csv                    one row per update (row 0: before learning)
-        history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs)
+        history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs),
+                                       dependence_* (the guided methods' dependence diagnostic:
+                                       one row per PCM fit and joint)
         final.npz                      learned movement: time, position, velocity,
                                        acceleration (steps × dofs), tool (steps × 3)
 
@@ -96,7 +98,8 @@ def save_run(out: Path, method: str, seed: int, history: Any, tool: Optional[np.
     shutil.rmtree(partial, ignore_errors=True)
     partial.mkdir()
     _write_csv(partial / "history.csv", history_columns(history))
-    np.savez(partial / "history.npz", weights=history.weights, pcm=history.pcm)
+    dependence = {f"dependence_{key}": value for key, value in history.dependence.items()}
+    np.savez(partial / "history.npz", weights=history.weights, pcm=history.pcm, **dependence)
     np.savez(partial / "final.npz", **_final_arrays(history.final, tool))
     os.rename(partial, final_dir)
     return final_dir

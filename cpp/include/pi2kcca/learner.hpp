@@ -16,9 +16,14 @@ namespace pi2kcca {
 /// pi2: PI² with exploration decay. pi2_cma: PI² mean update, covariance adaptation
 /// (Stulp & Sigaud 2012). pi2bb: episodic PI^BB (total cost, θ = Σ P_k θ_k).
 /// pi2_kcca: PI²-CMA whose exploration is guided by the KCCA pseudo covariance matrix.
-enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca };
-Method parse_method(const std::string& name);  ///< "pi2", "pi2-cma", "pi2bb", "pi2-kcca"
+/// pi2_kcca_shuffled: its control, PI²-CMA with the shuffled guidance
+/// (KccaGuidanceOptions::shuffle_reference): same guided-noise distribution, no coupling.
+enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca, pi2_kcca_shuffled };
+/// "pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled"
+Method parse_method(const std::string& name);
 std::string method_name(Method method);
+/// Whether the method explores with KCCA guidance (pi2-kcca and its shuffled control).
+bool uses_guidance(Method method);
 
 /// How each update changes the exploration covariance.
 /// method_default: decay for pi2, adapt for the others.
@@ -44,7 +49,7 @@ struct LearnerOptions {
   double decay = 0.99;           ///< Σ ← decay·Σ per update when the covariance decays
   int reuse = 0;                 ///< best earlier rollouts re-used in each update
   CmaOptions cma;
-  KccaGuidanceOptions kcca;      ///< recording and guidance; used by pi2_kcca only
+  KccaGuidanceOptions kcca;      ///< recording and guidance; used by the guided methods only
 
   /// Throws InvalidArgument naming the first option out of range for a `dofs`-DOF DMP.
   void validate(int dofs) const;
@@ -66,6 +71,7 @@ struct History {
   std::vector<ExplorationMode> mode;  ///< per update
   Eigen::MatrixXd correlations;       ///< PI²-KCCA: held-out correlation ref vs joint of the PCM in force after each update, updates × D (NaN: none / the reference)
   std::vector<Eigen::MatrixXd> pcm;   ///< PI²-KCCA: the PCM in force after each update (empty if none yet)
+  std::vector<DependenceCheck> dependence;  ///< PI²-KCCA: the dependence diagnostic of every PCM fit
   std::vector<std::string> log;       ///< notable events (e.g. a guidance fallback and why)
   PhaseGrid grid;                     ///< the time grid of every rollout
   TrajectoryBatch final_trajectory;   ///< noise-free rollout of the final weights

@@ -8,8 +8,14 @@
 // each odd rollout once, so its pairs are distinct rollouts and the test's sample size is
 // honest (a duplicate on both sides of a split would leak). The model that is tested is
 // the model that guides: it is not refitted on all the data afterwards.
+//
+// Dependence diagnostic: the held-out correlation of a coupling is compared with the same
+// fit after joint j's recorded noise was permuted among the samples of each update. The
+// permutation keeps every marginal (and each update's spread) and breaks only the pairing,
+// so the permuted values show what the held-out correlation is without any dependence.
 #include <Eigen/Core>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -80,5 +86,22 @@ struct PseudoCovariance {
 /// median towards 0). Only the first canonical component is used (n_components must be 1).
 std::optional<PseudoCovariance> fit_pseudo_covariance(const RecordedNoise& recorded, int reference_joint,
                                                       const KccaOptions& kcca, double level);
+
+/// The dependence diagnostic of one coupling of one PCM fit.
+struct DependenceCheck {
+  int update = 0;                    ///< the update whose recording fitted the PCM
+  int joint = 0;                     ///< joint j (the other view is the reference joint)
+  double heldout_correlation = 0.0;  ///< of the real pairs (the coupling's test)
+  bool significant = false;          ///< whether the real coupling passed the held-out test
+  Eigen::VectorXd permuted;          ///< held-out correlation of each permuted fit
+};
+
+/// For every coupling of `pcm` (fitted on `recorded` with `kcca`): `permutations` refits
+/// with joint j's noise permuted among the samples of each update (uniform permutations
+/// from `rng`), each fitted and tested exactly as fit_pseudo_covariance does. `update` tags
+/// the checks. Throws InvalidArgument for permutations < 1.
+std::vector<DependenceCheck> dependence_diagnostic(const RecordedNoise& recorded, const PseudoCovariance& pcm,
+                                                   const KccaOptions& kcca, int permutations, int update,
+                                                   std::mt19937_64& rng);
 
 }  // namespace pi2kcca
