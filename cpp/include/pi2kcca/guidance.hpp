@@ -44,13 +44,9 @@
 namespace pi2kcca {
 
 /// Options of PI²-KCCA's recording and guidance; defaults from the paper (§3.3) and
-<<<<<<< HEAD
 /// docs/design.md §2 (what the paper leaves open: Trate is the relative decrease of the
 /// noise-free cost; the pre-image of eq. 16 is a linear direction; what is recorded is the
 /// noise of the rollouts PI² just used, resampled by their probabilities).
-=======
-/// docs/design.md §2.
->>>>>>> main
 struct KccaGuidanceOptions {
   double trate_max = 0.4;   ///< record an update's noise when its Trate > trate_max (+inf: never)
   double trate_min = 0.2;   ///< guide the next update when Trate < trate_min (−inf: never)

@@ -1,16 +1,10 @@
 #pragma once
-<<<<<<< HEAD
 // The perturbations PI²-KCCA records (paper §3.2; docs/design.md §2 "PCM and guidance"):
 // when an update lowered the cost fast (Trate > Trate_max), the noise of its rollouts is
 // kept, resampled in proportion to the PI² probabilities so that the set reflects what
 // worked. With per-rollout noise one sample is one rollout's ε (weighted by P̄_k); with
 // per-step noise one sample is one rollout's ε_{t,k} at one time step t (weighted by that
 // step's P(τ_{t,k}), eq. 5): the paper's "n time samples" of ε̃ ∈ ℝ^{k×n}.
-=======
-// The perturbations PI²-KCCA records (paper §3.2; docs/design.md §2 "PCM and guidance"): when an
-// update lowered the cost fast (Trate > Trate_max), the noise of its rollouts is kept,
-// resampled in proportion to the PI² probabilities so that the set reflects what worked.
->>>>>>> main
 #include <Eigen/Core>
 #include <deque>
 #include <vector>
