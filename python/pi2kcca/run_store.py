@@ -4,7 +4,9 @@
     DIR/demonstration.npz              time, position (steps × dofs), tool (steps × 3)
     DIR/runs/<method>/seed_<k>/
         history.csv                    one row per update (row 0: before learning)
-        history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs)
+        history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs),
+                                       dependence_* (the guided methods' dependence diagnostic:
+                                       one row per PCM fit and joint)
         final.npz                      learned movement: time, position, velocity,
                                        acceleration (steps × dofs), tool (steps × 3)
 
@@ -145,6 +147,7 @@ class RunFiles:
 def run_files(history: Any, tool: Optional[np.ndarray]) -> RunFiles:
     """The files of a core History (and the tool path of its final movement)."""
     arrays = {"weights": np.asarray(history.weights), "pcm": np.asarray(history.pcm)}
+    arrays.update({f"dependence_{key}": np.asarray(value) for key, value in history.dependence.items()})
     return RunFiles(history_columns(history), arrays, _final_arrays(history.final, tool))
 
 
