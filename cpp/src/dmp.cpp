@@ -16,8 +16,7 @@ void DmpOptions::validate() const {
   require_positive(alpha_z, "DmpOptions.alpha_z");
   require_positive(beta_z, "DmpOptions.beta_z");
   if (!(phase_end > 0.0 && phase_end < 1.0))
-    throw InvalidArgument("DmpOptions.phase_end must be in (0, 1), got " +
-                          std::to_string(phase_end));
+    throw InvalidArgument("DmpOptions.phase_end must be in (0, 1), got " + show(phase_end));
 }
 
 void TrajectoryBatch::resize(int rollouts, int dofs, int steps) {
@@ -33,7 +32,7 @@ int steps_covering(double duration, double dt) {
   // Checked in floating point first: a tiny dt would overflow the integer step count.
   const double steps = std::round(duration / dt) + 1.0;
   if (!(steps <= static_cast<double>(max_steps)))
-    throw InvalidArgument("duration/dt = " + std::to_string(duration / dt) + " is more than " +
+    throw InvalidArgument("duration/dt = " + show(duration / dt) + " is more than " +
                           std::to_string(max_steps) + " steps");
   return static_cast<int>(steps);
 }
@@ -89,8 +88,16 @@ void Dmp::check_grid(const PhaseGrid& grid) const {
     throw InvalidArgument("grid has " + std::to_string(grid.n_basis()) +
                           " basis functions, the DMP " + std::to_string(n_basis()));
   if (grid.tau != tau_)
-    throw InvalidArgument("grid was made for tau = " + std::to_string(grid.tau) +
-                          ", the DMP has tau = " + std::to_string(tau_));
+    throw InvalidArgument("grid was made for tau = " + show(grid.tau) + ", the DMP has tau = " + show(tau_));
+  // Semi-implicit Euler on τż = α_z(β_z(g − y) − z), τẏ = z is stable iff, with h = dt/τ
+  // and x = h·α_z, x < 2 and x·(2 + h·β_z) < 4 (Jury's conditions on the step's 2 × 2
+  // matrix, trace 2 − x − x·h·β_z, determinant 1 − x); beyond, every rollout diverges.
+  const double h = grid.dt / tau_, x = h * options_.alpha_z;
+  if (!(x < 2.0 && x * (2.0 + h * options_.beta_z) < 4.0))
+    throw InvalidArgument("dt = " + show(grid.dt) + " is too large for alpha_z = " + show(options_.alpha_z) +
+                          ", beta_z = " + show(options_.beta_z) + " and tau = " + show(tau_) +
+                          ": the integration diverges (needs dt/tau·alpha_z < 2 and "
+                          "dt/tau·alpha_z·(2 + dt/tau·beta_z) < 4)");
 }
 
 TrajectoryBatch Dmp::rollout(const PhaseGrid& grid) const {
@@ -100,14 +107,22 @@ TrajectoryBatch Dmp::rollout(const PhaseGrid& grid) const {
   return out;
 }
 
-int Dmp::check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights) const {
+int Dmp::check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights, const PhaseGrid& grid) const {
   const int d = n_dofs();
   if (weights.rows() != n_basis() || weights.cols() == 0 || weights.cols() % d != 0)
     throw InvalidArgument("weights have shape (" + std::to_string(weights.rows()) + ", " +
                           std::to_string(weights.cols()) + "), expected (" +
                           std::to_string(n_basis()) + ", R·" + std::to_string(d) + ")");
   require_finite(weights, "weights");
+  check_batch_size(weights.cols(), grid);
   return static_cast<int>(weights.cols() / d);
+}
+
+void check_batch_size(Eigen::Index channels, const PhaseGrid& grid) {
+  if (static_cast<double>(channels) * grid.n_steps() > static_cast<double>(max_batch_values))
+    throw InvalidArgument("a batch of " + std::to_string(channels) + " rollout channels × " +
+                          std::to_string(grid.n_steps()) + " steps is more than the " +
+                          std::to_string(max_batch_values) + " values a trajectory buffer may hold");
 }
 
 namespace {
@@ -139,7 +154,7 @@ void nothing_after(int) {}
 void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                         TrajectoryBatch& out) const {
   check_grid(grid);
-  const int rollouts = check_weights(weights);
+  const int rollouts = check_weights(weights, grid);
   out.resize(rollouts, n_dofs(), grid.n_steps());
   integrate(grid, rollouts, WeightMixture(grid, weights), stored_columns(out),
             nothing_after);
@@ -148,7 +163,7 @@ void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Mat
 void Dmp::stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                        const StepVisitor& visit) const {
   check_grid(grid);
-  const int rollouts = check_weights(weights);
+  const int rollouts = check_weights(weights, grid);
   // One step's worth of buffers, overwritten step after step.
   Eigen::MatrixXd step(weights.cols(), 3);
   const std::array<double*, 3> columns{step.col(0).data(), step.col(1).data(), step.col(2).data()};
@@ -165,6 +180,7 @@ void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::M
     throw InvalidArgument("mixture has shape (" + std::to_string(mixture.rows()) + ", " +
                           std::to_string(mixture.cols()) + "), expected (R·" + std::to_string(d) +
                           ", " + std::to_string(grid.n_steps()) + ")");
+  check_batch_size(mixture.rows(), grid);
   const int rollouts = static_cast<int>(mixture.rows() / d);
   out.resize(rollouts, d, grid.n_steps());
   const Eigen::Index channels = mixture.rows();
@@ -224,6 +240,10 @@ void Dmp::integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
                   z.data(), out[0], out[1], out[2]);
     after(n);
   }
+  // Stable but huge (weights or goal − start near the double range) can still overflow;
+  // inf or NaN then reaches the last state, whatever step it arose at.
+  if (!y.allFinite() || !z.allFinite())
+    throw NumericalError("the rollout overflowed: weights × (goal − start) too large for doubles");
 }
 
 Eigen::MatrixXd minimum_jerk(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,

@@ -78,6 +78,10 @@ Dmp Dmp::fit(const Eigen::MatrixXd& demo, double dt, const DmpOptions& options,
                               ? fit_lwr(grid, xi, f_target).transpose()
                               : fit_least_squares(grid, xi, f_target).transpose();
   }
+  // A tiny dt makes the finite differences (and so f_target) overflow.
+  if (!dmp.weights_.allFinite())
+    throw InvalidArgument("the fitted weights overflow: dt = " + show(dt) +
+                          " is too small for the demonstration (or its values too large)");
   return dmp;
 }
 

@@ -40,8 +40,14 @@ double median_heuristic_width(const Eigen::MatrixXd& x) {
   return median_distance(pairwise_squared_distances(x, x));
 }
 
+void check_kernel_width(double width, const std::string& what) {
+  if (!(width >= min_kernel_width && width <= max_kernel_width))
+    throw InvalidArgument(what + " must be within [" + show(min_kernel_width) + ", " + show(max_kernel_width) +
+                          "], got " + show(width));
+}
+
 Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width) {
-  require_positive(width, "kernel width");
+  check_kernel_width(width, "kernel width (the samples' values are too small or too large)");
   const double scale = -0.5 / (width * width);
   // In place: n × n temporaries cost page faults.
   squared_distances.array() = (scale * squared_distances.array()).exp();

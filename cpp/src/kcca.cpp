@@ -3,7 +3,6 @@
 #include "pi2kcca/kcca.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <utility>
 
@@ -13,16 +12,8 @@
 namespace pi2kcca {
 namespace {
 
-std::string show(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 void check_width(double width, const char* name) {
-  if (!(width >= 0.0) || !std::isfinite(width))
-    throw InvalidArgument(std::string(name) + " must be >= 0 and finite (0 selects the median heuristic), got " +
-                          show(width));
+  if (width != 0.0) check_kernel_width(width, std::string(name) + " (0 selects the median heuristic)");
 }
 
 void check_paired_views(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eigen::Index min_samples,
@@ -75,6 +66,9 @@ KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eig
   model.rank_y = dual.rank_y;
   model.train_u.noalias() = centred_x * model.alpha;
   model.train_v.noalias() = centred_y * model.beta;
+  if (!model.correlations.allFinite() || !model.train_u.allFinite() || !model.train_v.allFinite())
+    throw NumericalError("KCCA gave NaN or inf (kappa = " + show(options.kappa) + ", widths " + show(width_x) +
+                         " and " + show(width_y) + ")");
   return model;
 }
 

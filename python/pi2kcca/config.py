@@ -22,15 +22,14 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationEr
 from pydantic import field_validator
 
 from .config_errors import ConfigError, format_pydantic_error
+from .config_limits import (MAX_BASIS, MAX_CONFIG_BYTES, MAX_KCCA_SAMPLES, MAX_SEEDS, MAX_STEPS, MAX_YAML_DEPTH,
+                            CostWeight, Eigenvalue, Gain, Joints, PositiveCostWeight,
+                            PositiveFloat, Sigma, Vector3)
 
 METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled")
 Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled"]
 # The methods that explore with KCCA guidance (and read learner.kcca).
 GUIDED_METHODS = ("pi2-kcca", "pi2-kcca-shuffled")
-PositiveFloat = Annotated[float, Field(gt=0)]
-NonNegativeFloat = Annotated[float, Field(ge=0)]
-Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
-Joints = Annotated[list[float], Field(min_length=1)]
 
 
 def _scalar_as_list(value: Any) -> Any:
@@ -41,9 +40,10 @@ def _scalar_as_list(value: Any) -> Any:
 
 
 class Strict(BaseModel):
-    """Base of every config section: unknown keys and loose types are errors."""
+    """Base of every config section: unknown keys, loose types and non-finite numbers
+    (.inf, .nan) are errors."""
 
-    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True, allow_inf_nan=False)
 
 
 class RobotConfig(Strict):
@@ -58,11 +58,11 @@ class RobotConfig(Strict):
 
 
 class DmpConfig(Strict):
-    n_basis: int = Field(10, ge=1)
+    n_basis: int = Field(10, ge=1, le=MAX_BASIS)
     duration: PositiveFloat
     dt: PositiveFloat = 0.001
-    alpha_z: PositiveFloat = 25.0
-    beta_z: Optional[PositiveFloat] = None
+    alpha_z: Gain = 25.0
+    beta_z: Optional[Gain] = None
     phase_end: float = Field(0.01, gt=0, lt=1)
     forcing_scaling: Literal["goal_minus_start", "none"] = "goal_minus_start"
     fit_method: Literal["lwr", "least_squares"] = "lwr"
@@ -93,33 +93,33 @@ class ViaPointConfig(Strict):
     time: PositiveFloat
     space: Literal["joint", "cartesian"] = "cartesian"
     target: Joints
-    weight: PositiveFloat
+    weight: PositiveCostWeight
 
 
 class TaskConfig(Strict):
     via_points: list[ViaPointConfig] = []
-    acceleration_weight: NonNegativeFloat
-    goal_weight: NonNegativeFloat
-    goal_velocity_weight: NonNegativeFloat = 0.0
-    control_weight: NonNegativeFloat
-    joint_limit_weight: NonNegativeFloat = 0.0
+    acceleration_weight: CostWeight
+    goal_weight: CostWeight
+    goal_velocity_weight: CostWeight = 0.0
+    control_weight: CostWeight
+    joint_limit_weight: CostWeight = 0.0
 
 
 class CmaConfig(Strict):
     learning_rate: float = Field(0.5, gt=0, le=1)
     min_relative_eigenvalue: float = Field(1e-3, ge=0, lt=1)
-    min_eigenvalue: PositiveFloat = 1e-10
-    max_eigenvalue: PositiveFloat = 1e12
+    min_eigenvalue: Eigenvalue = 1e-10
+    max_eigenvalue: Eigenvalue = 1e12
 
 
 class KccaConfig(Strict):
     trate_max: float = Field(0.4, ge=0, le=1)
     trate_min: float = Field(0.2, ge=0, le=1)
-    n_max: int = Field(100, ge=7)
-    kappa: PositiveFloat = 0.01
+    n_max: int = Field(100, ge=7, le=MAX_KCCA_SAMPLES)
+    kappa: Gain = 0.01
     reference_joint: int = Field(0, ge=0)
     significance: float = Field(0.05, gt=0, lt=1)
-    recorded_steps: int = Field(10, ge=1)
+    recorded_steps: int = Field(10, ge=1, le=MAX_STEPS)
     diagnostic_permutations: int = Field(10, ge=0, le=1000)
 
 
@@ -127,9 +127,9 @@ class LearnerConfig(Strict):
     methods: list[Method] = Field(["pi2", "pi2-cma", "pi2-kcca"], min_length=1)
     rollouts: int = Field(10, ge=2, le=10_000)
     updates: int = Field(100, ge=1, le=1_000_000)
-    sigma: Annotated[list[PositiveFloat], BeforeValidator(_scalar_as_list), Field(min_length=1)]
+    sigma: Annotated[list[Sigma], BeforeValidator(_scalar_as_list), Field(min_length=1, max_length=1000)]
     noise: Literal["per_rollout", "per_step"] = "per_rollout"
-    h: PositiveFloat = 10.0
+    h: Gain = 10.0
     covariance: Literal["default", "decay", "adapt"] = "default"
     decay: float = Field(0.99, gt=0, le=1)
     reuse: int = Field(0, ge=0)
@@ -146,7 +146,7 @@ class ExperimentConfig(Strict):
     demonstration: DemonstrationConfig
     task: TaskConfig
     learner: LearnerConfig
-    seeds: int = Field(30, ge=1)
+    seeds: int = Field(30, ge=1, le=MAX_SEEDS)
     output: Optional[str] = None
 
     @field_validator("output")
@@ -197,16 +197,59 @@ def load_config(path: Path | str) -> ExperimentConfig:
 
 
 def load_yaml(path: Path) -> Any:
-    """The YAML data of a file; raises ConfigError naming the file on unreadable files
-    and bad syntax."""
+    """The YAML data of a file; raises ConfigError naming the file on unreadable files,
+    files beyond MAX_CONFIG_BYTES (refused before reading), text that is not UTF-8,
+    nesting beyond MAX_YAML_DEPTH and bad syntax."""
+    text = read_text_file(path, MAX_CONFIG_BYTES)
     try:
-        return yaml.load(path.read_text(), Loader=_YamlLoader)
-    except OSError as exc:
-        raise ConfigError(path, None, f"cannot read: {exc.strerror}") from None
+        data = yaml.load(text, Loader=_YamlLoader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}: " if mark else ""
         raise ConfigError(path, None, f"{where}invalid YAML: {getattr(exc, 'problem', exc)}") from None
+    except RecursionError:  # nesting deep enough to exhaust the composer's stack
+        raise ConfigError(path, None, f"nested more than {MAX_YAML_DEPTH} levels deep") from None
+    if _depth(data) > MAX_YAML_DEPTH:
+        raise ConfigError(path, None, f"nested more than {MAX_YAML_DEPTH} levels deep")
+    return data
+
+
+def read_text_file(path: Path, max_bytes: int) -> str:
+    """A regular file's text as UTF-8 (a UTF-8 byte order mark is allowed); raises
+    ConfigError naming the file when it cannot be read, is larger than ``max_bytes``
+    (checked before reading) or is not UTF-8."""
+    try:
+        if "\0" in str(path):
+            raise ConfigError(path, None, "the path contains a NUL byte")
+        if not path.is_file():
+            raise ConfigError(path, None, "cannot read: not a regular file" if path.exists()
+                              else "cannot read: No such file or directory")
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise ConfigError(path, None, f"{size} bytes, more than the {max_bytes} allowed")
+        with path.open("rb") as file:
+            raw = file.read(max_bytes + 1)
+    except OSError as exc:
+        raise ConfigError(path, None, f"cannot read: {exc.strerror}") from None
+    if len(raw) > max_bytes:
+        raise ConfigError(path, None, f"more than the {max_bytes} bytes allowed")
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise ConfigError(path, None, f"line {line}: not UTF-8 text (byte 0x{raw[exc.start]:02X})") from None
+
+
+def _depth(data: Any) -> int:
+    """Nesting depth of parsed YAML, without recursion (YAML anchors may share nodes)."""
+    deepest, stack = 0, [(data, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if isinstance(node, (dict, list)):
+            deepest = max(deepest, depth)
+            if depth <= MAX_YAML_DEPTH:
+                stack.extend((child, depth + 1) for child in (node.values() if isinstance(node, dict) else node))
+    return deepest
 
 
 def parse_config(data: Any, path: Path) -> ExperimentConfig:
@@ -230,6 +273,12 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
     dmp, demo, task, learner = config.dmp, config.demonstration, config.task, config.learner
     if dmp.dt >= dmp.duration:
         problems.append(("dmp.dt", "must be smaller than dmp.duration"))
+    elif dmp.duration / dmp.dt + 1 > MAX_STEPS:
+        problems.append(("dmp.dt", f"gives duration/dt = {dmp.duration / dmp.dt:.3g} steps, more than the "
+                                   f"{MAX_STEPS} allowed"))
+    elif not euler_is_stable(dmp.alpha_z, dmp.beta_z or dmp.alpha_z / 4, dmp.dt / dmp.duration):
+        problems.append(("dmp.alpha_z", f"{dmp.alpha_z:g} is too stiff for dt/duration = "
+                                        f"{dmp.dt / dmp.duration:.3g}: the integration would diverge"))
     for i, via in enumerate(task.via_points):
         if via.time > dmp.duration:
             problems.append((f"task.via_points[{i}].time", "must be within (0, duration]"))
@@ -245,6 +294,14 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
     if learner.cma.min_eigenvalue >= learner.cma.max_eigenvalue:
         problems.append(("learner.cma.min_eigenvalue", "must be below learner.cma.max_eigenvalue"))
     return problems
+
+
+def euler_is_stable(alpha_z: float, beta_z: float, dt_over_tau: float) -> bool:
+    """Whether the DMP's semi-implicit Euler step (the core's) is stable: with x = h·α_z
+    and h = dt/τ, the step's eigenvalues lie inside the unit circle iff x < 2 and
+    x·(2 + h·β_z) < 4 (Jury's conditions on its 2 × 2 matrix; the core checks the same)."""
+    x = dt_over_tau * alpha_z
+    return x < 2 and x * (2 + dt_over_tau * beta_z) < 4
 
 
 def _demonstration_problems(demo: DemonstrationConfig, has_robot: bool) -> list[tuple[str, str]]:

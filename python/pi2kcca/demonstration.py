@@ -9,8 +9,9 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from .config import DemonstrationConfig, DmpConfig, PointConfig
+from .config import DemonstrationConfig, DmpConfig, PointConfig, read_text_file
 from .config_errors import ConfigError
+from .config_limits import MAX_CSV_BYTES, MAX_MAGNITUDE
 
 
 def build_demonstration(demo: DemonstrationConfig, dmp: DmpConfig, robot: Optional[Any],
@@ -45,17 +46,28 @@ def check_joint_count(count: int, robot: Optional[Any], where: str, source: Path
 
 def load_csv_demonstration(path: Path, dmp: DmpConfig, source: Path) -> np.ndarray:
     """A CSV of one row per time step (every dmp.dt) and one column per joint; a first
-    row of column names is allowed. Its length must match dmp.duration."""
+    row of column names is allowed. Its length must match dmp.duration; every value must
+    be finite and within ±MAX_MAGNITUDE. Files beyond MAX_CSV_BYTES are refused unread."""
     try:
-        with path.open() as file:
-            skip = 1 if _is_header(file.readline()) else 0
-        data = np.loadtxt(path, delimiter=",", skiprows=skip, ndmin=2)
-    except (OSError, ValueError) as exc:
+        text = read_text_file(path, MAX_CSV_BYTES)
+    except ConfigError as exc:
+        raise ConfigError(source, "demonstration.csv", f"{path}: {exc.message}") from None
+    lines = text.splitlines()
+    skip = 1 if lines and _is_header(lines[0]) else 0
+    try:
+        data = np.loadtxt(lines[skip:], delimiter=",", ndmin=2)
+    except ValueError as exc:
         raise ConfigError(source, "demonstration.csv", f"cannot read {path}: {exc}") from None
     expected = int(round(dmp.duration / dmp.dt)) + 1
-    if data.shape[0] != expected or not np.all(np.isfinite(data)):
+    if data.shape[0] != expected:
         raise ConfigError(source, "demonstration.csv",
-                          f"{path} must hold {expected} finite rows (duration/dt + 1), has {data.shape[0]}")
+                          f"{path} must hold {expected} rows (duration/dt + 1), has {data.shape[0]}")
+    bad = np.argwhere(~(np.abs(data) <= MAX_MAGNITUDE))
+    if bad.size:
+        row, column = bad[0]
+        raise ConfigError(source, "demonstration.csv",
+                          f"{path}: row {row + 1 + skip}, column {column + 1}: {data[row, column]!r} is not a "
+                          f"finite number within ±{MAX_MAGNITUDE:g}")
     return data
 
 

@@ -19,6 +19,7 @@ import yaml
 from . import _core, run_store
 from .config import GUIDED_METHODS, ExperimentConfig, dump_config, load_config
 from .config_errors import ConfigError, format_location
+from .config_limits import MAX_RUN_DOUBLES, run_doubles
 from .demonstration import build_demonstration
 from .errors import BadInput
 from .progress import Progress
@@ -61,7 +62,7 @@ def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Ex
     source = Path(source)
     robot = _build_robot(config, source)
     demonstration = build_demonstration(config.demonstration, config.dmp, robot, source)
-    _check_sizes(config, demonstration.shape[1], robot, source)
+    _check_sizes(config, *demonstration.shape, robot, source)
     dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit(demonstration, config.dmp.dt, options=_core.DmpOptions(
         n_basis=config.dmp.n_basis, alpha_z=config.dmp.alpha_z, beta_z=config.dmp.beta_z,
         phase_end=config.dmp.phase_end, forcing_scaling=config.dmp.forcing_scaling,
@@ -99,7 +100,8 @@ def _core_call(source: Path, key: str, make: Any) -> Any:
         raise ConfigError(source, key, str(exc)) from None
 
 
-def _check_sizes(config: ExperimentConfig, dofs: int, robot: Optional[Any], source: Path) -> None:
+def _check_sizes(config: ExperimentConfig, demonstration_steps: int, dofs: int, robot: Optional[Any],
+                 source: Path) -> None:
     """Sizes that depend on the number of DOFs of the demonstration."""
     if robot is not None and robot.n_joints != dofs:
         raise ConfigError(source, "demonstration", f"has {dofs} joints, the robot {robot.n_joints}")
@@ -112,6 +114,14 @@ def _check_sizes(config: ExperimentConfig, dofs: int, robot: Optional[Any], sour
         raise ConfigError(source, "learner.sigma", f"needs one value or one per DOF ({dofs})")
     if config.learner.kcca.reference_joint >= dofs:
         raise ConfigError(source, "learner.kcca.reference_joint", f"must be below the number of DOFs ({dofs})")
+    learner, steps = config.learner, demonstration_steps
+    doubles = run_doubles(learner.rollouts, steps, dofs, config.dmp.n_basis, learner.updates,
+                          learner.noise == "per_step")
+    if doubles > MAX_RUN_DOUBLES:
+        raise ConfigError(source, "learner", f"one run would hold about {doubles * 8 / 1e9:.3g} GB "
+                          f"(rollouts × steps × DOFs{' × n_basis' if learner.noise == 'per_step' else ''}"
+                          f" and the weights of every update), more than the {MAX_RUN_DOUBLES * 8 / 1e9:g} "
+                          "GB allowed; lower learner.rollouts, learner.updates or dmp.n_basis, or raise dmp.dt")
 
 
 def run_seed(seed: int) -> int:

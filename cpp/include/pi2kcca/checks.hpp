@@ -3,11 +3,20 @@
 // that names the argument and says what is wrong.
 #include <Eigen/Core>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "pi2kcca/errors.hpp"
 
 namespace pi2kcca {
+
+/// A number as it reads best in a message: 6 significant digits, 1e+300 rather than
+/// std::to_string's 300 digits, and 1e-09 rather than 0.000000.
+inline std::string show(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 /// Throws unless every entry of `m` is finite.
 template <typename Derived>
@@ -30,7 +39,7 @@ void require_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen:
 /// Throws unless value > 0 (and finite).
 inline void require_positive(double value, const std::string& what) {
   if (!(value > 0.0) || !std::isfinite(value))
-    throw InvalidArgument(what + " must be > 0 and finite, got " + std::to_string(value));
+    throw InvalidArgument(what + " must be > 0 and finite, got " + show(value));
 }
 
 }  // namespace pi2kcca

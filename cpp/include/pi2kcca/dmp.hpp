@@ -113,8 +113,8 @@ class Dmp {
 
  private:
   void check_grid(const PhaseGrid& grid) const;
-  // Checks a K × (R·D) weight batch; returns R.
-  int check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights) const;
+  // Checks a K × (R·D) weight batch for `grid` (shape, finite, size); returns R.
+  int check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights, const PhaseGrid& grid) const;
   // Integrates `channels` = R·D channels: mixture_at(n, m) writes step n's mixture into m;
   // columns(n) gives where step n's position, velocity and acceleration go; after(n) is
   // called once they are written.
@@ -128,6 +128,9 @@ class Dmp {
   double tau_;
   Eigen::MatrixXd weights_;  // D × K
 };
+
+/// Throws InvalidArgument when `channels` × the grid's steps exceeds max_batch_values.
+void check_batch_size(Eigen::Index channels, const PhaseGrid& grid);
 
 /// Steps of `dt` that cover [0, duration]: round(duration/dt) + 1 (at most max_steps).
 int steps_covering(double duration, double dt);

@@ -3,8 +3,18 @@
 // the median-heuristic width, and centring in feature space (K̃ = HKH, H = I − 11ᵀ/n)
 // for training and for new samples. Samples are rows.
 #include <Eigen/Core>
+#include <string>
 
 namespace pi2kcca {
+
+/// Widths a kernel may have: within these, width² and 1/width² are normal doubles, so
+/// the kernel is 1 on the diagonal and in [0, 1] elsewhere (a width of 1e-300 squares to
+/// 0 and gives 0/0 = NaN on the diagonal).
+inline constexpr double min_kernel_width = 1e-150;
+inline constexpr double max_kernel_width = 1e150;
+
+/// Throws InvalidArgument naming `what` unless width is in [min_kernel_width, max_kernel_width].
+void check_kernel_width(double width, const std::string& what);
 
 /// Squared Euclidean distances between the rows of `a` (na × p) and of `b` (nb × p),
 /// from coordinate differences (no cancellation for nearby samples).
@@ -18,7 +28,9 @@ double median_heuristic_width(const Eigen::MatrixXd& x);
 /// The same from the symmetric matrix of squared distances within one set of samples.
 double median_distance(const Eigen::MatrixXd& squared_distances);
 
-/// Gram matrix K(a, b) with entries exp(−‖a_i − b_j‖² / (2 width²)); width > 0.
+/// Gram matrix K(a, b) with entries exp(−‖a_i − b_j‖² / (2 width²)); width within
+/// [min_kernel_width, max_kernel_width] (a median width outside: the samples' values are
+/// too small or too large).
 Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width);
 
 /// The same from precomputed squared distances (pass an rvalue to reuse its storage).

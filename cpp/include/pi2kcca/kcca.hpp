@@ -38,8 +38,8 @@ enum class KccaSolver {
 struct KccaOptions {
   /// Regularisation, > 0. The ridge added to each centred kernel is r = n · kappa.
   double kappa = 1e-2;
-  /// Gaussian width σ of the X (Y) kernel; 0 selects the median heuristic. Negative is
-  /// an error.
+  /// Gaussian width σ of the X (Y) kernel; 0 selects the median heuristic. Otherwise
+  /// within [min_kernel_width, max_kernel_width] (gaussian_kernel.hpp).
   double width_x = 0.0;
   double width_y = 0.0;
   /// Number of canonical components m, 1 ≤ m ≤ n − 1 (the centred kernels have rank

@@ -5,8 +5,12 @@
 
 namespace pi2kcca {
 
-/// Largest number of steps a time grid may have (0.8 GB per DOF and buffer at the limit).
-inline constexpr int max_steps = 100'000'000;
+/// Largest number of steps a time grid may have: 1000 s at 1 ms (8 MB per DOF and
+/// buffer at the limit; the grid's basis holds n_basis values per step).
+inline constexpr int max_steps = 1'000'000;
+/// Largest number of values (channels × steps) one trajectory buffer of a rollout batch
+/// may have: 0.8 GB, so that no batch call can exhaust memory.
+inline constexpr long long max_batch_values = 100'000'000;
 
 /// Gaussian basis functions ψ_i(s) = exp(−h_i (s − c_i)²) in phase space.
 struct BasisFunctions {
