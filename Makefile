@@ -10,7 +10,7 @@ DEMO_SEEDS ?= 10
 METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
 
-.PHONY: setup demo paper test cpp-test py-test bench clean
+.PHONY: setup demo paper test cpp-test cpp-sanitize py-test bench clean
 
 setup:
 	bash scripts/setup.sh
@@ -32,6 +32,19 @@ cpp-test:
 		-DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja
 	$(VENV)/bin/cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS)
+
+# The C++ tests again under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it
+# after `make test`): any report fails the run. Its own build folder and flags; ccache keeps
+# its objects, so a rerun compiles only what changed.
+SANITIZE_BUILD ?= build/cpp-sanitize
+SANITIZE_FLAGS = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+cpp-sanitize:
+	$(VENV)/bin/cmake -G Ninja -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPI2KCCA_BUILD_TESTS=ON \
+		-DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+		-DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZE_FLAGS)"
+	$(VENV)/bin/cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+		UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure --no-tests=error -j $(JOBS)
 
 py-test:
 	$(VENV)/bin/python -m pytest -q tests

@@ -1,6 +1,10 @@
 # Template of an experiment config for `pi2kcca-cli run` (and `validate`). Every key is
 # shown with its default (or an example where there is none) and what it means.
 # Unknown keys, wrong types and out-of-range values are errors naming the key.
+# Limits (python/pi2kcca/config_limits.py): every number finite (no .inf/.nan); joint
+# values and positions within ±1e6; a config file at most 1 MiB of UTF-8 text, nested at
+# most 50 deep; a CSV at most 64 MiB; one run at most about 2 GB of working data
+# (rollouts × steps × DOFs, × n_basis with per-step noise, plus the weights of every update).
 # Paths are relative to this file. Units are SI: m, rad, s.
 
 name: template                # optional: title of the report; default: the file's name
@@ -11,11 +15,13 @@ robot:                        # optional: needed for Cartesian via-points, start
   tip: tool0                  # optional: last link (the tool point); default: the one leaf
 
 dmp:                          # Dynamical Movement Primitive (paper eq. 1)
-  n_basis: 10                 # basis functions per DOF (≥ 1)
+  n_basis: 10                 # basis functions per DOF (1 … 1000)
   duration: 0.5               # movement duration τ in s (> 0)
-  dt: 0.001                   # integration and sampling step in s (< duration)
-  alpha_z: 25.0               # spring gain α_z (> 0)
-  beta_z: null                # damper gain β_z; null: α_z/4 (critically damped)
+  dt: 0.001                   # integration and sampling step in s (< duration; at most
+                              # 1000000 steps: duration/dt + 1 ≤ 1e6)
+  alpha_z: 25.0               # spring gain α_z (> 0, ≤ 1e6); the Euler step must be stable:
+                              # x = α_z·dt/duration < 2 and x·(2 + β_z·dt/duration) < 4
+  beta_z: null                # damper gain β_z (> 0, ≤ 1e6); null: α_z/4 (critically damped)
   phase_end: 0.01             # phase s at t = τ, in (0, 1)
   forcing_scaling: goal_minus_start   # goal_minus_start (f scaled by g − y0) | none
   fit_method: lwr             # lwr (paper eqs. 2–3) | least_squares
@@ -38,8 +44,8 @@ task:                         # costs of a rollout (paper eq. 4)
       space: cartesian        # cartesian: target is the tool point [x, y, z] (needs robot)
                               # joint: target has one value per joint
       target: [0.164, 0.112, 0.0]
-      weight: 1e8             # w_via (> 0): cost w_via·‖x(t) − target‖²
-  acceleration_weight: 1.0    # w_acc (≥ 0): w_acc·Σ_dof ÿ²·dt per step
+      weight: 1e8             # w_via (> 0, ≤ 1e20): cost w_via·‖x(t) − target‖²
+  acceleration_weight: 1.0    # w_acc (0 … 1e20, as every cost weight): w_acc·Σ_dof ÿ²·dt per step
   goal_weight: 1e6            # w_goal (≥ 0): w_goal·‖y_N − g‖² at the end
   goal_velocity_weight: 0.0   # (≥ 0): weight of ‖ẏ_N‖² at the end
   control_weight: 1e-8        # r (≥ 0), R = r·I: ½(θ + Mε)ᵀR(θ + Mε) per step
@@ -51,11 +57,12 @@ learner:                      # PI² and its variants
                               # joint's canonical variates permuted among the batch's rollouts
                               # before they predict the other joints: the control that keeps the
                               # guided noise's size and removes its link to joint 1
-  rollouts: 10                # K rollouts per update (≥ 2)
-  updates: 100                # updates per run (≥ 1)
-  sigma: 10.0                 # initial exploration std of the weights: one value, or one per DOF
+  rollouts: 10                # K rollouts per update (2 … 10000)
+  updates: 100                # updates per run (1 … 1000000)
+  sigma: 10.0                 # initial exploration std of the weights (> 0, ≤ 1e6): one value,
+                              # or one per DOF
   noise: per_rollout          # per_rollout (one ε per rollout) | per_step (the paper's ε_t,k)
-  h: 10.0                     # eliteness h of the probabilities (eq. 5, > 0)
+  h: 10.0                     # eliteness h of the probabilities (eq. 5, > 0, ≤ 1e6)
   covariance: default         # how Σ changes per update: default (decay for pi2, adapt for
                               # the others) | decay | adapt
   decay: 0.99                 # Σ × decay per update when it decays (pi2), in (0, 1]
@@ -63,13 +70,13 @@ learner:                      # PI² and its variants
   cma:                        # covariance adaptation (pi2-cma, pi2bb, pi2-kcca)
     learning_rate: 0.5        # η in (0, 1]: Σ ← (1 − η)Σ + η Σ_new (1: follow a 10-sample estimate)
     min_relative_eigenvalue: 0.001   # eigenvalue floor relative to the largest, in [0, 1)
-    min_eigenvalue: 1e-10     # absolute eigenvalue floor (> 0)
-    max_eigenvalue: 1e12      # absolute eigenvalue ceiling (> min_eigenvalue)
+    min_eigenvalue: 1e-10     # absolute eigenvalue floor (> 0, ≤ 1e20)
+    max_eigenvalue: 1e12      # absolute eigenvalue ceiling (> min_eigenvalue, ≤ 1e20)
   kcca:                       # pi2-kcca(-shuffled): KCCA of the joints' noise and PCM guidance (§3)
     trate_max: 0.4            # Trate above this: record (fit KCCA, update the PCM)
     trate_min: 0.2            # Trate below this (≤ trate_max): guided exploration
-    n_max: 100                # most noise samples kept for KCCA (≥ 7: 3 train + 4 test)
-    kappa: 0.01               # KCCA regularisation κ (> 0), ridge n·κ
+    n_max: 100                # most noise samples kept for KCCA (7 … 5000; ≥ 7: 3 train + 4 test)
+    kappa: 0.01               # KCCA regularisation κ (> 0, ≤ 1e6), ridge n·κ
     reference_joint: 0        # index of the reference joint (the paper's joint 1)
     significance: 0.05        # level of the held-out Fisher-z test of each coupling, in (0, 1)
     recorded_steps: 10        # noise per_step: evenly spaced time steps recorded per update
@@ -77,6 +84,6 @@ learner:                      # PI² and its variants
     diagnostic_permutations: 10   # dependence diagnostic: refits per coupling and PCM fit with
                               # the joint's noise permuted within each update (0: none)
 
-seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
+seeds: 30                     # runs per method, seeds 0 .. seeds−1 (1 … 100000)
 output: ../results/template   # optional: results folder; default results/<name> in the
                               # current folder; `run --out` overrides it

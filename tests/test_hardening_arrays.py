@@ -10,14 +10,14 @@ import pi2kcca
 from pi2kcca import _core
 
 ROBOT = pi2kcca.Robot.from_urdf(pi2kcca.robot_path("scara"))
-DMP = pi2kcca.Dmp.fit(pi2kcca.minimum_jerk([0, 0], [1, 2], 0.1, 0.01), 0.01)
+DMP = pi2kcca.Dmp.fit(pi2kcca.minimum_jerk([0, 0], [1, 2], 0.5, 0.01), 0.01)
 RNG = np.random.default_rng(0)
 SAMPLES = RNG.normal(size=(12, 1))
 
 
 # (argument name in the message, call taking the array, a good array for it)
 CALLS = {
-    "demonstration": (lambda a: pi2kcca.Dmp.fit(a, 0.01), pi2kcca.minimum_jerk([0, 0], [1, 2], 0.1, 0.01)),
+    "demonstration": (lambda a: pi2kcca.Dmp.fit(a, 0.01), pi2kcca.minimum_jerk([0, 0], [1, 2], 0.5, 0.01)),
     "weights": (lambda a: DMP.rollout_batch(a, 0.01), np.zeros((3, 2, 10))),
     "q": (ROBOT.fk, np.zeros(4)),
     "joints": (ROBOT.fk_batch, np.zeros((5, 4))),
