@@ -49,10 +49,9 @@ def validate(path: Path, capsys) -> str:
     (("learner", "sigma"), 1e300, "learner.sigma[0]: input should be less than or equal to 1000000"),
     (("task", "via_points", 0, "target"), [1e308, 0, 0], "task.via_points[0].target[0]: input should be less than"),
     (("task", "via_points", 0, "target"), [math.nan, 0, 0], "task.via_points[0].target[0]: input should be a finite number"),
-    (("learner", "kcca", "n_max"), 3, "learner.kcca.n_max: input should be greater than or equal to 7"),
-    (("task", "goal_weight"), 1e300, "task.goal_weight: input should be less than or equal to 1e+20"),
+    (("learner", "kcca"), {"n_max": 3}, "learner.kcca.n_max: input should be greater than or equal to 7"),
+    (("task", "goal_weight"), 1e300, "task.goal_weight: input should be less than or equal to 1000000000000000"),
     (("seeds",), 10**9, "seeds: input should be less than or equal to 100000"),
-    (("learner", "updates"), 1_000_000, "learner: one run would hold about"),
 ])
 def test_out_of_range_values_are_refused_by_validate(tmp_path, capsys, keys, value, message):
     if keys[:2] == ("demonstration", "goal"):
@@ -63,6 +62,16 @@ def test_out_of_range_values_are_refused_by_validate(tmp_path, capsys, keys, val
     assert message in validate(path, capsys)
 
 
+def test_a_run_beyond_the_memory_budget_is_refused(tmp_path, capsys):
+    # 10000 rollouts × 501 steps × 4 DOFs × 10 basis functions of per-step noise: 1.6 GB
+    # of noise alone, beyond the 2 GB budget with the rest of a run.
+    path = variant(tmp_path, ("learner", "rollouts"), 10_000)
+    data = yaml.safe_load(path.read_text())
+    data["learner"]["noise"] = "per_step"
+    path.write_text(yaml.safe_dump(data))
+    assert "learner: one run would hold about 2.24 GB" in validate(path, capsys)
+
+
 def test_template_documents_the_kcca_minimum():
     assert "n_max: 100                # most noise samples kept for KCCA (7 … 5000" in (CONFIGS / "template.yaml").read_text()
 
@@ -71,10 +80,11 @@ def test_utf16_and_latin1_files_are_refused(tmp_path, capsys):
     text = BASE.read_text().replace("../robots", str(CONFIGS.parent / "robots"))
     utf16 = tmp_path / "utf16.yaml"
     utf16.write_bytes(text.encode("utf-16"))
-    assert "not UTF-8 text (byte 0xFF)" in validate(utf16, capsys)
+    assert "line 1: not UTF-8 text (byte 0xFF)" in validate(utf16, capsys)
     latin1 = tmp_path / "latin1.yaml"
-    latin1.write_bytes(text.replace("name: scara_via_one", "name: sc\xe4ra").encode("latin-1"))
-    assert "line 12: not UTF-8 text (byte 0xE4)" in validate(latin1, capsys)
+    latin1.write_bytes(text.encode().replace(b"name: scara_via_one", b"name: sc\xe4ra"))
+    line = text[:text.index("name: scara_via_one")].count("\n") + 1
+    assert f"line {line}: not UTF-8 text (byte 0xE4)" in validate(latin1, capsys)
 
 
 def test_deep_nesting_is_refused(tmp_path, capsys):
@@ -109,7 +119,8 @@ def test_a_csv_with_nan_names_the_row_and_column(tmp_path, capsys):
     rows = ["q1,q2,q3,q4"] + ["0,0,0,0"] * 501
     rows[200] = "0,nan,0,0"
     err = validate(csv_config(tmp_path, rows), capsys)
-    assert "demonstration.csv: " in err and "row 200, column 2: nan is not a finite number within ±1e+06" in err
+    # rows[200] is the file's line 201 (line 1 names the columns).
+    assert "demonstration.csv: " in err and "demo.csv: line 201, column 2: nan is not a finite number within ±1e+06" in err
 
 
 def test_a_csv_of_the_wrong_length_says_so(tmp_path, capsys):

@@ -4,6 +4,17 @@
 #include "kcca_solvers.hpp"
 
 namespace pi2kcca::detail {
+namespace {
+
+// One view's part of an eigenvector scaled to ‖(K̃ + rI)·part‖ = 1. A part that vanishes
+// (a constant view: K̃ = 0, nothing correlates with it) gets zero coefficients, as in the
+// fast path, instead of 0/0.
+Eigen::VectorXd unit_variate(const Eigen::VectorXd& part, const Eigen::MatrixXd& shifted) {
+  const double norm = (shifted * part).norm();
+  return norm > 0.0 ? Eigen::VectorXd(part / norm) : Eigen::VectorXd::Zero(part.size());
+}
+
+}  // namespace
 
 KccaDual solve_kcca_generalized_eigen(const Eigen::MatrixXd& centred_x,
                                       const Eigen::MatrixXd& centred_y, double ridge,
@@ -31,8 +42,8 @@ KccaDual solve_kcca_generalized_eigen(const Eigen::MatrixXd& centred_x,
     const Eigen::Index index = 2 * n - 1 - k;
     const auto v = solver.eigenvectors().col(index);
     // vᵀD_κv = 1 splits evenly between the views; normalise each view to 1 as the fast path.
-    dual.alpha.col(k) = v.head(n) / (shifted_x * v.head(n)).norm();
-    dual.beta.col(k) = v.tail(n) / (shifted_y * v.tail(n)).norm();
+    dual.alpha.col(k) = unit_variate(v.head(n), shifted_x);
+    dual.beta.col(k) = unit_variate(v.tail(n), shifted_y);
     dual.correlations(k) = solver.eigenvalues()(index);
   }
   dual.rank_x = dual.rank_y = static_cast<int>(n - 1);

@@ -66,7 +66,7 @@ def load_csv_demonstration(path: Path, dmp: DmpConfig, source: Path) -> np.ndarr
     if bad.size:
         row, column = bad[0]
         raise ConfigError(source, "demonstration.csv",
-                          f"{path}: row {row + 1 + skip}, column {column + 1}: {data[row, column]!r} is not a "
+                          f"{path}: line {row + 1 + skip}, column {column + 1}: {float(data[row, column])!r} is not a "
                           f"finite number within ±{MAX_MAGNITUDE:g}")
     return data
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 import os
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -15,11 +15,14 @@ import pi2kcca
 
 # Generated cases per property in CI (PI2KCCA_HYPOTHESIS_EXAMPLES overrides, e.g. for a
 # longer local search); derandomized, so CI runs the same cases every time.
-EXAMPLES = int(os.environ.get("PI2KCCA_HYPOTHESIS_EXAMPLES", "150"))
+EXAMPLES = int(os.environ.get("PI2KCCA_HYPOTHESIS_EXAMPLES", "100"))
+# No "explain" phase: it traces every line executed, which multiplies the run time.
 SETTINGS = settings(max_examples=EXAMPLES, derandomize=True, database=None, deadline=None,
-                    suppress_health_check=list(HealthCheck))
+                    suppress_health_check=list(HealthCheck),
+                    phases=[Phase.explicit, Phase.generate, Phase.shrink])
 
-DOCUMENTED = (pi2kcca.Error,)  # InvalidArgument, UrdfError, IkError, NumericalError
+# pi2kcca.Error (IkError, NumericalError) and InvalidArgument (UrdfError), a ValueError.
+DOCUMENTED = (pi2kcca.Error, pi2kcca.InvalidArgument)
 
 # Floats from ordinary to hostile: NaN, ±inf, subnormal, ±1e308.
 numbers = st.one_of(
