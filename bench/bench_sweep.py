@@ -2,9 +2,11 @@
 × 3 methods × 30 seeds of the SCARA experiment (100 updates), on the local backend and on
 a local Ray cluster, with 1 and 2 workers; and Ray's overhead per run, as the difference
 from the local backend on one worker (where the local backend runs in-process), with the
-default task size and with one run per task. Ray's start-up is timed apart. Not a test."""
+default task size and with one run per task, and Ray's own cost per task (tasks of no
+runs). Ray's start-up is timed apart. Not a test."""
 from __future__ import annotations
 
+import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -12,6 +14,8 @@ from time import perf_counter
 
 import yaml
 
+from pi2kcca.backends import run_ray
+from pi2kcca.run_tasks import Task
 from pi2kcca.sweep import run_sweep
 from pi2kcca.sweep_config import load_sweep
 
@@ -27,10 +31,28 @@ def make_sweep(folder: Path):
     return load_sweep(path)
 
 
-def timed(sweep, out: Path, **options) -> float:
+REPEATS = 3  # best of: the machine is shared, and the best repeat is the least disturbed
+
+
+def timed(sweep, folder: Path, **options) -> float:
+    """Best wall time of REPEATS whole sweeps into fresh folders (probe included)."""
+    best = float("inf")
+    for _ in range(REPEATS):
+        shutil.rmtree(folder, ignore_errors=True)
+        started = perf_counter()
+        run_sweep(sweep, folder, progress=False, report=False, **options)
+        best = min(best, perf_counter() - started)
+    return best
+
+
+def empty_task_seconds(sweep, count: int = 300) -> float:
+    """Ray's own cost per task: tasks of no runs, submitted and collected as a sweep's are."""
+    point = sweep.points[0]
+    tasks = [Task(point.name, point.config, sweep.source, ())] * count
+    run_ray(tasks[:1], lambda *_: None)  # the worker builds the point's experiment once
     started = perf_counter()
-    run_sweep(sweep, out, progress=False, report=False, **options)
-    return perf_counter() - started
+    run_ray(tasks, lambda *_: None)
+    return (perf_counter() - started) / len(tasks)
 
 
 def main() -> None:
@@ -52,17 +74,22 @@ def main() -> None:
             seconds["ray", workers, "auto"] = timed(sweep, folder / f"ray{workers}", backend="ray")
             if workers == 1:
                 seconds["ray", 1, "1"] = timed(sweep, folder / "ray1-single", backend="ray", task_size=1)
+                per_task = empty_task_seconds(sweep)
             ray.shutdown()
             print(f"Ray start-up with {workers} CPU(s): {start_up:.1f} s (not counted below)")
     print(f"sweep of {len(sweep.points)} points × {len(sweep.methods)} methods × {sweep.seeds} seeds "
-          f"= {runs} runs of {sweep.points[0].config.learner.updates} updates (SCARA, one via-point)")
+          f"= {runs} runs of {sweep.points[0].config.learner.updates} updates (SCARA, one via-point), "
+          f"best of {REPEATS}")
     print(f"{'backend':<8} {'workers':>7} {'runs/task':>9} {'seconds':>8} {'runs/s':>8}")
     for (backend, workers, size), value in seconds.items():
         print(f"{backend:<8} {workers:>7} {size:>9} {value:8.2f} {runs / value:8.1f}")
+    local = seconds["local", 1, "auto"]
     for size in ("auto", "1"):
-        overhead = (seconds["ray", 1, size] - seconds["local", 1, "auto"]) / runs
-        print(f"Ray overhead per run, tasks of {size} run(s), 1 worker: {overhead * 1e3:.2f} ms "
-              f"({100 * overhead * runs / seconds['local', 1, 'auto']:.1f} % of the local time)")
+        overhead = (seconds["ray", 1, size] - local) / runs
+        print(f"Ray against local, 1 worker, tasks of {size} run(s): {overhead * 1e3:+.2f} ms per run "
+              f"({100 * overhead * runs / local:+.1f} %)")
+    print(f"Ray's cost per task (tasks of no runs, 1 worker): {per_task * 1e3:.2f} ms, "
+          f"{100 * per_task / (local / runs):.1f} % of one run")
 
 
 if __name__ == "__main__":
