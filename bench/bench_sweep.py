@@ -1,11 +1,14 @@
 """Throughput of `pi2kcca-cli sweep`: a 2-parameter sweep (σ × Trate_max, 2 values each)
 × 3 methods × 30 seeds of the SCARA experiment (100 updates), on the local backend and on
 a local Ray cluster, with 1 and 2 workers; and Ray's overhead per run, as the difference
-from the local backend on one worker (where the local backend runs in-process), with the
+in CPU time from the local backend on one worker (which runs in-process), with the
 default task size and with one run per task, and Ray's own cost per task (tasks of no
-runs). Ray's start-up is timed apart. Not a test."""
+runs). Wall times on a shared machine mostly show how much of it the sweep got; CPU
+times (``cpu_seconds``) show the work. Ray's start-up is timed apart. Not a test."""
 from __future__ import annotations
 
+import os
+import resource
 import shutil
 import sys
 import tempfile
@@ -34,14 +37,46 @@ def make_sweep(folder: Path):
 REPEATS = 3  # best of: the machine is shared, and the best repeat is the least disturbed
 
 
-def timed(sweep, folder: Path, **options) -> float:
-    """Best wall time of REPEATS whole sweeps into fresh folders (probe included)."""
-    best = float("inf")
+def cpu_seconds() -> float:
+    """CPU time of this process, of its reaped children (pool workers) and of its living
+    descendants with their reaped children (Ray's raylet, GCS and workers): the work done
+    for a sweep, which, unlike wall time, does not depend on what else the machine runs."""
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    total = own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+    tick = os.sysconf("SC_CLK_TCK")
+    for fields in descendant_stats():
+        total += sum(int(value) for value in fields[11:15]) / tick  # utime stime cutime cstime
+    return total
+
+
+def descendant_stats() -> list[list[str]]:
+    """/proc/PID/stat fields after the name (state, ppid, ...) of every descendant."""
+    stats: dict[int, list[str]] = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                stats[int(entry)] = Path(f"/proc/{entry}/stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+    found, frontier = [], [os.getpid()]
+    while frontier:
+        parent = frontier.pop()
+        for pid, fields in stats.items():
+            if int(fields[1]) == parent:
+                found.append(fields)
+                frontier.append(pid)
+    return found
+
+
+def timed(sweep, folder: Path, **options) -> tuple[float, float]:
+    """(best wall time, its CPU time) of REPEATS whole sweeps into fresh folders (the
+    probe included)."""
+    best = (float("inf"), float("inf"))
     for _ in range(REPEATS):
         shutil.rmtree(folder, ignore_errors=True)
-        started = perf_counter()
+        started, cpu = perf_counter(), cpu_seconds()
         run_sweep(sweep, folder, progress=False, report=False, **options)
-        best = min(best, perf_counter() - started)
+        best = min(best, (perf_counter() - started, cpu_seconds() - cpu))
     return best
 
 
@@ -64,7 +99,7 @@ def main() -> None:
         folder = Path(tmp)
         sweep = make_sweep(folder)
         runs = sweep.runs
-        seconds: dict[tuple[str, int, str], float] = {}
+        seconds: dict[tuple[str, int, str], tuple[float, float]] = {}
         for workers in (1, 2):
             seconds["local", workers, "auto"] = timed(sweep, folder / f"local{workers}", workers=workers)
         for workers in (1, 2):
@@ -80,17 +115,17 @@ def main() -> None:
     print(f"sweep of {len(sweep.points)} points × {len(sweep.methods)} methods × {sweep.seeds} seeds "
           f"= {runs} runs of {sweep.points[0].config.learner.updates} updates (SCARA, one via-point), "
           f"best of {REPEATS}")
-    print(f"{'backend':<8} {'workers':>7} {'runs/task':>9} {'seconds':>8} {'runs/s':>8}")
-    for (backend, workers, size), value in seconds.items():
-        print(f"{backend:<8} {workers:>7} {size:>9} {value:8.2f} {runs / value:8.1f}")
-    local = seconds["local", 1, "auto"]
+    print(f"{'backend':<8} {'workers':>7} {'runs/task':>9} {'wall s':>7} {'runs/s':>7} {'CPU s':>7} "
+          f"{'ms CPU/run':>10}")
+    for (backend, workers, size), (wall, cpu) in seconds.items():
+        print(f"{backend:<8} {workers:>7} {size:>9} {wall:7.2f} {runs / wall:7.1f} {cpu:7.2f} {1e3 * cpu / runs:10.1f}")
+    local = seconds["local", 1, "auto"][1]
     for size in ("auto", "1"):
-        overhead = (seconds["ray", 1, size] - local) / runs
-        print(f"Ray against local, 1 worker, tasks of {size} run(s): {overhead * 1e3:+.2f} ms per run "
-              f"({100 * overhead * runs / local:+.1f} %)")
-    print(f"Ray's cost per task (tasks of no runs, 1 worker): {per_task * 1e3:.2f} ms, "
-          f"{100 * per_task / (local / runs):.1f} % of one run")
-
+        overhead = (seconds["ray", 1, size][1] - local) / runs
+        print(f"Ray's CPU overhead per run, 1 worker, tasks of {size} run(s): {overhead * 1e3:+.2f} ms "
+              f"({100 * overhead * runs / local:+.1f} % of the local backend's CPU time)")
+    print(f"Ray's wall time per task (tasks of no runs, 1 worker): {per_task * 1e3:.2f} ms, "
+          f"{100 * per_task / (local / runs):.1f} % of one run's CPU time")
 
 if __name__ == "__main__":
     main()

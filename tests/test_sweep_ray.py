@@ -27,18 +27,32 @@ def cluster():
     ray.shutdown()
 
 
+def parent(pid: int) -> int:
+    # /proc/PID/stat: "pid (name) state ppid ..."; the name may hold spaces.
+    return int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
+
+
+def descends_from_this_process(pid: int) -> bool:
+    while pid > 1:
+        if pid == os.getpid():
+            return True
+        pid = parent(pid)
+    return False
+
+
 def ray_task_processes() -> list[int]:
-    """Worker processes executing a sweep task now: Ray titles a busy worker
-    ``ray::<function>``, here ``ray::execute`` (run_tasks.execute)."""
+    """Worker processes of this test's cluster (its raylet is a child of this process)
+    executing a sweep task now: Ray titles a busy worker ``ray::<function>``, here
+    ``ray::execute`` (run_tasks.execute)."""
     found = []
     for entry in os.listdir("/proc"):
         if entry.isdigit():
             try:
                 title = Path(f"/proc/{entry}/cmdline").read_bytes().split(b"\0")[0]
-            except OSError:
+                if title.startswith(b"ray::execute") and descends_from_this_process(int(entry)):
+                    found.append(int(entry))
+            except OSError:  # the process ended meanwhile
                 continue
-            if title.startswith(b"ray::execute"):
-                found.append(int(entry))
     return found
 
 

@@ -1,7 +1,8 @@
 """Running a sweep (``sweep_config``): one ordinary results folder per point under
 ``OUT/points/<point>/`` (so ``report`` and ``table`` work on each), every pending run of
 every point shipped in tasks to a backend (``backends``), each finished run written by
-this process alone as it arrives, then each point's report. ``OUT/sweep.json`` lists the points.
+this process alone as it arrives, then each point's report and the sweep's summary
+(``sweep_summary``). ``OUT/sweep.json`` lists the points.
 
 Resuming works as for ``run``: each point folder keeps its finished runs, and a rerun
 only does the missing ones. Results do not depend on the backend, the number of workers
@@ -22,9 +23,8 @@ from .experiment import Experiment, build, compute_run, open_results, pending_ru
 from .progress import Progress
 from .run_tasks import FinishedRun, Task, make_tasks, runs_per_task
 from .sweep_config import Point, Sweep
+from .sweep_summary import POINTS_DIR, SWEEP_FILE, write_sweep_report
 
-POINTS_DIR = "points"
-SWEEP_FILE = "sweep.json"
 # Updates of the runs that time one run of each method for the estimate and task sizes.
 PROBE_UPDATES = 10
 
@@ -113,6 +113,7 @@ def run_sweep(sweep: Sweep, out: Optional[Path] = None, backend: str = "local", 
 
         for folder in folders.values():
             write_report(folder)
+        write_sweep_report(out)
     return out
 
 
