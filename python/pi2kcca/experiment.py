@@ -17,7 +17,7 @@ import numpy as np
 import yaml
 
 from . import _core, run_store
-from .config import ExperimentConfig, dump_config, load_config
+from .config import GUIDED_METHODS, ExperimentConfig, dump_config, load_config
 from .config_errors import ConfigError, format_location
 from .demonstration import build_demonstration
 from .errors import BadInput
@@ -46,8 +46,8 @@ class Experiment:
     def learner(self, method: str) -> Any:
         settings = self.config.learner
         sigma = settings.sigma[0] if len(settings.sigma) == 1 else list(settings.sigma)
-        # The KCCA settings mean something to pi2-kcca only.
-        kcca = {"kcca": settings.kcca.model_dump()} if method == "pi2-kcca" else {}
+        # The KCCA settings mean something to the guided methods only.
+        kcca = {"kcca": settings.kcca.model_dump()} if method in GUIDED_METHODS else {}
         return _core.Learner(
             self.dmp, self.task, method=method, rollouts=settings.rollouts,
             updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,
@@ -144,36 +144,41 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
                                    updates=updates, output=str(out))
     experiment = build(config, source)
-    pending = open_results(experiment, out)
-    from .backends import run_local  # built on this module
-    from .run_tasks import make_tasks
+    if is_finished(out, config, report):
+        return out  # nothing to do, so nothing is written (a read-only folder reruns fine)
+    with run_store.writer_lock(out):
+        pending = open_results(experiment, out)
+        from .backends import run_local  # built on this module
+        from .run_tasks import make_tasks
 
-    bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
-    bar.skip(bar.total - len(pending))
+        bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
+        bar.skip(bar.total - len(pending))
 
-    def write(_: str, finished: list) -> None:
-        for run in finished:
-            run_store.write_run(out, run.method, run.seed, run.files)
-            bar.advance(run.method, run.seed, run.files.final_cost, run.seconds)
+        def write(_: str, finished: list) -> None:
+            for run in finished:
+                run_store.write_run(out, run.method, run.seed, run.files)
+                bar.advance(run.method, run.seed, run.files.final_cost, run.seconds)
 
-    # One run per task: the runs of one config are few enough that shipping each costs
-    # nothing next to its time, and progress shows each run.
-    run_local(make_tasks(str(out), config, source, pending, 1), workers, write)
-    bar.close()
-    if report:
-        from .report import write_report  # matplotlib only when a report is wanted
+        # One run per task: the runs of one config are few enough that shipping each costs
+        # nothing next to its time, and progress shows each run.
+        run_local(make_tasks(str(out), config, source, pending, 1), workers, write)
+        bar.close()
+        if report:
+            from .report import write_report  # matplotlib only when a report is wanted
 
-        write_report(out)
+            write_report(out)
     return out
 
 
 def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
     """Claims ``out`` for the experiment (a new folder, or one of the same config to
-    resume) and returns the (method, seed) runs not finished there yet."""
+    resume) and returns the (method, seed) runs not finished there yet. Call it while
+    holding ``run_store.writer_lock(out)``."""
     config = experiment.config
     _claim_output(out, config)
-    run_store.save_demonstration(out, experiment.time, experiment.demonstration,
-                                 experiment.tool_path(experiment.demonstration))
+    if not (out / run_store.DEMONSTRATION_FILE).is_file():
+        run_store.save_demonstration(out, experiment.time, experiment.demonstration,
+                                     experiment.tool_path(experiment.demonstration))
     return pending_runs(config, out)
 
 
@@ -183,21 +188,36 @@ def pending_runs(config: ExperimentConfig, out: Path) -> list[tuple[str, int]]:
             if not run_store.is_finished(out, m, s)]
 
 
-def _claim_output(out: Path, config: ExperimentConfig) -> None:
-    """Writes the resolved config into ``out``, or checks that the one there is the same
-    (apart from where the folder is), so that a rerun only resumes the same experiment."""
+def is_finished(out: Path, config: ExperimentConfig, report: bool = True) -> bool:
+    """True when ``out`` holds this config's every run (and its report, if wanted);
+    reads only. Raises BadInput when ``out`` holds a different config."""
+    if not _saved_config_matches(out, config):
+        return False
+    return not pending_runs(config, out) and (not report or (out / "summary.json").is_file())
+
+
+def _saved_config_matches(out: Path, config: ExperimentConfig) -> bool:
+    """Whether ``out`` already holds this config: False when it holds none; raises
+    BadInput when it holds a different one (apart from where the folder is), so that a
+    rerun only resumes the same experiment."""
     saved_path = out / run_store.CONFIG_FILE
-    resolved = config.model_dump(mode="json")
-    if saved_path.is_file():
-        saved = yaml.safe_load(saved_path.read_text())
-        difference = first_difference(_without_output(saved), _without_output(resolved))
-        if difference is not None:
-            key, there, here = difference
-            raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
-                           f"{here!r} now); choose another --out or remove the folder")
-    else:
+    if not saved_path.is_file():
+        return False
+    saved = yaml.safe_load(saved_path.read_text())
+    difference = first_difference(_without_output(saved), _without_output(config.model_dump(mode="json")))
+    if difference is not None:
+        key, there, here = difference
+        raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
+                       f"{here!r} now); choose another --out or remove the folder")
+    return True
+
+
+def _claim_output(out: Path, config: ExperimentConfig) -> None:
+    """With the writer lock held: writes the resolved config into ``out`` unless the
+    same one is there, and removes what an interrupted writer left half-done."""
+    if not _saved_config_matches(out, config):
         out.mkdir(parents=True, exist_ok=True)
-        run_store.write_text_atomically(saved_path, dump_config(config))
+        run_store.write_text_atomically(out / run_store.CONFIG_FILE, dump_config(config))
     run_store.remove_partial_runs(out)
 
 
