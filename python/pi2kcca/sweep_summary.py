@@ -96,15 +96,20 @@ def _g(value: float) -> str:
     return f"{value:.4g}"
 
 
+def _percent(share: float) -> str:
+    return f"{100 * share:.0f} %"
+
+
 def table(summary: dict[str, Any]) -> list[str]:
     """The point × method table (markdown lines): the varied values, each method's median
     final cost, and per method against PI²-CMA the median per-seed cost ratio, the
-    share of seeds it is lower, and p (Wilcoxon) with its Holm-corrected value."""
+    shares of seeds where its cost is lower and equal, and p (Wilcoxon) with its
+    Holm-corrected value."""
     methods, parameters = summary["methods"], summary["parameters"]
     others = [m for m in methods if summary["baseline"] and m != summary["baseline"]]
     header = list(parameters) + [f"{METHOD_LABELS[m]} median final cost" for m in methods]
     for method in others:
-        header += [f"{METHOD_LABELS[method]} / PI²-CMA (median ratio, lower on)", "p (Holm)"]
+        header += [f"{METHOD_LABELS[method]} / PI²-CMA: median ratio; seeds lower / equal", "p (Holm)"]
     rows = []
     for point in summary["points"]:
         row = [_g(v) if isinstance(v, float) else str(v) for v in (point["values"].get(p, "–") for p in parameters)]
@@ -115,7 +120,8 @@ def table(summary: dict[str, Any]) -> list[str]:
                 row += ["–", "–"]
                 continue
             mark = " *" if test["significant"] else ""
-            row += [f"{test['median_ratio']:.3f}, {round(100 * test['share_lower'])} % of seeds",
+            shares = f"{_percent(test['share_lower'])} / {_percent(test['share_equal'])}"
+            row += [f"{test['median_ratio']:.3f}; {shares}",
                     f"{test['p_value']:.2g} ({test['p_holm']:.2g}){mark}"]
         rows.append(row)
     return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + \
