@@ -69,5 +69,9 @@ learner:                      # PI² and its variants
     reference_joint: 0        # index of the reference joint (the paper's joint 1)
 
 seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
+report:                       # optional: settings of the report only (no run depends on them)
+  via_tolerance_mm: 1.0       # a Cartesian via-point missed by more than this (mm, > 0) after
+                              # the last update gets a convergence note in the verdict
+  via_tolerance_joint: 0.01   # the same for joint-space via-points (rad, or m for prismatic)
 output: ../results/template   # optional: results folder; default results/<name> in the
                               # current folder; `run --out` overrides it

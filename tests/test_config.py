@@ -69,7 +69,10 @@ def _set(keys, value):
 BAD_CONFIGS = {
     "unknown key": (_set(["task", "via_points", 0, "colour"], "red"), "task.via_points[0].colour: unknown key"),
     "wrong type": (_set(["learner", "rollouts"], "ten"), "learner.rollouts: input should be a valid integer"),
-    "out of range": (_set(["task", "via_points", 0, "time"], 0.7), "task.via_points[0].time: must be within (0, duration]"),
+    "out of range": (_set(["task", "via_points", 0, "time"], 0.7),
+                     "task.via_points[0].time: must be within (0, duration] = (0, 0.5] s, got 0.7"),
+    "zero via time": (_set(["task", "via_points", 0, "time"], 0.0),
+                      "task.via_points[0].time: must be within (0, duration] = (0, 0.5] s, got 0"),
     "negative": (_set(["task", "goal_weight"], -1.0), "task.goal_weight: input should be greater than or equal to 0"),
     "missing file": (_set(["robot", "urdf"], "nowhere.urdf"), "robot.urdf: file not found"),
     "missing key": (lambda data: data["dmp"].pop("duration"), "dmp.duration: required key is missing"),

@@ -99,9 +99,9 @@ def test_square_link_found_by_kcca_missed_by_linear_cca():
     x, y = square_link(rng, 200)
     xt, yt = square_link(rng, 2000)
     model = pi2kcca.Kcca().fit(x, y)
-    assert model.heldout_correlation(xt, yt)[0] > 0.9
+    assert model.heldout_correlation(xt, yt) > 0.9
     assert abs(linear_cca_heldout(x, y, xt, yt)) < 0.3
-    assert model.loo_correlation()[0] > 0.9
+    assert model.loo_correlation() > 0.9
 
 
 def test_independent_views_show_no_correlation():
@@ -111,8 +111,11 @@ def test_independent_views_show_no_correlation():
     assert np.all(model.correlations < 1.0)
     # u depends on x_test only and v on y_test only: the true correlation is 0 and the
     # sample one has standard deviation ≈ 1/√n_test; 5 of those is a 6e-7 event.
-    heldout = model.heldout_correlation(rng.standard_normal(n_test), rng.standard_normal(n_test))
+    heldout = model.heldout_correlations(rng.standard_normal(n_test), rng.standard_normal(n_test))
+    assert heldout.shape == (2,)
     assert np.all(np.abs(heldout) < 5 / np.sqrt(n_test))
+    first = model.heldout_correlation(rng.standard_normal(n_test), rng.standard_normal(n_test))
+    assert isinstance(first, float) and abs(first) < 5 / np.sqrt(n_test)
 
 
 def test_loo_matches_explicit_refits():
@@ -130,7 +133,10 @@ def test_loo_matches_explicit_refits():
         u, v = refit.transform(x[i : i + 1], y[i : i + 1])
         left_out[:, i] = sign * u[0], sign * v[0]
     expected = [np.corrcoef(left_out[0][:, k], left_out[1][:, k])[0, 1] for k in range(2)]
-    np.testing.assert_allclose(full.loo_correlation(), expected, atol=1e-10)
+    np.testing.assert_allclose(full.loo_correlations(), expected, atol=1e-10)
+    # The singular form is the first component as a plain number.
+    assert isinstance(full.loo_correlation(), float)
+    assert full.loo_correlation() == full.loo_correlations()[0]
 
 
 def test_one_dimensional_arrays_are_columns():

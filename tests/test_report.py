@@ -71,8 +71,8 @@ def test_verdict_names_the_winner_and_the_significance():
     comparison = {"significant": True, "alpha": 0.05, "u": 12.0, "p_value": 0.001,
                   "rank_biserial": -0.8, "n_a": 30, "n_b": 30}
     text = verdict(_methods(pi2=5.0, pi2_cma=3.0, pi2_kcca=2.0), comparison)
-    assert text.startswith("PI²-KCCA reached the lowest median final cost (2;")
+    assert text.startswith("PI²-KCCA reached the lowest median final cost (2.000;")
     assert "is lower than PI²-CMA's, and the difference is significant at α = 0.05" in text
     text = verdict(_methods(pi2_cma=3.0, pi2_kcca=4.0), dict(comparison, significant=False, p_value=0.4))
     assert text.startswith("PI²-CMA reached") and "higher than PI²-CMA's" in text and "not significant" in text
-    assert verdict(_methods(pi2=1.0), None) == "PI² reached the lowest median final cost (1)."
+    assert verdict(_methods(pi2=1.0), None) == "PI² reached the lowest median final cost (1.000)."

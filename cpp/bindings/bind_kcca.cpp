@@ -51,6 +51,13 @@ class Kcca {
   std::optional<KccaModel> model_;
 };
 
+// Leave-one-out correlations with the GIL released (n refits).
+Eigen::VectorXd leave_one_out(const Kcca& self) {
+  const KccaModel& model = self.model();
+  py::gil_scoped_release release;
+  return loo_correlation(model);
+}
+
 }  // namespace
 
 void bind_kcca(py::module_& m) {
@@ -94,26 +101,29 @@ solver : "fast" (default; pivoted Cholesky, ρ within 4e-12 of exact) or
           py::arg("x"), py::arg("y"),
           "Canonical variates (u, v), each (t, m), of new paired samples, centred with the "
           "training statistics.")
+      // The singular names give the first (leading) component as a number, the plural
+      // names every component as an array, like `correlations`.
       .def(
-          "heldout_correlation",
+          "heldout_correlations",
           [](const Kcca& self, const py::object& x, const py::object& y) {
             return from_vector(heldout_correlation(self.model(), to_matrix(x, "x_test"), to_matrix(y, "y_test")));
           },
           py::arg("x_test"), py::arg("y_test"),
-          "Pearson correlation per component of the transformed test pairs (at least 3).")
+          "Pearson correlation per component of the transformed test pairs (at least 3), shape (m,).")
       .def(
-          "loo_correlation",
-          [](const Kcca& self) {
-            const KccaModel& model = self.model();
-            Eigen::VectorXd loo;
-            {
-              py::gil_scoped_release release;
-              loo = loo_correlation(model);
-            }
-            return from_vector(loo);
+          "heldout_correlation",
+          [](const Kcca& self, const py::object& x, const py::object& y) {
+            return heldout_correlation(self.model(), to_matrix(x, "x_test"), to_matrix(y, "y_test"))[0];
           },
-          "Leave-one-out correlation per component: n refits without sample i (same widths), "
-          "signs aligned with the full model, left-out variates correlated. Cost: n fits.")
+          py::arg("x_test"), py::arg("y_test"),
+          "Held-out correlation of the first component (a float); heldout_correlations gives all.")
+      .def(
+          "loo_correlations", [](const Kcca& self) { return from_vector(leave_one_out(self)); },
+          "Leave-one-out correlation per component, shape (m,): n refits without sample i (same "
+          "widths), signs aligned with the full model, left-out variates correlated. Cost: n fits.")
+      .def(
+          "loo_correlation", [](const Kcca& self) { return leave_one_out(self)[0]; },
+          "Leave-one-out correlation of the first component (a float); loo_correlations gives all.")
       .def_property_readonly(
           "correlations", [](const Kcca& self) { return from_vector(self.model().correlations); },
           "Training (regularised) canonical correlations ρ, descending, shape (m,).")

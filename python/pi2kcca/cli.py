@@ -6,6 +6,7 @@ Exit codes: 0 done, 2 bad input (one line naming what is wrong), 1 anything else
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 
 from . import commands
@@ -23,9 +24,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def attach_negative_values(argv: list[str]) -> list[str]:
+    """``--joints -0.5,0`` → ``--joints=-0.5,0``: argparse takes a value that starts with
+    "-" for an option unless it is a single negative number, and no option of this CLI
+    starts with "-" and a digit, so such a token is always the previous option's value."""
+    joined: list[str] = []
+    for token in argv:
+        if (joined and joined[-1].startswith("--") and "=" not in joined[-1]
+                and re.match(r"-\.?\d", token)):
+            joined[-1] = f"{joined[-1]}={token}"
+        else:
+            joined.append(token)
+    return joined
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(attach_negative_values(sys.argv[1:] if argv is None else list(argv)))
     try:
         return int(args.handler(args) or 0)
     except BadInput as exc:

@@ -88,7 +88,7 @@ class DemonstrationConfig(Strict):
 
 
 class ViaPointConfig(Strict):
-    time: PositiveFloat
+    time: float  # range checked against dmp.duration in check_relations, one message for both ends
     space: Literal["joint", "cartesian"] = "cartesian"
     target: Joints
     weight: PositiveFloat
@@ -132,6 +132,14 @@ class LearnerConfig(Strict):
     kcca: KccaConfig = KccaConfig()
 
 
+class ReportConfig(Strict):
+    """Settings of the report only: changing them changes no run (docs/design.md §3)."""
+
+    # A via-point the final movement misses by more than this gets a convergence note.
+    via_tolerance_mm: PositiveFloat = 1.0      # Cartesian via-points, in mm
+    via_tolerance_joint: PositiveFloat = 0.01  # joint-space via-points, in rad (m for prismatic)
+
+
 class ExperimentConfig(Strict):
     """A whole experiment: one robot, demonstration and task; several methods × seeds."""
 
@@ -143,6 +151,7 @@ class ExperimentConfig(Strict):
     learner: LearnerConfig
     seeds: int = Field(30, ge=1)
     output: Optional[str] = None
+    report: ReportConfig = ReportConfig()
 
     @field_validator("output")
     @classmethod
@@ -221,8 +230,9 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
     if dmp.dt >= dmp.duration:
         problems.append(("dmp.dt", "must be smaller than dmp.duration"))
     for i, via in enumerate(task.via_points):
-        if via.time > dmp.duration:
-            problems.append((f"task.via_points[{i}].time", "must be within (0, duration]"))
+        if not 0 < via.time <= dmp.duration:
+            problems.append((f"task.via_points[{i}].time",
+                             f"must be within (0, duration] = (0, {dmp.duration:g}] s, got {via.time:g}"))
         if via.space == "cartesian" and config.robot is None:
             problems.append((f"task.via_points[{i}].space", "cartesian needs a robot (key robot)"))
     problems += _demonstration_problems(demo, config.robot is not None)

@@ -1,6 +1,8 @@
-"""The report of a results folder: ``summary.json`` (every number), ``summary.md``
-(tables like the paper's Tables 1–4 and the verdict) and ``plots/*.png``. Rebuilt from
-the saved files alone, so ``pi2kcca-cli report DIR`` gives what ``run`` gave."""
+"""The report of a results folder: ``summary.json`` (every number), ``summary.md`` and
+``report.html`` (the verdict, then the tables and the figures) and ``plots/*.png``. Rebuilt
+from the saved files alone, so ``pi2kcca-cli report DIR`` gives what ``run`` gave. The
+tables come from :mod:`pi2kcca.tables` and are only rendered here, once as markdown and
+once as HTML."""
 from __future__ import annotations
 
 import json
@@ -9,12 +11,13 @@ from typing import Any
 
 from . import run_store
 from .errors import BadInput
-from .summary import BASELINE, CHALLENGER, METHOD_LABELS, load_finished_runs, load_saved_config
-from .summary import summarize_results
+from .formatting import count
+from .summary import load_finished_runs, load_saved_config, summarize_results
+from .tables import Table, report_tables
 
 
 def write_report(out: Path) -> dict[str, Any]:
-    """Writes summary.json, summary.md and the plots; returns the summary."""
+    """Writes summary.json, summary.md, report.html and the plots; returns the summary."""
     out = Path(out)
     if not (out / run_store.CONFIG_FILE).is_file():
         raise BadInput(f"{out}: not a results folder (no {run_store.CONFIG_FILE})")
@@ -22,87 +25,78 @@ def write_report(out: Path) -> dict[str, Any]:
     if not summary["methods"]:
         raise BadInput(f"{out}: holds no finished runs")
     from .plots import write_plots  # matplotlib stays out of everything but the report
+    from .report_html import html_page
 
     config = load_saved_config(out)
-    plots = write_plots(out, load_finished_runs(out, config), run_store.load_demonstration(out), config)
+    figures = write_plots(out, load_finished_runs(out, config), run_store.load_demonstration(out), config,
+                          joint_units(config, run_store.load_demonstration(out)["position"].shape[1]))
+    tables = report_tables(summary)
     run_store.write_text_atomically(out / "summary.json", json.dumps(summary, indent=2) + "\n")
-    run_store.write_text_atomically(out / "summary.md", markdown(summary, [p.relative_to(out) for p in plots]))
+    run_store.write_text_atomically(out / "summary.md", markdown(summary, tables, figures, out))
+    run_store.write_text_atomically(out / "report.html", html_page(summary, tables, figures))
     return summary
 
 
-def _g(value: float) -> str:
-    return f"{value:.4g}"
+def joint_units(config: dict[str, Any], dofs: int) -> list[str]:
+    """"rad" or "m" per joint from the robot's joint types; "rad | m" where the robot is
+    unknown or its URDF is no longer where the config says."""
+    robot = config.get("robot")
+    if robot and Path(robot["urdf"]).is_file():
+        from . import _core
+
+        try:
+            types = _core.Robot.from_urdf(robot["urdf"], base=robot.get("base"), tip=robot.get("tip")).joint_types
+            return ["m" if kind == "prismatic" else "rad" for kind in types]
+        except _core.InvalidArgument:
+            pass
+    return ["rad | m"] * dofs
 
 
-def _percent(value: float) -> str:
-    return f"{100 * value:.2f}"
-
-
-def _ci(stats: dict[str, float], scale=_g) -> str:
-    return f"[{scale(stats['ci_low'])}, {scale(stats['ci_high'])}]"
-
-
-def _table(header: list[str], rows: list[list[str]]) -> list[str]:
-    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + \
-           ["| " + " | ".join(row) + " |" for row in rows]
-
-
-def markdown(summary: dict[str, Any], plots: list[Path]) -> str:
-    """summary.md: the verdict, then final cost, reduction rate, via-point error and the
-    rank test, each as a table."""
-    methods = summary["per_method"]
-    label = lambda m: METHOD_LABELS[m]  # noqa: E731
+def heading(summary: dict[str, Any]) -> tuple[str, str]:
+    """(title, one line saying what was run)."""
     title = summary["name"] or "experiment"
-    lines = [f"# {title}", "",
-             f"{summary['seeds']} seeds × {len(methods)} methods, {summary['updates']} updates of "
-             f"{summary['rollouts_per_update']} rollouts each. Costs are the noise-free cost of eq. 4.", "",
-             f"**Result.** {summary['verdict']}", "",
-             "## Final cost (paper Tables 1–3)", ""]
-    lines += _table(["method", "runs", "initial cost", "mean", "median", "std", "95 % CI of mean"],
-                    [[label(m), str(s["runs"]), _g(s["initial_cost"]["median"]), _g(s["final_cost"]["mean"]),
-                      _g(s["final_cost"]["median"]), _g(s["final_cost"]["std"]), _ci(s["final_cost"])]
-                     for m, s in methods.items()])
-    lines += ["", "## Reduction rate 1 − J_final/J_0 per run, in % (paper Table 4)", ""]
-    lines += _table(["method", "mean", "median", "std", "95 % CI of mean"],
-                    [[label(m), _percent(s["reduction_rate"]["mean"]), _percent(s["reduction_rate"]["median"]),
-                      _percent(s["reduction_rate"]["std"]), _ci(s["reduction_rate"], _percent)]
-                     for m, s in methods.items()])
-    if {CHALLENGER, BASELINE} <= set(methods):
-        gain = methods[CHALLENGER]["reduction_rate"]["mean"] - methods[BASELINE]["reduction_rate"]["mean"]
-        lines += ["", f"Optimization (the paper's last column: PI²-KCCA's mean reduction rate minus "
-                      f"PI²-CMA's): {100 * gain:+.1f} percentage points."]
-    lines += _via_section(summary)
-    lines += _comparison_section(summary["comparison"])
-    lines += _modes_section(methods)
-    lines += ["", "## Plots", ""] + [f"- [{plot.name}]({plot.as_posix()})" for plot in plots]
-    return "\n".join(lines) + "\n"
+    line = (f"{count(summary['seeds'], 'seed')} × {count(len(summary['methods']), 'method')}, "
+            f"{count(summary['updates'], 'update')} of {count(summary['rollouts_per_update'], 'rollout')} each, "
+            f"{count(len(summary['via_points']), 'via-point')}. Costs are the noise-free cost of eq. 4.")
+    return title, line
 
 
-def _via_section(summary: dict[str, Any]) -> list[str]:
-    vias = summary["via_points"]
-    if not vias:
-        return []
-    header = ["method"] + [f"via {i + 1} at {v['time']} s: median (max) [{v['unit']}]" for i, v in enumerate(vias)]
-    rows = [[METHOD_LABELS[m]] + [f"{_g(e['median'])} ({_g(e['max'])})" for e in s["via_errors"]]
-            for m, s in summary["per_method"].items()]
-    return ["", "## Via-point error of the learned movement", ""] + _table(header, rows)
+def result_sentences(summary: dict[str, Any]) -> list[str]:
+    """The verdict, then one convergence note per via-point a method still misses."""
+    return [summary["verdict"]] + list(summary.get("convergence", []))
 
 
-def _comparison_section(comparison: Any) -> list[str]:
-    if comparison is None:
-        return []
-    return ["", "## PI²-KCCA against PI²-CMA (final cost)", "",
-            f"Two-sided Mann–Whitney U test: U = {comparison['u']:.1f}, p = {comparison['p_value']:.3g} "
-            f"({'' if comparison['significant'] else 'not '}significant at α = {comparison['alpha']}), "
-            f"rank-biserial r = {comparison['rank_biserial']:+.2f} (negative: PI²-KCCA's costs tend to be "
-            f"lower), {comparison['n_a']} vs {comparison['n_b']} runs."]
-
-
-def _modes_section(methods: dict[str, Any]) -> list[str]:
-    if CHALLENGER not in methods:
-        return []
-    modes = methods[CHALLENGER]["modes"]
+def guidance_sentence(summary: dict[str, Any]) -> str:
+    """How often PI²-KCCA's recording and guidance acted ("" without PI²-KCCA runs)."""
+    numbers = summary["per_method"].get("pi2-kcca")
+    if numbers is None:
+        return ""
+    modes = numbers["modes"]
     total = sum(modes.values())
-    return ["", "## PI²-KCCA exploration modes", "",
-            f"Over all runs' {total} updates: " + ", ".join(f"{name} {count}" for name, count in modes.items())
-            + " (record: KCCA fitted after a large cost drop; guided: noise drawn through the PCM)."]
+    return (f"PI²-KCCA recorded in {count(modes['record'], 'update')} and guided {count(modes['guided'], 'update')} "
+            f"of {total} ({count(numbers['runs'], 'run')} × {count(summary['updates'], 'update')}).")
+
+
+def console_lines(summary: dict[str, Any], out: Path) -> list[str]:
+    """What `run` and `report` print: the result, how often the guidance acted, the files."""
+    return result_sentences(summary) + [line for line in [guidance_sentence(summary)] if line] + [
+        f"wrote {out}/report.html, summary.md, summary.json and plots/"]
+
+
+def markdown_table(table: Table) -> list[str]:
+    lines = ["| " + " | ".join(table.header) + " |", "|" + "---|" * len(table.header)]
+    lines += ["| " + " | ".join(row) + " |" for row in table.rows]
+    return lines + (["", table.note] if table.note else [])
+
+
+def markdown(summary: dict[str, Any], tables: list[Table], figures: list[Any], out: Path) -> str:
+    """summary.md: the verdict, each table, then the figures with their captions."""
+    title, line = heading(summary)
+    lines = [f"# {title}", "", line, "", "**Result.** " + " ".join(result_sentences(summary))]
+    for table in tables:
+        lines += ["", f"## {table.title}", ""] + markdown_table(table)
+    lines += ["", "## Figures"]
+    for figure in figures:
+        lines += ["", f"![{figure.title}]({figure.path.relative_to(out).as_posix()})", "",
+                  f"*{figure.title}.* {figure.caption}"]
+    return "\n".join(lines) + "\n"

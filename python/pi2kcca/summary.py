@@ -10,11 +10,14 @@ import numpy as np
 import yaml
 
 from . import run_store
+from .config import ReportConfig
+from .convergence import convergence_notes
+from .formatting import number, p_value, signed
 from .statistics import mann_whitney, reduction_rates, summarize
 
 SIGNIFICANCE = 0.05
 CHALLENGER, BASELINE = "pi2-kcca", "pi2-cma"
-METHOD_LABELS = {"pi2": "PI²", "pi2-cma": "PI²-CMA", "pi2bb": "PI^BB", "pi2-kcca": "PI²-KCCA"}
+METHOD_LABELS = {"pi2": "PI²", "pi2-cma": "PI²-CMA", "pi2bb": "PIᴮᴮ", "pi2-kcca": "PI²-KCCA"}
 
 
 def load_saved_config(out: Path) -> dict[str, Any]:
@@ -66,7 +69,14 @@ def summarize_results(out: Path) -> dict[str, Any]:
         "per_method": methods,
         "comparison": comparison,
         "verdict": verdict(methods, comparison),
+        "convergence": convergence_notes(per_run, config["task"]["via_points"], _report_settings(config),
+                                         config["learner"]["updates"], METHOD_LABELS),
     }
+
+
+def _report_settings(config: dict[str, Any]) -> dict[str, Any]:
+    """The saved config's report section (folders written before it existed: defaults)."""
+    return ReportConfig.model_validate(config.get("report") or {}).model_dump()
 
 
 def _via_unit(via: dict[str, Any]) -> str:
@@ -110,8 +120,8 @@ def verdict(methods: dict[str, Any], comparison: Optional[dict[str, Any]]) -> st
         return "No finished runs."
     medians = {m: numbers["final_cost"]["median"] for m, numbers in methods.items()}
     ranked = sorted(medians, key=medians.get)
-    others = ", ".join(f"{METHOD_LABELS[m]} {medians[m]:.4g}" for m in ranked[1:])
-    sentence = f"{METHOD_LABELS[ranked[0]]} reached the lowest median final cost ({medians[ranked[0]]:.4g}"
+    others = ", ".join(f"{METHOD_LABELS[m]} {number(medians[m])}" for m in ranked[1:])
+    sentence = f"{METHOD_LABELS[ranked[0]]} reached the lowest median final cost ({number(medians[ranked[0]])}"
     sentence += f"; {others})" if others else ")"
     if comparison is None:
         return sentence + "."
@@ -120,5 +130,5 @@ def verdict(methods: dict[str, Any], comparison: Optional[dict[str, Any]]) -> st
     significance = "significant" if comparison["significant"] else "not significant"
     return (f"{sentence}; PI²-KCCA's median final cost is {direction} PI²-CMA's, and the "
             f"difference is {significance} at α = {comparison['alpha']} (Mann–Whitney U = "
-            f"{comparison['u']:.1f}, p = {comparison['p_value']:.3g}, rank-biserial r = "
-            f"{comparison['rank_biserial']:+.2f}, {comparison['n_a']} vs {comparison['n_b']} runs).")
+            f"{comparison['u']:g}, p = {p_value(comparison['p_value'])}, rank-biserial r = "
+            f"{signed(comparison['rank_biserial'])}, {comparison['n_a']} vs {comparison['n_b']} runs).")

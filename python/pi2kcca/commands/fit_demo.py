@@ -14,12 +14,20 @@ SCARA_START = np.array([0.0, 0.0, 0.0, 0.0])
 SCARA_GOAL = np.array([0.7068, 1.1796, 0.0, 0.0])
 DURATION = 0.5
 DT = 0.001
+# Its own folder: `make demo` writes a learning experiment into results/demo.
+DEFAULT_OUT = Path("results/fit-demo")
+SCARA_UNITS = ["rad", "rad", "rad", "m"]  # q4 is the prismatic joint (docs/design.md §5)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("fit-demo", help="fit a DMP to the built-in SCARA demonstration (no learning);"
-                                    " write a CSV and a plot")
-    p.add_argument("--out", type=Path, default=Path("results/demo"), help="output folder")
+                                    f" write a CSV and a plot into {DEFAULT_OUT}/ (not `make demo`)",
+                       description="Fit a DMP to the built-in demonstration (a minimum-jerk SCARA movement from "
+                       "the paper's start to its goal; no learning) and write dmp_fit.csv and dmp_fit.png "
+                       f"into --out (default {DEFAULT_OUT}; `make demo` writes a learning experiment into "
+                       "results/demo instead).")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT,
+                   help=f"output folder for dmp_fit.csv and dmp_fit.png (default: {DEFAULT_OUT})")
     p.set_defaults(handler=run)
 
 
@@ -33,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     plot(out / "dmp_fit.png", rollout["time"], demo, rollout["position"])
     rmse = np.sqrt(np.mean((rollout["position"] - demo) ** 2, axis=0))
     print(f"fitted {dmp.n_dofs}-DOF DMP with {dmp.n_basis} basis functions per DOF")
-    print("RMSE per joint [rad|m]: " + ", ".join(f"{e:.2e}" for e in rmse))
+    print("RMSE per joint: " + ", ".join(f"q{j + 1} {e:.2e} {SCARA_UNITS[j]}" for j, e in enumerate(rmse)))
     print(f"wrote {out / 'dmp_fit.csv'} and {out / 'dmp_fit.png'}")
     return 0
 
@@ -56,7 +64,7 @@ def plot(path: Path, time: np.ndarray, demo: np.ndarray, fitted: np.ndarray) -> 
     for j, ax in enumerate(np.atleast_1d(axes)):
         ax.plot(time, demo[:, j], "k--", label="demonstration")
         ax.plot(time, fitted[:, j], "g-", label="DMP")
-        ax.set_ylabel(f"q{j + 1}")
+        ax.set_ylabel(f"q{j + 1} [{SCARA_UNITS[j]}]")
     np.atleast_1d(axes)[0].legend(loc="best")
     np.atleast_1d(axes)[-1].set_xlabel("time [s]")
     fig.tight_layout()

@@ -23,8 +23,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--base", help="base link of the chain (default: the URDF root)")
     parser.add_argument("--tip", help="tip link of the chain (default: the single moving leaf)")
     parser.add_argument("--joints", metavar="Q1,Q2,...",
-                        help="joint values in rad or m, comma separated (default: all zero); "
-                        "write --joints=-0.5,1 when the first value is negative")
+                        help="joint values in rad (m for prismatic joints), comma separated, e.g. "
+                        "--joints -0.5,0,0,0 (default: all zero)")
     parser.set_defaults(handler=run)
 
 

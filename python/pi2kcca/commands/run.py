@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..config import load_config
 from ..experiment import run_experiment
+from ..report import console_lines
 from .arguments import method_list, positive_int
 
 
@@ -29,6 +30,5 @@ def run(args: argparse.Namespace) -> int:
     out = run_experiment(config, methods=args.methods, seeds=args.seeds, out=args.out,
                          workers=args.workers, updates=args.updates, progress=not args.quiet,
                          source=args.config)
-    print(json.loads((out / "summary.json").read_text())["verdict"])
-    print(f"wrote {out}/summary.md, summary.json, plots/ and runs/")
+    print("\n".join(console_lines(json.loads((out / "summary.json").read_text()), out)))
     return 0

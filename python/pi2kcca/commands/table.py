@@ -7,7 +7,9 @@ import argparse
 import json
 from pathlib import Path
 
+from .. import run_store
 from ..errors import BadInput
+from ..formatting import number, p_value, percent, signed
 from ..summary import BASELINE, CHALLENGER, METHOD_LABELS
 
 
@@ -30,9 +32,14 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _load(folder: Path) -> dict:
+    """A folder's summary.json; a one-line error that says what the folder lacks."""
+    if not folder.is_dir():
+        raise BadInput(f"{folder}: no such folder")
+    if not (folder / run_store.CONFIG_FILE).is_file():
+        raise BadInput(f"{folder}: not a results folder (no {run_store.CONFIG_FILE}; `pi2kcca-cli run` writes one)")
     path = folder / "summary.json"
     if not path.is_file():
-        raise BadInput(f"{folder}: no summary.json (run `pi2kcca-cli report {folder}` first)")
+        raise BadInput(f"{folder}: no summary.json yet (`pi2kcca-cli report {folder}` writes it)")
     return json.loads(path.read_text())
 
 
@@ -42,12 +49,12 @@ def _row(summary: dict, methods: list[str]) -> list[str]:
     for method in methods:
         numbers = per_method.get(method)
         cells.append("–" if numbers is None else
-                     f"{100 * numbers['reduction_rate']['mean']:.2f} ({numbers['final_cost']['median']:.4g})")
+                     f"{percent(numbers['reduction_rate']['mean'])} ({number(numbers['final_cost']['median'])})")
     comparison = summary["comparison"]
     if comparison is None:
         cells += ["–", "–"]
     else:
         gain = per_method[CHALLENGER]["reduction_rate"]["mean"] - per_method[BASELINE]["reduction_rate"]["mean"]
-        cells += [f"{100 * gain:+.2f}", f"{comparison['p_value']:.3g}"]
+        cells += [signed(100 * gain), p_value(comparison["p_value"])]
     best = min(per_method, key=lambda m: per_method[m]["final_cost"]["median"])
     return cells + [METHOD_LABELS[best]]

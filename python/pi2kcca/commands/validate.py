@@ -6,6 +6,7 @@ from pathlib import Path
 
 from ..config import load_config
 from ..experiment import build
+from ..formatting import count
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -19,6 +20,7 @@ def run(args: argparse.Namespace) -> int:
     config = experiment.config
     steps, dofs = experiment.demonstration.shape
     robot = f"{experiment.robot.n_joints}-joint robot, " if experiment.robot is not None else ""
-    print(f"{args.config}: valid ({robot}{dofs} DOFs, {steps} steps, {len(config.task.via_points)} via-points, "
-          f"methods {', '.join(config.learner.methods)}, {config.seeds} seeds × {config.learner.updates} updates)")
+    print(f"{args.config}: valid ({robot}{count(dofs, 'DOF')}, {count(steps, 'step')}, "
+          f"{count(len(config.task.via_points), 'via-point')}, methods {', '.join(config.learner.methods)}, "
+          f"{count(config.seeds, 'seed')} × {count(config.learner.updates, 'update')})")
     return 0
