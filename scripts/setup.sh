@@ -30,10 +30,32 @@ fi
 
 VENV=${VENV:-.venv}
 if [[ ! -x $VENV/bin/python ]]; then
+  echo "setup: creating the virtual environment $VENV"
   python3 -m venv "$VENV"
 fi
+echo "setup: Python build tools (pip, scikit-build-core, pybind11, cmake, ninja)"
 "$VENV/bin/python" -m pip install -q --upgrade pip
 "$VENV/bin/python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" "cmake>=3.18" ninja
+
+# The package: its Python dependencies, then the C++ core and the pybind11 module compiled by
+# CMake and Ninja. pip is verbose here so that the compile shows; the filter keeps one line
+# per dependency and per compiled file, and the whole output goes to the log.
+LOG=build/setup-pip.log
+mkdir -p build
+if [[ -d build/python/CMakeFiles ]]; then
+  echo "setup: updating pi2kcca (only changed files are compiled; a few seconds to a minute)"
+else
+  echo "setup: building pi2kcca: the first build compiles the C++ core and the Python module, about"
+  echo "       6 minutes on 2 cores (ccache then serves the objects to 'make test' and later builds)"
+fi
+started=$SECONDS
 # No build isolation: the build directory build/python is reused between installs.
-"$VENV/bin/python" -m pip install -q --no-build-isolation ".[test]"
-echo "setup: ready ($VENV)"
+if ! "$VENV/bin/python" -m pip install -v --no-build-isolation ".[test]" 2>&1 | tee "$LOG" | awk '
+    /^Collecting / { print "  dependency " $2; fflush(); next }
+    /^ *\[[0-9]+\/[0-9]+\] / { sub(/^ */, ""); n = split($0, w, " "); print "  " w[1] " " w[n]; fflush(); next }
+    /error:|Error:|^CMake Error/ { print "  " $0; fflush() }'; then
+  echo "setup: the build failed; the last lines of $LOG:" >&2
+  tail -n 40 "$LOG" >&2
+  exit 1
+fi
+echo "setup: ready ($VENV; pi2kcca built and installed in $((SECONDS - started)) s; log: $LOG)"

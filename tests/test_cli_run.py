@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS
 from pi2kcca.cli import main
@@ -94,6 +95,35 @@ def test_results_do_not_depend_on_workers(scara_out, tmp_path):
     serial = tmp_path / "serial"
     assert run_cli(CONFIGS / "scara_via_one.yaml", serial, "--workers", "1") == 0
     assert result_files(serial) == result_files(scara_out)
+
+
+def test_extending_seeds_and_methods_gives_one_fresh_run(scara_out, tmp_path, capsys):
+    extended = tmp_path / "extended"
+    first = ["run", str(CONFIGS / "scara_via_one.yaml"), "--out", str(extended), "--quiet", "--updates", "4"]
+    assert main(first + ["--seeds", "1", "--methods", ",".join(METHODS[:2])]) == 0
+    kept = {p: p.read_bytes() for p in (extended / "runs").rglob("history.csv")}
+    inodes = {p.parent: p.parent.stat().st_ino for p in kept}
+    assert main(first + ["--seeds", "2", "--methods", METHODS[-1]]) == 0  # more seeds, another method
+    assert main(first + ["--seeds", "2", "--methods", ",".join(METHODS)]) == 0  # fills the gaps
+    assert result_files(extended) == result_files(scara_out)
+    assert {p: p.read_bytes() for p in kept} == kept  # finished runs were not redone
+    assert {folder: folder.stat().st_ino for folder in inodes} == inodes
+    saved = yaml.safe_load((extended / "config.yaml").read_text())
+    assert saved["seeds"] == 2 and saved["learner"]["methods"] == list(METHODS)
+
+
+def test_report_settings_do_not_make_a_different_config(scara_out, tmp_path):
+    copy = tmp_path / "copy"
+    shutil.copytree(scara_out, copy)
+    config = yaml.safe_load((CONFIGS / "scara_via_one.yaml").read_text())
+    config["report"] = {"via_tolerance_mm": 1e6}
+    config["robot"]["urdf"] = str((CONFIGS / config["robot"]["urdf"]).resolve())
+    path = tmp_path / "tolerant.yaml"
+    path.write_text(yaml.safe_dump(config))
+    assert main(["run", str(path), "--out", str(copy), "--quiet", *SMALL]) == 0
+    summary = json.loads((copy / "summary.json").read_text())
+    assert summary["convergence"] == []
+    assert summary["runs"] == json.loads((scara_out / "summary.json").read_text())["runs"]
 
 
 def test_rerun_with_a_different_config_is_refused(scara_out, capsys):

@@ -185,25 +185,38 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
 
 
 def _claim_output(out: Path, config: ExperimentConfig) -> None:
-    """Writes the resolved config into ``out``, or checks that the one there is the same
-    (apart from where the folder is), so that a rerun only resumes the same experiment."""
+    """Writes the resolved config into ``out``; into a folder that already holds one, only
+    when every setting that shapes a run is the same (docs/design.md §3), so that finished
+    runs stay valid. Such a folder is extended: its config then names every seed and
+    method it holds, the old ones and those asked for now."""
     saved_path = out / run_store.CONFIG_FILE
-    resolved = config.model_dump(mode="json")
     if saved_path.is_file():
         saved = yaml.safe_load(saved_path.read_text())
-        difference = first_difference(_without_output(saved), _without_output(resolved))
+        difference = first_difference(run_identity(saved), run_identity(config.model_dump(mode="json")))
         if difference is not None:
             key, there, here = difference
             raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
                            f"{here!r} now); choose another --out or remove the folder")
-    else:
-        out.mkdir(parents=True, exist_ok=True)
-        run_store.write_text_atomically(saved_path, dump_config(config))
+        config = extended(config, saved)
+    out.mkdir(parents=True, exist_ok=True)
+    run_store.write_text_atomically(saved_path, dump_config(config))
     run_store.remove_partial_runs(out)
 
 
-def _without_output(data: dict) -> dict:
-    return {key: value for key, value in data.items() if key != "output"}
+def run_identity(resolved: dict) -> dict:
+    """What decides each run's result: the resolved config without the folder, the seed
+    count, the method list and the report settings. Runs depend on (this, method, seed)
+    alone, so folders that agree on it can share runs."""
+    identity = {key: value for key, value in resolved.items() if key not in ("output", "seeds", "report")}
+    identity["learner"] = {key: value for key, value in resolved["learner"].items() if key != "methods"}
+    return identity
+
+
+def extended(config: ExperimentConfig, saved: dict) -> ExperimentConfig:
+    """``config`` widened to every seed and method that ``saved`` (a folder's config) holds:
+    the folder's methods first, in their order, then the new ones."""
+    methods = list(dict.fromkeys(saved["learner"]["methods"] + config.learner.methods))
+    return config.with_overrides(methods=methods, seeds=max(saved["seeds"], config.seeds))
 
 
 def first_difference(a: Any, b: Any, loc: tuple = ()) -> Optional[tuple[str, Any, Any]]:

@@ -64,23 +64,29 @@ def median_run(runs: list[RunRecord]) -> RunRecord:
     return runs[order[(len(runs) - 1) // 2]]
 
 
-def write_plots(out: Path, runs: dict[str, list[RunRecord]], demonstration: dict[str, np.ndarray],
-                config: dict[str, Any], joint_units: list[str]) -> list[Figure]:
-    """Writes every figure that the data allows into out/plots; returns them in reading
-    order. ``joint_units`` holds "rad" or "m" per joint."""
-    folder = out / "plots"
-    folder.mkdir(exist_ok=True)
+def draw_figures(runs: dict[str, list[RunRecord]], demonstration: dict[str, np.ndarray], config: dict[str, Any],
+                 joint_units: list[str]) -> dict[str, tuple[plt.Figure, str, str]]:
+    """Every figure the data allows, in reading order: file name → (figure, title,
+    caption). ``joint_units`` holds "rad" or "m" per joint."""
     runs = {method: method_runs for method, method_runs in runs.items() if method_runs}
     typical = {method: median_run(method_runs) for method, method_runs in runs.items()}
-    figures = [_save(folder / "learning_curves.png", *_learning_curves(runs)),
-               _save(folder / "joint_trajectories.png",
-                     *_joint_trajectories(typical, demonstration, config, joint_units))]
+    figures = {"learning_curves.png": _learning_curves(runs),
+               "joint_trajectories.png": _joint_trajectories(typical, demonstration, config, joint_units)}
     if "tool" in demonstration:
-        figures.append(_save(folder / "tool_path.png", *_tool_path(typical, demonstration, config)))
+        figures["tool_path.png"] = _tool_path(typical, demonstration, config)
     if "pi2-kcca" in runs:
-        figures.append(_save(folder / "pcm.png", *_pcm(runs["pi2-kcca"], config)))
-        figures.append(_save(folder / "exploration_modes.png", *_exploration_modes(runs["pi2-kcca"])))
+        figures["pcm.png"] = _pcm(runs["pi2-kcca"], config)
+        figures["exploration_modes.png"] = _exploration_modes(runs["pi2-kcca"])
     return figures
+
+
+def write_plots(out: Path, runs: dict[str, list[RunRecord]], demonstration: dict[str, np.ndarray],
+                config: dict[str, Any], joint_units: list[str]) -> list[Figure]:
+    """Writes every figure of draw_figures into out/plots; returns them in reading order."""
+    folder = out / "plots"
+    folder.mkdir(exist_ok=True)
+    return [_save(folder / name, *drawn)
+            for name, drawn in draw_figures(runs, demonstration, config, joint_units).items()]
 
 
 def _save(path: Path, fig: plt.Figure, title: str, caption: str) -> Figure:
@@ -109,7 +115,7 @@ def _coincidence_sentence(pairs: list[tuple[str, str]], what: str) -> str:
         return ""
     named = "; ".join(f"{label(a)} and {label(b)}" for a, b in pairs)
     return (f" The {what} of {named} coincide (within {number(100 * _COINCIDE, 2)} %); they are drawn "
-            "with different line styles and markers so that both stay visible.")
+            "with different line styles so that both stay visible.")
 
 
 def _learning_curves(runs: dict[str, list[RunRecord]]) -> tuple[plt.Figure, str, str]:
@@ -288,8 +294,12 @@ def _pcm(runs: list[RunRecord], config: dict[str, Any]) -> tuple[plt.Figure, str
     if run is None:
         ax.text(0.5, 0.5, "no PCM was recorded", ha="center", va="center", transform=ax.transAxes, fontsize="large")
         ax.set_axis_off()
-        caption = (f"None of the {count(len(runs), 'PI²-KCCA run')} recorded a PCM: the cost never dropped by more "
-                   f"than trate_max = {kcca.get('trate_max', 0.4)} in one update, so there was nothing to draw.")
+        recorded_updates = sum(run.modes.count("record") for run in runs)
+        why = (f"the cost never dropped by more than trate_max = {kcca.get('trate_max', 0.4)} in one update"
+               if recorded_updates == 0 else
+               f"they recorded noise in {count(recorded_updates, 'update')} in all, too few distinct rollouts for "
+               "a KCCA fit with its held-out test (docs/design.md §2)")
+        caption = f"None of the {count(len(runs), 'PI²-KCCA run')} has a PCM to draw: {why}."
         return fig, "Pseudo covariance matrix", caption
     pcms = run.arrays["pcm"]
     last = max(u for u in range(len(pcms)) if np.any(np.isfinite(pcms[u])))
