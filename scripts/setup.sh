@@ -49,8 +49,9 @@ else
   echo "       6 minutes on 2 cores (ccache then serves the objects to 'make test' and later builds)"
 fi
 started=$SECONDS
-# No build isolation: the build directory build/python is reused between installs.
-if ! "$VENV/bin/python" -m pip install -v --no-build-isolation ".[test]" 2>&1 | tee "$LOG" | awk '
+# No build isolation: the build directory build/python is reused between installs. The
+# extra "ray" (the sweep's distributed backend) is installed so that its tests run too.
+if ! "$VENV/bin/python" -m pip install -v --no-build-isolation ".[test,ray]" 2>&1 | tee "$LOG" | awk '
     /^Collecting / { print "  dependency " $2; fflush(); next }
     /^ *\[[0-9]+\/[0-9]+\] / { sub(/^ */, ""); n = split($0, w, " "); print "  " w[1] " " w[n]; fflush(); next }
     /error:|Error:|^CMake Error/ { print "  " $0; fflush() }'; then
