@@ -4,8 +4,10 @@ VENV ?= .venv
 BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 OUT ?= results/demo
-# The demo is the paper's Experiment 1 at a size that runs in minutes on 2 cores; the
-# full tables are `make paper` (30 seeds of each experiment).
+# The demo is the paper's Experiment 3 (UR5), where PI²-KCCA's recording and guidance act
+# with the paper's thresholds (in the SCARA experiments they hardly ever do), at a size that
+# runs in seconds; the full tables are `make paper` (30 seeds of each experiment).
+DEMO_CONFIG ?= configs/ur5_via_one.yaml
 DEMO_SEEDS ?= 10
 METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
@@ -16,7 +18,7 @@ setup:
 	bash scripts/setup.sh
 
 demo: setup
-	$(VENV)/bin/pi2kcca-cli run configs/scara_via_one.yaml --seeds $(DEMO_SEEDS) --methods $(METHODS) \
+	$(VENV)/bin/pi2kcca-cli run $(DEMO_CONFIG) --seeds $(DEMO_SEEDS) --methods $(METHODS) \
 		--workers $(JOBS) --out $(OUT)
 
 paper: setup
