@@ -35,7 +35,8 @@ from .summary import METHOD_LABELS, via_step  # noqa: E402
 # Colour, line style and marker per method, so that curves and markers stay apart in
 # print, in grey scale and where they overlap.
 _STYLE = {"pi2": ("tab:blue", "-", "o"), "pi2-cma": ("tab:orange", "--", "s"),
-          "pi2bb": ("tab:purple", "-.", "^"), "pi2-kcca": ("tab:green", ":", "D")}
+          "pi2bb": ("tab:purple", "-.", "^"), "pi2-kcca": ("tab:green", ":", "D"),
+          "pi2-kcca-shuffled": ("tab:olive", (0, (3, 1, 1, 1, 1, 1)), "P")}
 _FALLBACK_STYLE = ("tab:gray", "-", "v")
 _FLAT_PATH = 1e-4     # m: a tool path whose height varies less than this is drawn in the plane
 _STATIC_JOINT = 1e-9  # rad or m: a joint that varies less than this in every curve is static
