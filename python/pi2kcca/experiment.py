@@ -144,36 +144,41 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
                                    updates=updates, output=str(out))
     experiment = build(config, source)
-    pending = open_results(experiment, out)
-    from .backends import run_local  # built on this module
-    from .run_tasks import make_tasks
+    if is_finished(out, config, report):
+        return out  # nothing to do, so nothing is written (a read-only folder reruns fine)
+    with run_store.writer_lock(out):
+        pending = open_results(experiment, out)
+        from .backends import run_local  # built on this module
+        from .run_tasks import make_tasks
 
-    bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
-    bar.skip(bar.total - len(pending))
+        bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)
+        bar.skip(bar.total - len(pending))
 
-    def write(_: str, finished: list) -> None:
-        for run in finished:
-            run_store.write_run(out, run.method, run.seed, run.files)
-            bar.advance(run.method, run.seed, run.files.final_cost, run.seconds)
+        def write(_: str, finished: list) -> None:
+            for run in finished:
+                run_store.write_run(out, run.method, run.seed, run.files)
+                bar.advance(run.method, run.seed, run.files.final_cost, run.seconds)
 
-    # One run per task: the runs of one config are few enough that shipping each costs
-    # nothing next to its time, and progress shows each run.
-    run_local(make_tasks(str(out), config, source, pending, 1), workers, write)
-    bar.close()
-    if report:
-        from .report import write_report  # matplotlib only when a report is wanted
+        # One run per task: the runs of one config are few enough that shipping each costs
+        # nothing next to its time, and progress shows each run.
+        run_local(make_tasks(str(out), config, source, pending, 1), workers, write)
+        bar.close()
+        if report:
+            from .report import write_report  # matplotlib only when a report is wanted
 
-        write_report(out)
+            write_report(out)
     return out
 
 
 def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
     """Claims ``out`` for the experiment (a new folder, or one of the same config to
-    resume) and returns the (method, seed) runs not finished there yet."""
+    resume) and returns the (method, seed) runs not finished there yet. Call it while
+    holding ``run_store.writer_lock(out)``."""
     config = experiment.config
     _claim_output(out, config)
-    run_store.save_demonstration(out, experiment.time, experiment.demonstration,
-                                 experiment.tool_path(experiment.demonstration))
+    if not (out / run_store.DEMONSTRATION_FILE).is_file():
+        run_store.save_demonstration(out, experiment.time, experiment.demonstration,
+                                     experiment.tool_path(experiment.demonstration))
     return pending_runs(config, out)
 
 
@@ -183,22 +188,50 @@ def pending_runs(config: ExperimentConfig, out: Path) -> list[tuple[str, int]]:
             if not run_store.is_finished(out, m, s)]
 
 
-def _claim_output(out: Path, config: ExperimentConfig) -> None:
-    """Writes the resolved config into ``out``; into a folder that already holds one, only
-    when every setting that shapes a run is the same (docs/design.md §3), so that finished
-    runs stay valid. Such a folder is extended: its config then names every seed and
-    method it holds, the old ones and those asked for now."""
+def is_finished(out: Path, config: ExperimentConfig, report: bool = True) -> bool:
+    """True when ``out`` holds this config's every run (and its report, if wanted) and
+    running it would not widen the folder's config; reads only. Raises BadInput when
+    ``out`` holds a different config."""
+    saved = _compatible_saved_config(out, config)
+    if saved is None or _config_to_write(config, saved) is not None:
+        return False
+    return not pending_runs(config, out) and (not report or (out / "summary.json").is_file())
+
+
+def _compatible_saved_config(out: Path, config: ExperimentConfig) -> Optional[dict]:
+    """The config saved in ``out`` (None when there is none). Raises BadInput when it
+    differs from ``config`` in anything that shapes a run (docs/design.md §3), so that
+    finished runs stay valid."""
     saved_path = out / run_store.CONFIG_FILE
-    if saved_path.is_file():
-        saved = yaml.safe_load(saved_path.read_text())
-        difference = first_difference(run_identity(saved), run_identity(config.model_dump(mode="json")))
-        if difference is not None:
-            key, there, here = difference
-            raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
-                           f"{here!r} now); choose another --out or remove the folder")
-        config = extended(config, saved)
-    out.mkdir(parents=True, exist_ok=True)
-    run_store.write_text_atomically(saved_path, dump_config(config))
+    if not saved_path.is_file():
+        return None
+    saved = yaml.safe_load(saved_path.read_text())
+    difference = first_difference(run_identity(saved), run_identity(config.model_dump(mode="json")))
+    if difference is not None:
+        key, there, here = difference
+        raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
+                       f"{here!r} now); choose another --out or remove the folder")
+    return saved
+
+
+def _config_to_write(config: ExperimentConfig, saved: Optional[dict]) -> Optional[ExperimentConfig]:
+    """The config ``out`` must hold after this run (None: the saved one already is it). A
+    folder is extended: its config names every seed and method it holds, the old ones
+    and those asked for now; the report settings are the latest."""
+    if saved is None:
+        return config
+    widened = extended(config, saved)
+    same = first_difference(_without_output(saved), _without_output(widened.model_dump(mode="json"))) is None
+    return None if same else widened
+
+
+def _claim_output(out: Path, config: ExperimentConfig) -> None:
+    """With the writer lock held: writes the config ``out`` must hold (see
+    _config_to_write), and removes what an interrupted writer left half-done."""
+    to_write = _config_to_write(config, _compatible_saved_config(out, config))
+    if to_write is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        run_store.write_text_atomically(out / run_store.CONFIG_FILE, dump_config(to_write))
     run_store.remove_partial_runs(out)
 
 
