@@ -235,6 +235,10 @@ def _claim_output(out: Path, config: ExperimentConfig) -> None:
     run_store.remove_partial_runs(out)
 
 
+def _without_output(data: dict) -> dict:
+    return {key: value for key, value in data.items() if key != "output"}
+
+
 def run_identity(resolved: dict) -> dict:
     """What decides each run's result: the resolved config without the folder, the seed
     count, the method list and the report settings. Runs depend on (this, method, seed)
