@@ -13,7 +13,7 @@ import shutil
 import sys
 import tempfile
 from pathlib import Path
-from time import perf_counter
+from time import perf_counter, sleep
 
 import yaml
 
@@ -80,6 +80,14 @@ def timed(sweep, folder: Path, **options) -> tuple[float, float]:
     return best
 
 
+def idle_cpu_per_second(seconds: float = 5.0) -> float:
+    """CPU seconds per second that a started, idle Ray uses (its raylet, GCS, agents):
+    a cost per second of wall time, not per run."""
+    started, cpu = perf_counter(), cpu_seconds()
+    sleep(seconds)
+    return (cpu_seconds() - cpu) / (perf_counter() - started)
+
+
 def empty_task_seconds(sweep, count: int = 300) -> float:
     """Ray's own cost per task: tasks of no runs, submitted and collected as a sweep's are."""
     point = sweep.points[0]
@@ -100,18 +108,21 @@ def main() -> None:
         sweep = make_sweep(folder)
         runs = sweep.runs
         seconds: dict[tuple[str, int, str], tuple[float, float]] = {}
+        idle: dict[int, float] = {}
         for workers in (1, 2):
             seconds["local", workers, "auto"] = timed(sweep, folder / f"local{workers}", workers=workers)
         for workers in (1, 2):
             started = perf_counter()
             ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False, configure_logging=False)
             start_up = perf_counter() - started
+            idle[workers] = idle_cpu_per_second()
             seconds["ray", workers, "auto"] = timed(sweep, folder / f"ray{workers}", backend="ray")
             if workers == 1:
                 seconds["ray", 1, "1"] = timed(sweep, folder / "ray1-single", backend="ray", task_size=1)
                 per_task = empty_task_seconds(sweep)
             ray.shutdown()
-            print(f"Ray start-up with {workers} CPU(s): {start_up:.1f} s (not counted below)")
+            print(f"Ray start-up with {workers} CPU(s): {start_up:.1f} s (not counted below); idle, its "
+                  f"processes use {idle[workers] * 1e3:.0f} ms of CPU per second")
     print(f"sweep of {len(sweep.points)} points × {len(sweep.methods)} methods × {sweep.seeds} seeds "
           f"= {runs} runs of {sweep.points[0].config.learner.updates} updates (SCARA, one via-point), "
           f"best of {REPEATS}")
