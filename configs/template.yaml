@@ -31,6 +31,10 @@ demonstration:                # the movement the DMP is fitted to
     ik_seed: [0.7, 1.2, 0.0, 0.0]
   csv: null                   # kind csv only: file with one row per dt step over duration
                               # (duration/dt + 1 rows), one column per joint, optional header
+# Several demonstrations of the skill: a list of such mappings (each with its own kind,
+# start, goal or csv; keys then read demonstration[i]...). One DMP is fitted to all of
+# them (start and goal their means, LWR on their stacked forcing targets); the report
+# adds plots/demonstrations.png with their spread beside the fitted movement.
 
 task:                         # costs of a rollout (paper eq. 4)
   via_points:                 # zero or more; each passes `target` at `time`

@@ -37,6 +37,14 @@ int steps_or_default(const Dmp& dmp, double dt, std::optional<int> n_steps) {
   return n_steps ? *n_steps : dmp.default_steps(dt);
 }
 
+/// A Python sequence of (steps, dofs) arrays as the core's D × steps demonstrations.
+std::vector<Eigen::MatrixXd> to_demonstrations(const py::sequence& demos) {
+  std::vector<Eigen::MatrixXd> out;
+  for (size_t n = 0; n < demos.size(); ++n)
+    out.push_back(to_trajectory(demos[n], "demonstrations[" + std::to_string(n) + "]"));
+  return out;
+}
+
 py::dict trajectory_dict(const PhaseGrid& grid, const TrajectoryBatch& t) {
   py::dict out;
   out["time"] = from_vector(grid.time);
@@ -114,6 +122,16 @@ void bind_dmp(py::module_& m) {
           "Fits a DMP to a demonstration (steps, dofs) sampled every dt seconds by LWR\n"
           "(paper eqs. 2–3). Start, goal and tau come from the demonstration; velocities and\n"
           "accelerations are finite differences unless given.")
+      .def_static(
+          "fit_demonstrations",
+          [](const py::sequence& demos, double dt, std::optional<DmpOptions> options) {
+            return Dmp::fit_demonstrations(to_demonstrations(demos), dt, options.value_or(DmpOptions{}));
+          },
+          py::arg("demonstrations"), py::arg("dt"), py::arg("options") = py::none(),
+          "Fits one DMP to several demonstrations of a skill (a list of (steps_n, dofs) arrays\n"
+          "sampled every dt; lengths may differ): each is time-normalised onto the mean number\n"
+          "of steps, start and goal are the mean ones, and the weights are LWR on the stacked\n"
+          "forcing targets. N copies of one demonstration give the fit to it.")
       .def_property_readonly("n_dofs", &Dmp::n_dofs)
       .def_property_readonly("n_basis", &Dmp::n_basis)
       .def_property_readonly("options", &Dmp::options)
@@ -178,6 +196,18 @@ void bind_dmp(py::module_& m) {
           py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(),
           "Rolls out R weight sets (rollouts, dofs, n_basis) in one call. Returns a dict with\n"
           "time (steps,) and position, velocity, acceleration (rollouts, steps, dofs).");
+
+  m.def(
+      "time_normalised",
+      [](const py::sequence& demos, double dt, std::optional<DmpOptions> options) {
+        py::list out;
+        for (const Eigen::MatrixXd& d : time_normalised(to_demonstrations(demos), dt, options.value_or(DmpOptions{})))
+          out.append(from_trajectory(d));
+        return out;
+      },
+      py::arg("demonstrations"), py::arg("dt"), py::arg("options") = py::none(),
+      "The demonstrations (list of (steps_n, dofs) arrays) on the common grid that\n"
+      "Dmp.fit_demonstrations fits on: round(mean(steps_n - 1)) + 1 steps each.");
 
   m.def(
       "minimum_jerk",

@@ -1,5 +1,6 @@
-// Learning a DMP from one demonstration (paper eqs. 2–3).
+// Learning a DMP from one or several demonstrations (paper eqs. 2–3).
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
 #include "pi2kcca/checks.hpp"
@@ -9,13 +10,14 @@ namespace pi2kcca {
 
 namespace {
 
-void check_demonstration(const Eigen::MatrixXd& demo, double dt, const DmpOptions& options) {
+void check_demonstration(const Eigen::MatrixXd& demo, double dt, const DmpOptions& options,
+                         const std::string& what = "demonstration") {
   options.validate();
   require_positive(dt, "dt");
-  if (demo.size() == 0) throw InvalidArgument("demonstration is empty");
-  require_finite(demo, "demonstration");
+  if (demo.size() == 0) throw InvalidArgument(what + " is empty");
+  require_finite(demo, what);
   if (demo.cols() < options.n_basis || demo.cols() < 3)
-    throw InvalidArgument("demonstration has " + std::to_string(demo.cols()) +
+    throw InvalidArgument(what + " has " + std::to_string(demo.cols()) +
                           " steps, fewer than needed (at least 3 and n_basis = " +
                           std::to_string(options.n_basis) + ")");
 }
@@ -28,28 +30,133 @@ Eigen::MatrixXd given_or_differenced(const Eigen::MatrixXd& given, const Eigen::
   return given;
 }
 
-// eqs. 2–3: for each basis function i, weighted least squares of f_target on ξ with
-// weights ψ_i(t): w_i = Σψ_i ξ f / Σψ_i ξ².
-Eigen::VectorXd fit_lwr(const PhaseGrid& grid, const Eigen::ArrayXd& xi,
-                        const Eigen::ArrayXd& f_target) {
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(grid.n_basis());
-  for (int i = 0; i < grid.n_basis(); ++i) {
-    const Eigen::ArrayXd psi = grid.activations.col(i).array();
-    const double denominator = (psi * xi * xi).sum();
-    if (denominator > 0.0) w[i] = (psi * xi * f_target).sum() / denominator;
+// A demonstration on the DMP's time grid: positions, velocities, accelerations (D × steps).
+struct Kinematics {
+  Eigen::MatrixXd y, yd, ydd;
+};
+
+// The sufficient statistics of one DOF's weighted least-squares fit, summed over the
+// stacked targets of every demonstration (so N copies of one demonstration give the fit
+// to it, and the fit to several is the fit to all their samples at once).
+class FitSums {
+ public:
+  FitSums(int n_basis, FitMethod method)
+      : method_(method),
+        numerator_(Eigen::VectorXd::Zero(n_basis)),
+        denominator_(Eigen::VectorXd::Zero(n_basis)),
+        normal_(Eigen::MatrixXd::Zero(n_basis, n_basis)),
+        rhs_(Eigen::VectorXd::Zero(n_basis)) {}
+
+  // Adds the targets f of one demonstration with regressor ξ (both per step).
+  void add(const PhaseGrid& grid, const Eigen::ArrayXd& xi, const Eigen::ArrayXd& f) {
+    if (method_ == FitMethod::lwr) {
+      // eqs. 2–3: per basis i, Σψ_i ξ f and Σψ_i ξ² (w_i is their ratio).
+      for (int i = 0; i < grid.n_basis(); ++i) {
+        const Eigen::ArrayXd psi = grid.activations.col(i).array();
+        numerator_[i] += (psi * xi * f).sum();
+        denominator_[i] += (psi * xi * xi).sum();
+      }
+    } else {
+      // Joint least squares on the regressors ξ·ψ_i/Σψ: normal equations.
+      const Eigen::MatrixXd a = grid.basis_t * xi.matrix().asDiagonal();  // K × steps
+      normal_.noalias() += a * a.transpose();
+      rhs_.noalias() += a * f.matrix();
+    }
   }
-  return w;
+
+  // The weights; a basis function with no excitation (ξ ≡ 0 near it) gets zero.
+  Eigen::VectorXd solve() const {
+    if (method_ == FitMethod::lwr) {
+      Eigen::VectorXd w = Eigen::VectorXd::Zero(numerator_.size());
+      for (Eigen::Index i = 0; i < w.size(); ++i)
+        if (denominator_[i] > 0.0) w[i] = numerator_[i] / denominator_[i];
+      return w;
+    }
+    // A tiny ridge so that a basis function the demonstrations barely excite gets a
+    // weight near zero.
+    if (normal_.trace() <= 0.0) return Eigen::VectorXd::Zero(rhs_.size());
+    Eigen::MatrixXd regularised = normal_;
+    regularised.diagonal().array() += 1e-10 * normal_.trace();
+    return regularised.ldlt().solve(rhs_);
+  }
+
+ private:
+  FitMethod method_;
+  Eigen::VectorXd numerator_, denominator_;
+  Eigen::MatrixXd normal_;
+  Eigen::VectorXd rhs_;
+};
+
+// Fits the weights of `dmp` (its τ and options) to demonstrations on `grid`, each with its
+// own start and goal in the forcing target and in the regressor.
+Eigen::MatrixXd fit_weights(const Dmp& dmp, const PhaseGrid& grid, const std::vector<Kinematics>& demos) {
+  const DmpOptions& options = dmp.options();
+  const double tau = dmp.tau(), az = options.alpha_z, bz = options.beta_z;
+  Eigen::MatrixXd weights(dmp.n_dofs(), dmp.n_basis());
+  for (int d = 0; d < dmp.n_dofs(); ++d) {
+    FitSums sums(dmp.n_basis(), options.fit_method);
+    for (const Kinematics& k : demos) {
+      const Eigen::Index last = k.y.cols() - 1;
+      const double y0 = k.y(d, 0), g = k.y(d, last);
+      // eq. 1 solved for the forcing term: f_target = τ²ÿ − α_z(β_z(g − y) − τẏ).
+      const Eigen::ArrayXd f_target = tau * tau * k.ydd.row(d).transpose().array() -
+                                      az * (bz * (g - k.y.row(d).transpose().array()) -
+                                            tau * k.yd.row(d).transpose().array());
+      // Regressor of the forcing term: ξ = s·(g − y0) (or s). A demonstration whose DOF
+      // has ξ ≡ 0 adds nothing to that DOF's fit.
+      const double scale = options.forcing_scaling == ForcingScaling::goal_minus_start ? g - y0 : 1.0;
+      sums.add(grid, grid.phase.array() * scale, f_target);
+    }
+    weights.row(d) = sums.solve().transpose();
+  }
+  return weights;
 }
 
-// Joint least squares of f_target on the regressors ξ·ψ_i/Σψ, with a tiny ridge so a
-// basis function the demonstration barely excites gets a weight near zero.
-Eigen::VectorXd fit_least_squares(const PhaseGrid& grid, const Eigen::ArrayXd& xi,
-                                  const Eigen::ArrayXd& f_target) {
-  const Eigen::MatrixXd a = grid.basis_t * xi.matrix().asDiagonal();  // K × steps
-  Eigen::MatrixXd normal = a * a.transpose();
-  if (normal.trace() <= 0.0) return Eigen::VectorXd::Zero(grid.n_basis());
-  normal.diagonal().array() += 1e-10 * normal.trace();
-  return normal.ldlt().solve(a * f_target.matrix());
+// Linear interpolation of the columns of `samples` at fractional column index `at`.
+Eigen::VectorXd interpolate_column(const Eigen::MatrixXd& samples, double at) {
+  const Eigen::Index last = samples.cols() - 1;
+  const Eigen::Index i = std::min<Eigen::Index>(static_cast<Eigen::Index>(at), last - 1);
+  const double u = at - static_cast<double>(i);
+  if (u == 0.0) return samples.col(i);
+  return (1.0 - u) * samples.col(i) + u * samples.col(i + 1);
+}
+
+// One demonstration, time-normalised onto `steps` steps of dt: its velocities and
+// accelerations by finite differences on its own grid, scaled by the change of duration
+// (ẏ·T/τ, ÿ·(T/τ)²), then all three interpolated linearly at the new times.
+Kinematics time_normalise(const Eigen::MatrixXd& demo, double dt, int steps) {
+  const Eigen::MatrixXd yd = finite_difference(demo, dt);
+  const Eigen::MatrixXd ydd = finite_difference(yd, dt);
+  const double source_intervals = static_cast<double>(demo.cols() - 1);
+  const double ratio = source_intervals / static_cast<double>(steps - 1);  // T/τ
+  Kinematics k{Eigen::MatrixXd(demo.rows(), steps), Eigen::MatrixXd(demo.rows(), steps),
+               Eigen::MatrixXd(demo.rows(), steps)};
+  for (int n = 0; n < steps; ++n) {
+    // The exact source index when the lengths agree (n·m/m = n in floating point).
+    const double at = static_cast<double>(n) * source_intervals / static_cast<double>(steps - 1);
+    k.y.col(n) = interpolate_column(demo, at);
+    k.yd.col(n) = ratio * interpolate_column(yd, at);
+    k.ydd.col(n) = ratio * ratio * interpolate_column(ydd, at);
+  }
+  return k;
+}
+
+void check_demonstrations(const std::vector<Eigen::MatrixXd>& demos, double dt, const DmpOptions& options) {
+  if (demos.empty()) throw InvalidArgument("no demonstrations given");
+  for (size_t n = 0; n < demos.size(); ++n) {
+    const std::string what = "demonstrations[" + std::to_string(n) + "]";
+    check_demonstration(demos[n], dt, options, what);
+    if (demos[n].rows() != demos[0].rows())
+      throw InvalidArgument(what + " has " + std::to_string(demos[n].rows()) +
+                            " DOFs, demonstrations[0] " + std::to_string(demos[0].rows()));
+  }
+}
+
+// Steps of the common grid: the demonstrations' mean number of intervals, rounded, + 1.
+int common_steps(const std::vector<Eigen::MatrixXd>& demos) {
+  double intervals = 0.0;
+  for (const Eigen::MatrixXd& demo : demos) intervals += static_cast<double>(demo.cols() - 1);
+  return static_cast<int>(std::lround(intervals / static_cast<double>(demos.size()))) + 1;
 }
 
 }  // namespace
@@ -58,27 +165,37 @@ Dmp Dmp::fit(const Eigen::MatrixXd& demo, double dt, const DmpOptions& options,
              const Eigen::MatrixXd& velocities, const Eigen::MatrixXd& accelerations) {
   check_demonstration(demo, dt, options);
   const Eigen::Index steps = demo.cols();
-  const Eigen::MatrixXd yd = given_or_differenced(velocities, demo, dt, "velocities");
-  const Eigen::MatrixXd ydd = given_or_differenced(accelerations, yd, dt, "accelerations");
-
+  Kinematics k{demo, given_or_differenced(velocities, demo, dt, "velocities"), {}};
+  k.ydd = given_or_differenced(accelerations, k.yd, dt, "accelerations");
   Dmp dmp(demo.col(0), demo.col(steps - 1), dt * static_cast<double>(steps - 1), options);
-  const PhaseGrid grid = dmp.grid(dt, static_cast<int>(steps));
-  const double tau = dmp.tau_, az = options.alpha_z, bz = options.beta_z;
-  const Eigen::VectorXd scale = dmp.forcing_scale();
-
-  for (int d = 0; d < dmp.n_dofs(); ++d) {
-    // eq. 1 solved for the forcing term: f_target = τ²ÿ − α_z(β_z(g − y) − τẏ).
-    const Eigen::ArrayXd f_target = tau * tau * ydd.row(d).transpose().array() -
-                                    az * (bz * (dmp.goal_[d] - demo.row(d).transpose().array()) -
-                                          tau * yd.row(d).transpose().array());
-    // Regressor of the forcing term: ξ = s·(g − y0) (or s). A DOF with ξ ≡ 0 has no
-    // forcing to fit and keeps zero weights.
-    const Eigen::ArrayXd xi = grid.phase.array() * scale[d];
-    dmp.weights_.row(d) = options.fit_method == FitMethod::lwr
-                              ? fit_lwr(grid, xi, f_target).transpose()
-                              : fit_least_squares(grid, xi, f_target).transpose();
-  }
+  dmp.weights_ = fit_weights(dmp, dmp.grid(dt, static_cast<int>(steps)), {k});
   return dmp;
+}
+
+Dmp Dmp::fit_demonstrations(const std::vector<Eigen::MatrixXd>& demos, double dt,
+                            const DmpOptions& options) {
+  check_demonstrations(demos, dt, options);
+  const int steps = common_steps(demos);
+  std::vector<Kinematics> normalised;
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(demos[0].rows()), goal = start;
+  for (const Eigen::MatrixXd& demo : demos) {
+    normalised.push_back(time_normalise(demo, dt, steps));
+    start += demo.col(0);
+    goal += demo.col(demo.cols() - 1);
+  }
+  const double count = static_cast<double>(demos.size());
+  Dmp dmp(start / count, goal / count, dt * static_cast<double>(steps - 1), options);
+  dmp.weights_ = fit_weights(dmp, dmp.grid(dt, steps), normalised);
+  return dmp;
+}
+
+std::vector<Eigen::MatrixXd> time_normalised(const std::vector<Eigen::MatrixXd>& demos, double dt,
+                                             const DmpOptions& options) {
+  check_demonstrations(demos, dt, options);
+  const int steps = common_steps(demos);
+  std::vector<Eigen::MatrixXd> positions;
+  for (const Eigen::MatrixXd& demo : demos) positions.push_back(time_normalise(demo, dt, steps).y);
+  return positions;
 }
 
 }  // namespace pi2kcca

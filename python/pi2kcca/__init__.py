@@ -22,6 +22,7 @@ from ._core import (
     ViaPoint,
     minimum_jerk,
     pi2,
+    time_normalised,
 )
 from .robot_files import packaged_robots, robot_path
 from .config import ExperimentConfig, load_config
@@ -50,5 +51,6 @@ __all__ = [
     "packaged_robots",
     "robot_path",
     "run_experiment",
+    "time_normalised",
 ]
 __version__ = "0.1.0"

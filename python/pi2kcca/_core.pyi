@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import os
-from typing import Literal, Optional, TypedDict, Union
+from typing import Literal, Optional, Sequence, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -138,6 +138,10 @@ class Dmp:
         velocities: Optional[_ArrayLike] = None,
         accelerations: Optional[_ArrayLike] = None,
     ) -> Dmp: ...
+    @staticmethod
+    def fit_demonstrations(
+        demonstrations: Sequence[_ArrayLike], dt: float, options: Optional[DmpOptions] = None
+    ) -> Dmp: ...
     @property
     def n_dofs(self) -> int: ...
     @property
@@ -159,6 +163,9 @@ class Dmp:
     def rollout_batch(self, weights: _ArrayLike, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
 
 def minimum_jerk(start: _ArrayLike, goal: _ArrayLike, duration: float, dt: float) -> _Array: ...
+def time_normalised(
+    demonstrations: Sequence[_ArrayLike], dt: float, options: Optional[DmpOptions] = None
+) -> list[_Array]: ...
 
 # --- Tasks and learners (paper eqs. 4-6; PI2-CMA; PI^BB) ------------------------------
 

@@ -15,10 +15,11 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Annotated, Any, Literal, Optional
+from typing import Annotated, Any, Literal, Optional, Union
 
 import yaml
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, ValidationInfo
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, Tag, ValidationError
+from pydantic import ValidationInfo
 from pydantic import field_validator
 
 from .config_errors import ConfigError, format_pydantic_error
@@ -87,6 +88,16 @@ class DemonstrationConfig(Strict):
         return None if value is None else _existing_file(value, info)
 
 
+# `demonstration` is one mapping or a list of them (several demonstrations of the skill,
+# one DMP fitted to all). The tags only route validation; they are not config keys, so
+# error locations leave them out.
+_ONE, _SEVERAL = "one demonstration", "several demonstrations"
+Demonstrations = Annotated[
+    Union[Annotated[DemonstrationConfig, Tag(_ONE)],
+          Annotated[list[DemonstrationConfig], Tag(_SEVERAL), Field(min_length=1)]],
+    Discriminator(lambda value: _SEVERAL if isinstance(value, list) else _ONE)]
+
+
 class ViaPointConfig(Strict):
     time: PositiveFloat
     space: Literal["joint", "cartesian"] = "cartesian"
@@ -138,7 +149,7 @@ class ExperimentConfig(Strict):
     name: Optional[str] = None
     robot: Optional[RobotConfig] = None
     dmp: DmpConfig
-    demonstration: DemonstrationConfig
+    demonstration: Demonstrations
     task: TaskConfig
     learner: LearnerConfig
     seeds: int = Field(30, ge=1)
@@ -148,6 +159,16 @@ class ExperimentConfig(Strict):
     @classmethod
     def _output_absolute(cls, value: Optional[str], info: ValidationInfo) -> Optional[str]:
         return None if value is None else str(_base_dir(info) / value)
+
+    @property
+    def demonstrations(self) -> list[DemonstrationConfig]:
+        """The demonstration(s) as a list, with the key path of each."""
+        demo = self.demonstration
+        return demo if isinstance(demo, list) else [demo]
+
+    def demonstration_key(self, index: int) -> str:
+        """``demonstration`` for a single one, ``demonstration[i]`` in a list."""
+        return f"demonstration[{index}]" if isinstance(self.demonstration, list) else "demonstration"
 
     def with_overrides(self, **changes: Any) -> "ExperimentConfig":
         """A copy with learner or top-level values replaced (the CLI's --seeds etc.);
@@ -206,7 +227,9 @@ def parse_config(data: Any, path: Path) -> ExperimentConfig:
     try:
         config = ExperimentConfig.model_validate(data, context={"base_dir": path.resolve().parent})
     except ValidationError as exc:
-        location, message = format_pydantic_error(exc.errors()[0])
+        error = dict(exc.errors()[0])
+        error["loc"] = tuple(part for part in error["loc"] if part not in (_ONE, _SEVERAL))
+        location, message = format_pydantic_error(error)
         raise ConfigError(path, location, message) from None
     problems = check_relations(config)
     if problems:
@@ -217,7 +240,7 @@ def parse_config(data: Any, path: Path) -> ExperimentConfig:
 def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
     """Problems between keys that need no robot, as (key path, message)."""
     problems: list[tuple[str, str]] = []
-    dmp, demo, task, learner = config.dmp, config.demonstration, config.task, config.learner
+    dmp, task, learner = config.dmp, config.task, config.learner
     if dmp.dt >= dmp.duration:
         problems.append(("dmp.dt", "must be smaller than dmp.duration"))
     for i, via in enumerate(task.via_points):
@@ -225,7 +248,8 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
             problems.append((f"task.via_points[{i}].time", "must be within (0, duration]"))
         if via.space == "cartesian" and config.robot is None:
             problems.append((f"task.via_points[{i}].space", "cartesian needs a robot (key robot)"))
-    problems += _demonstration_problems(demo, config.robot is not None)
+    for i, demo in enumerate(config.demonstrations):
+        problems += _demonstration_problems(demo, config.robot is not None, config.demonstration_key(i))
     if len(set(learner.methods)) != len(learner.methods):
         problems.append(("learner.methods", "each method may appear once"))
     if learner.reuse >= learner.rollouts:
@@ -237,21 +261,21 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
     return problems
 
 
-def _demonstration_problems(demo: DemonstrationConfig, has_robot: bool) -> list[tuple[str, str]]:
+def _demonstration_problems(demo: DemonstrationConfig, has_robot: bool, where: str) -> list[tuple[str, str]]:
     if demo.kind == "csv":
-        problems = [] if demo.csv else [("demonstration.csv", "required when kind is csv")]
+        problems = [] if demo.csv else [(f"{where}.csv", "required when kind is csv")]
         return problems + [
-            (f"demonstration.{key}", "not allowed when kind is csv (the CSV gives start and goal)")
+            (f"{where}.{key}", "not allowed when kind is csv (the CSV gives start and goal)")
             for key in ("start", "goal")
             if getattr(demo, key) is not None
         ]
-    problems = [("demonstration.csv", "only allowed when kind is csv")] if demo.csv else []
+    problems = [(f"{where}.csv", "only allowed when kind is csv")] if demo.csv else []
     for key in ("start", "goal"):
         point = getattr(demo, key)
         if point is None:
-            problems.append((f"demonstration.{key}", "required when kind is minimum_jerk"))
+            problems.append((f"{where}.{key}", "required when kind is minimum_jerk"))
         else:
-            problems += _point_problems(point, f"demonstration.{key}", has_robot)
+            problems += _point_problems(point, f"{where}.{key}", has_robot)
     return problems
 
 

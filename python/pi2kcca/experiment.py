@@ -21,7 +21,7 @@ import yaml
 from . import _core, run_store
 from .config import ExperimentConfig, dump_config, load_config
 from .config_errors import ConfigError, format_location
-from .demonstration import build_demonstration
+from .demonstration import build_demonstrations
 from .errors import BadInput
 from .progress import Progress
 
@@ -36,6 +36,9 @@ class Experiment:
     demonstration: np.ndarray
     dmp: Any
     task: Any
+    # Every demonstration when the config gives several (N, steps, dofs); `demonstration`
+    # is then their mean.
+    demonstrations: Optional[np.ndarray] = None
 
     @property
     def time(self) -> np.ndarray:
@@ -62,14 +65,22 @@ def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Ex
     and not halfway through a run."""
     source = Path(source)
     robot = _build_robot(config, source)
-    demonstration = build_demonstration(config.demonstration, config.dmp, robot, source)
-    _check_sizes(config, demonstration.shape[1], robot, source)
-    dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit(demonstration, config.dmp.dt, options=_core.DmpOptions(
+    demos = build_demonstrations(config, robot, source)
+    _check_sizes(config, demos[0].shape[1], robot, source)
+    options = _core.DmpOptions(
         n_basis=config.dmp.n_basis, alpha_z=config.dmp.alpha_z, beta_z=config.dmp.beta_z,
         phase_end=config.dmp.phase_end, forcing_scaling=config.dmp.forcing_scaling,
-        fit_method=config.dmp.fit_method)))
+        fit_method=config.dmp.fit_method)
+    if len(demos) == 1:
+        demonstration, several = demos[0], None
+        dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit(demonstration, config.dmp.dt, options=options))
+    else:
+        # Every demonstration has duration/dt + 1 steps, so time normalisation keeps them.
+        several = np.stack(demos)
+        demonstration = several.mean(axis=0)
+        dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit_demonstrations(demos, config.dmp.dt, options=options))
     task = _core_call(source, "task", lambda: _build_task(config, robot))
-    experiment = Experiment(config, source, robot, demonstration, dmp, task)
+    experiment = Experiment(config, source, robot, demonstration, dmp, task, several)
     for method in config.learner.methods:
         _core_call(source, "learner", lambda: experiment.learner(method))
     return experiment
@@ -163,7 +174,8 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     experiment = build(config, source)
     _claim_output(out, config)
     run_store.save_demonstration(out, experiment.time, experiment.demonstration,
-                                 experiment.tool_path(experiment.demonstration))
+                                 experiment.tool_path(experiment.demonstration), experiment.demonstrations,
+                                 experiment.dmp.rollout(config.dmp.dt)["position"])
     pending = [(m, s) for m in config.learner.methods for s in range(config.seeds)
                if not run_store.is_finished(out, m, s)]
     bar = Progress(len(config.learner.methods) * config.seeds, enabled=progress)

@@ -24,7 +24,11 @@ def write_report(out: Path) -> dict[str, Any]:
     from .plots import write_plots  # matplotlib stays out of everything but the report
 
     config = load_saved_config(out)
-    plots = write_plots(out, load_finished_runs(out, config), run_store.load_demonstration(out), config)
+    from .demonstration_plots import write_demonstration_plots
+
+    demonstration = run_store.load_demonstration(out)
+    plots = write_plots(out, load_finished_runs(out, config), demonstration, config)
+    plots += write_demonstration_plots(out / "plots", demonstration)
     run_store.write_text_atomically(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     run_store.write_text_atomically(out / "summary.md", markdown(summary, [p.relative_to(out) for p in plots]))
     return summary

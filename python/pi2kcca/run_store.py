@@ -1,7 +1,11 @@
 """The results folder of an experiment, on disk::
 
     DIR/config.yaml                    resolved config (defaults filled in, paths absolute)
-    DIR/demonstration.npz              time, position (steps × dofs), tool (steps × 3)
+    DIR/demonstration.npz              time, position (steps × dofs), tool (steps × 3);
+                                       with several demonstrations also each of them
+                                       (demonstrations: N × steps × dofs, position their
+                                       mean), their spread (std per step and joint)
+                                       and the DMP fitted to them (fitted: steps × dofs)
     DIR/runs/<method>/seed_<k>/
         history.csv                    one row per update (row 0: before learning)
         history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs)
@@ -141,10 +145,15 @@ def load_run(out: Path, method: str, seed: int) -> RunRecord:
         return RunRecord(method, seed, table, modes, dict(final), dict(arrays))
 
 
-def save_demonstration(out: Path, time: np.ndarray, position: np.ndarray, tool: Optional[np.ndarray]) -> None:
+def save_demonstration(out: Path, time: np.ndarray, position: np.ndarray, tool: Optional[np.ndarray],
+                       demonstrations: Optional[np.ndarray] = None, fitted: Optional[np.ndarray] = None) -> None:
     arrays = {"time": time, "position": position}
     if tool is not None:
         arrays["tool"] = tool
+    if demonstrations is not None:
+        arrays["demonstrations"] = demonstrations
+        arrays["spread"] = demonstrations.std(axis=0)
+        arrays["fitted"] = fitted
     write_atomically(out / DEMONSTRATION_FILE, lambda path: np.savez(path, **arrays))
 
 

@@ -6,6 +6,7 @@
 // step, contiguous in memory); the Python bindings present it as steps × DOFs.
 #include <Eigen/Core>
 #include <functional>
+#include <vector>
 
 #include "pi2kcca/phase.hpp"
 
@@ -66,6 +67,14 @@ class Dmp {
   static Dmp fit(const Eigen::MatrixXd& demo, double dt, const DmpOptions& options = {},
                  const Eigen::MatrixXd& velocities = {},
                  const Eigen::MatrixXd& accelerations = {});
+  /// Fits one DMP to N demonstrations of the same skill (each D × steps_n, sampled every
+  /// `dt`; their lengths may differ). Each is time-normalised onto the grid of the mean
+  /// number of steps (see time_normalised); start and goal are the mean start and goal,
+  /// τ the common duration; the weights come from the stacked forcing targets of all
+  /// demonstrations (eqs. 2–3 summed over them, each with its own start and goal). N
+  /// copies of one demonstration give the fit to it.
+  static Dmp fit_demonstrations(const std::vector<Eigen::MatrixXd>& demos, double dt,
+                                const DmpOptions& options = {});
 
   int n_dofs() const { return static_cast<int>(start_.size()); }
   int n_basis() const { return options_.n_basis; }
@@ -136,6 +145,12 @@ int steps_covering(double duration, double dt);
 /// (D × steps, steps = round(duration/dt) + 1): y = y0 + (g − y0)(10u³ − 15u⁴ + 6u⁵).
 Eigen::MatrixXd minimum_jerk(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                              double duration, double dt);
+
+/// The demonstrations (each D × steps_n, every `dt`) on the common grid that
+/// Dmp::fit_demonstrations fits on: round(mean(steps_n − 1)) + 1 steps, each demonstration
+/// stretched in time and interpolated linearly. Checks them as fit_demonstrations does.
+std::vector<Eigen::MatrixXd> time_normalised(const std::vector<Eigen::MatrixXd>& demos, double dt,
+                                             const DmpOptions& options = {});
 
 /// Derivative along time (columns) by central differences, one-sided at the ends.
 Eigen::MatrixXd finite_difference(const Eigen::MatrixXd& samples, double dt);
