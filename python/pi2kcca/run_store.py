@@ -8,7 +8,9 @@
                                        and the DMP fitted to them (fitted: steps × dofs)
     DIR/runs/<method>/seed_<k>/
         history.csv                    one row per update (row 0: before learning)
-        history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs)
+        history.npz                    weights (updates+1, dofs, basis), pcm (updates, dofs, dofs),
+                                       dependence_* (the guided methods' dependence diagnostic:
+                                       one row per PCM fit and joint)
         final.npz                      learned movement: time, position, velocity,
                                        acceleration (steps × dofs), tool (steps × 3)
 
@@ -109,6 +111,7 @@ class RunFiles:
 def run_files(history: Any, tool: Optional[np.ndarray]) -> RunFiles:
     """The files of a core History (and the tool path of its final movement)."""
     arrays = {"weights": np.asarray(history.weights), "pcm": np.asarray(history.pcm)}
+    arrays.update({f"dependence_{key}": np.asarray(value) for key, value in history.dependence.items()})
     return RunFiles(history_columns(history), arrays, _final_arrays(history.final, tool))
 
 
