@@ -89,30 +89,32 @@ def run_sweep(sweep: Sweep, out: Optional[Path] = None, backend: str = "local", 
     task from a timed probe (``run_tasks.runs_per_task``)."""
     out = (out or sweep.output).resolve()
     experiments = build_points(sweep)
-    todo = {p.name: open_results(experiments[p.name], point_dir(out, p)) for p in sweep.points}
-    run_store.write_text_atomically(out / SWEEP_FILE, json.dumps(sweep.describe(), indent=2) + "\n")
     folders = {p.name: point_dir(out, p) for p in sweep.points}
-    bar = Progress(sweep.runs, enabled=progress)
-    bar.skip(sweep.runs - sum(len(runs) for runs in todo.values()))
-
-    def write(name: str, finished: list[FinishedRun]) -> None:
-        for run in finished:
-            run_store.write_run(folders[name], run.method, run.seed, run.files)
-            bar.advance(f"{name} {run.method}", run.seed, run.files.final_cost, run.seconds)
-
     with ExitStack() as stack:
+        for folder in folders.values():  # one writer per point folder, as for `run`
+            stack.enter_context(run_store.writer_lock(folder))
+        todo = {p.name: open_results(experiments[p.name], folders[p.name]) for p in sweep.points}
+        run_store.write_text_atomically(out / SWEEP_FILE, json.dumps(sweep.describe(), indent=2) + "\n")
+        bar = Progress(sweep.runs, enabled=progress)
+        bar.skip(sweep.runs - sum(len(runs) for runs in todo.values()))
+
+        def write(name: str, finished: list[FinishedRun]) -> None:
+            for run in finished:
+                run_store.write_run(folders[name], run.method, run.seed, run.files)
+                bar.advance(f"{name} {run.method}", run.seed, run.files.final_cost, run.seconds)
+
         slots = stack.enter_context(ray_session(address, workers)) if backend == "ray" else workers
         tasks = _tasks(sweep, experiments, todo, task_size, slots)
         if backend == "ray":
             run_ray(tasks, write)
         else:
             run_local(tasks, workers, write)
-    bar.close()
-    if report:
-        from .report import write_report  # matplotlib only when a report is wanted
+        bar.close()
+        if report:
+            from .report import write_report  # matplotlib only when a report is wanted
 
-        for folder in folders.values():
-            write_report(folder)
+            for folder in folders.values():
+                write_report(folder)
     return out
 
 
