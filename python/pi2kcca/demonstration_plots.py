@@ -1,9 +1,7 @@
-"""The figure of several demonstrations (matplotlib; imported only by the report):
-``demonstrations.png``, per joint each demonstration, their mean ± one standard
-deviation, and the movement of the DMP fitted to all of them."""
+"""The figure of several demonstrations (matplotlib; drawn by ``plots.draw_figures``):
+per joint each demonstration, their mean ± one standard deviation, and the movement of
+the DMP fitted to all of them."""
 from __future__ import annotations
-
-from pathlib import Path
 
 import matplotlib
 
@@ -11,13 +9,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-_DPI = 120
 
-
-def write_demonstration_plots(folder: Path, demonstration: dict[str, np.ndarray]) -> list[Path]:
-    """Writes demonstrations.png when the results hold several demonstrations."""
-    if "demonstrations" not in demonstration:
-        return []
+def demonstration_spread(demonstration: dict[str, np.ndarray]) -> tuple[plt.Figure, str, str]:
+    """(figure, title, caption) of a results folder's several demonstrations."""
     time, demos = demonstration["time"], demonstration["demonstrations"]
     mean, spread = demonstration["position"], demonstration["spread"]
     dofs = mean.shape[1]
@@ -31,13 +25,10 @@ def write_demonstration_plots(folder: Path, demonstration: dict[str, np.ndarray]
         ax.plot(time, demonstration["fitted"][:, j], color="tab:red", label="fitted DMP")
         ax.set_ylabel(f"q{j + 1}")
     axes[0, 0].legend(loc="best", fontsize="small")
-    axes[0, 0].set_title(f"{len(demos)} demonstrations: largest spread per joint "
-                         + ", ".join(f"{s:.3g}" for s in spread.max(axis=0)))
     axes[-1, 0].set_xlabel("time [s]")
     fig.tight_layout()
-    path = folder / "demonstrations.png"
-    partial = path.with_name(f".partial-{path.name}")
-    fig.savefig(partial, dpi=_DPI, format="png")
-    plt.close(fig)
-    partial.replace(path)
-    return [path]
+    largest = ", ".join(f"q{j + 1} {s:.3g}" for j, s in enumerate(spread.max(axis=0)))
+    return (fig, f"{len(demos)} demonstrations and the DMP fitted to them",
+            f"Each demonstration (grey), their mean ± one standard deviation per step, and the "
+            f"movement of the one DMP fitted to all of them (LWR on the stacked forcing targets). "
+            f"Largest spread per joint: {largest}.")
