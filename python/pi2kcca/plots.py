@@ -10,7 +10,9 @@ joints left out, which run a panel shows):
   demonstration and each method's median run are at each via time, with a zoom on each
   via-point (Figs. 5, 8, 11);
 - ``pcm.png``: a pseudo covariance matrix of PI²-KCCA, from a run that recorded one;
-- ``exploration_modes.png``: how many PI²-KCCA runs recorded or were guided at each update.
+- ``exploration_modes.png``: how many PI²-KCCA runs recorded or were guided at each update;
+- ``demonstrations.png``: with several demonstrations, each of them, their spread and the
+  DMP fitted to them (``demonstration_plots``).
 
 The "median run" of a method is its run with the median final cost (the lower of the two
 middle ones for an even count), so the pictures show a typical run, not the best.
