@@ -85,3 +85,17 @@ def test_report_rebuilds_the_sweep_summary(swept, capsys):
     assert main(["report", str(out)]) == 0
     assert "reports of 4 points" in capsys.readouterr().out
     assert ((out / "summary.json").read_text(), (out / "summary.md").read_text()) == before
+
+
+def test_figure_lines_leave_out_parameters_that_move_together():
+    from pi2kcca.sweep_plots import _groups
+
+    points = [{"values": {"learner.kcca.trate_max": high, "learner.kcca.trate_min": high / 2, "learner.sigma": sigma}}
+              for high in (0.1, 0.2, 0.4) for sigma in (5.0, 10.0)]
+    # The thresholds are set as pairs: against one of them, one line per σ of 3 points.
+    groups = _groups(points, "learner.kcca.trate_max")
+    assert sorted(groups) == ["sigma=10.0", "sigma=5.0"] and all(len(g) == 3 for g in groups.values())
+    # Against σ, one line per threshold pair (both named).
+    groups = _groups(points, "learner.sigma")
+    assert sorted(groups) == ["trate_max=0.1, trate_min=0.05", "trate_max=0.2, trate_min=0.1",
+                              "trate_max=0.4, trate_min=0.2"]

@@ -1,7 +1,8 @@
 """Figures of a sweep (matplotlib, Agg; imported only by the sweep's report):
 ``plots/final_cost_vs_<parameter>.png`` for each varied parameter, one panel per method:
 median final cost against the parameter's value with its bootstrap interval, one line
-per setting of the other varied parameters (log scale)."""
+per setting of the other varied parameters (those that do not move together with it),
+shifted a little sideways (log scale)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -16,6 +17,7 @@ import numpy as np  # noqa: E402
 from .summary import METHOD_LABELS  # noqa: E402
 
 _DPI = 120
+_DODGE = 0.012  # sideways shift between lines, as a fraction of the parameter's range
 
 
 def write_sweep_plots(out: Path, summary: dict[str, Any]) -> list[Path]:
@@ -40,13 +42,17 @@ def _plot_parameter(path: Path, parameter: str, summary: dict[str, Any]) -> None
     position = {v: (v if numeric else i) for i, v in enumerate(values)}
     methods = summary["methods"]
     fig, axes = plt.subplots(1, len(methods), figsize=(4.2 * len(methods), 3.6), sharey=True, squeeze=False)
+    groups = _groups(points, parameter)
+    span = (max(position.values()) - min(position.values())) or 1.0
     for ax, method in zip(axes[0], methods):
-        for label, group in _groups(points, parameter).items():
+        for index, (label, group) in enumerate(groups.items()):
             rows = sorted((position[_hashable(p["values"][parameter])], p["methods"][method])
                           for p in group if method in p["methods"])
             if not rows:
                 continue
-            x = np.array([r[0] for r in rows], dtype=float)
+            # Each line shifted a little sideways, so that lines which coincide (a method
+            # the other parameters do not affect) stay visible.
+            x = np.array([r[0] for r in rows], dtype=float) + _DODGE * span * (index - (len(groups) - 1) / 2)
             median = np.array([r[1]["median"] for r in rows])
             low = np.array([r[1]["ci_low"] for r in rows])
             high = np.array([r[1]["ci_high"] for r in rows])
@@ -56,7 +62,7 @@ def _plot_parameter(path: Path, parameter: str, summary: dict[str, Any]) -> None
         ax.set_yscale("log")
         if not numeric:
             ax.set_xticks(range(len(values)), [str(v) for v in values])
-        if len(_groups(points, parameter)) > 1:
+        if len(groups) > 1:
             ax.legend(fontsize="small")
     axes[0][0].set_ylabel("final cost (median, 95 % bootstrap CI)")
     fig.suptitle(f"{summary['name']}: final cost against {parameter}")
@@ -66,12 +72,20 @@ def _plot_parameter(path: Path, parameter: str, summary: dict[str, Any]) -> None
 
 
 def _groups(points: list[dict[str, Any]], parameter: str) -> dict[str, list[dict[str, Any]]]:
-    """Points by the values of the other varied parameters (legend label → points)."""
+    """Points by the values of the other varied parameters (legend label → points),
+    leaving out those that move together with ``parameter`` (one value of theirs for
+    each of its values, as in explicit points that set two thresholds as a pair)."""
+    others = [key for key in points[0]["values"] if key != parameter and not _paired(points, parameter, key)]
     groups: dict[str, list[dict[str, Any]]] = {}
     for point in points:
-        others = [f"{key.rsplit('.', 1)[-1]}={value}" for key, value in point["values"].items() if key != parameter]
-        groups.setdefault(", ".join(others) or "all", []).append(point)
+        label = ", ".join(f"{key.rsplit('.', 1)[-1]}={point['values'].get(key)}" for key in others)
+        groups.setdefault(label or "all", []).append(point)
     return groups
+
+
+def _paired(points: list[dict[str, Any]], a: str, b: str) -> bool:
+    pairs = {(_hashable(p["values"].get(a)), _hashable(p["values"].get(b))) for p in points}
+    return len(pairs) == len({x for x, _ in pairs}) == len({y for _, y in pairs})
 
 
 def _hashable(value: Any) -> Any:

@@ -142,6 +142,7 @@ def markdown(summary: dict[str, Any], plots: list[Path]) -> str:
                   "lower cost than PI²-CMA.", ""]
     lines += table(summary)
     lines += ["", "## Plots", "", "Median final cost against each varied parameter, per method, with 95 % "
-              "percentile-bootstrap intervals of the median.", ""]
+              "percentile-bootstrap intervals of the median; one line per setting of the other varied parameters, each "
+              "shifted a little sideways so that coinciding lines stay visible.", ""]
     lines += [f"- [{plot.name}]({plot.as_posix()})" for plot in plots]
     return "\n".join(lines) + "\n"
