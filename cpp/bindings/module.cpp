@@ -5,6 +5,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "C++ core of pi2kcca (DMPs, robots, tasks, PI2 learners, KCCA)";
   pi2kcca::bindings::bind_errors(m);
   pi2kcca::bindings::bind_dmp(m);
+  pi2kcca::bindings::bind_pose_dmp(m);
   pi2kcca::bindings::bind_robot(m);
   pi2kcca::bindings::bind_learner(m);
   pi2kcca::bindings::bind_pi2(m);

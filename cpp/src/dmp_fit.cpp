@@ -1,8 +1,8 @@
 // Learning a DMP from one or several demonstrations (paper eqs. 2–3).
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
+#include "forcing_fit.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/dmp.hpp"
 
@@ -35,58 +35,6 @@ struct Kinematics {
   Eigen::MatrixXd y, yd, ydd;
 };
 
-// The sufficient statistics of one DOF's weighted least-squares fit, summed over the
-// stacked targets of every demonstration (so N copies of one demonstration give the fit
-// to it, and the fit to several is the fit to all their samples at once).
-class FitSums {
- public:
-  FitSums(int n_basis, FitMethod method)
-      : method_(method),
-        numerator_(Eigen::VectorXd::Zero(n_basis)),
-        denominator_(Eigen::VectorXd::Zero(n_basis)),
-        normal_(Eigen::MatrixXd::Zero(n_basis, n_basis)),
-        rhs_(Eigen::VectorXd::Zero(n_basis)) {}
-
-  // Adds the targets f of one demonstration with regressor ξ (both per step).
-  void add(const PhaseGrid& grid, const Eigen::ArrayXd& xi, const Eigen::ArrayXd& f) {
-    if (method_ == FitMethod::lwr) {
-      // eqs. 2–3: per basis i, Σψ_i ξ f and Σψ_i ξ² (w_i is their ratio).
-      for (int i = 0; i < grid.n_basis(); ++i) {
-        const Eigen::ArrayXd psi = grid.activations.col(i).array();
-        numerator_[i] += (psi * xi * f).sum();
-        denominator_[i] += (psi * xi * xi).sum();
-      }
-    } else {
-      // Joint least squares on the regressors ξ·ψ_i/Σψ: normal equations.
-      const Eigen::MatrixXd a = grid.basis_t * xi.matrix().asDiagonal();  // K × steps
-      normal_.noalias() += a * a.transpose();
-      rhs_.noalias() += a * f.matrix();
-    }
-  }
-
-  // The weights; a basis function with no excitation (ξ ≡ 0 near it) gets zero.
-  Eigen::VectorXd solve() const {
-    if (method_ == FitMethod::lwr) {
-      Eigen::VectorXd w = Eigen::VectorXd::Zero(numerator_.size());
-      for (Eigen::Index i = 0; i < w.size(); ++i)
-        if (denominator_[i] > 0.0) w[i] = numerator_[i] / denominator_[i];
-      return w;
-    }
-    // A tiny ridge so that a basis function the demonstrations barely excite gets a
-    // weight near zero.
-    if (normal_.trace() <= 0.0) return Eigen::VectorXd::Zero(rhs_.size());
-    Eigen::MatrixXd regularised = normal_;
-    regularised.diagonal().array() += 1e-10 * normal_.trace();
-    return regularised.ldlt().solve(rhs_);
-  }
-
- private:
-  FitMethod method_;
-  Eigen::VectorXd numerator_, denominator_;
-  Eigen::MatrixXd normal_;
-  Eigen::VectorXd rhs_;
-};
-
 // Fits the weights of `dmp` (its τ and options) to demonstrations on `grid`, each with its
 // own start and goal in the forcing target and in the regressor.
 Eigen::MatrixXd fit_weights(const Dmp& dmp, const PhaseGrid& grid, const std::vector<Kinematics>& demos) {
@@ -94,7 +42,7 @@ Eigen::MatrixXd fit_weights(const Dmp& dmp, const PhaseGrid& grid, const std::ve
   const double tau = dmp.tau(), az = options.alpha_z, bz = options.beta_z;
   Eigen::MatrixXd weights(dmp.n_dofs(), dmp.n_basis());
   for (int d = 0; d < dmp.n_dofs(); ++d) {
-    FitSums sums(dmp.n_basis(), options.fit_method);
+    detail::ForcingFit sums(dmp.n_basis(), options.fit_method);
     for (const Kinematics& k : demos) {
       const Eigen::Index last = k.y.cols() - 1;
       const double y0 = k.y(d, 0), g = k.y(d, last);
