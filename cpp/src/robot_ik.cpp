@@ -19,6 +19,9 @@ namespace pi2kcca {
 namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
+// A seed this close to the target (m, rad) is tried with Gauss-Newton steps alone first.
+constexpr double kNearSeedPosition = 0.01;
+constexpr double kNearSeedAngle = 0.1;
 
 void check_options(const IkOptions& options) {
   require_positive(options.position_tolerance, "IkOptions::position_tolerance");
@@ -110,8 +113,25 @@ Eigen::VectorXd Robot::solve_ik(const Eigen::Matrix4d& target, bool position_onl
                                 const Eigen::VectorXd& seed, const IkOptions& options) const {
   check_joint_vector(seed, "IK seed");
   check_options(options);
-  RobotWorkspace workspace(*this);
-  RobotWorkspace::Impl& ws = checked(workspace);
+  // This thread's workspace, as for FK: a solve per step of a trajectory must not copy
+  // the chain each time.
+  RobotWorkspace::Impl& ws = checked(thread_workspace());
+
+  // A seed whose tool is already within kNearSeed of the target (a warm start from the
+  // previous step of a trajectory) needs only the Gauss-Newton steps: try them before
+  // LMA, which costs hundreds of iterations at tight tolerances. Farther seeds go to LMA
+  // alone, as before, so configs' IK answers do not change.
+  const Eigen::Matrix<double, 6, 1> seed_error = pose_error(ws.tip_frame(seed), target);
+  if (seed_error.head<3>().norm() < kNearSeedPosition &&
+      (position_only || seed_error.tail<3>().norm() < kNearSeedAngle)) {
+    Eigen::VectorXd near = seed;
+    refine(target, position_only, options, ws, near);
+    if (near.allFinite()) {
+      turn_into_limits(model_->joint_types, model_->limits, near);
+      if (reached(pose_error(ws.tip_frame(near), target), position_only, options) && within_limits(near))
+        return near;
+    }
+  }
 
   // Weights (1,1,1,0,0,0) leave the orientation free. LMA stops when the weighted
   // error twist is below eps, so eps is the tightest tolerance that matters.
