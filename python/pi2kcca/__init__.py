@@ -16,12 +16,15 @@ from ._core import (
     Learner,
     Kcca,
     NumericalError,
+    PoseDmp,
     Robot,
     Task,
     UrdfError,
     ViaPoint,
+    joints_along_poses,
     minimum_jerk,
     pi2,
+    time_normalised,
 )
 from .robot_files import packaged_robots, robot_path
 from .config import ExperimentConfig, load_config
@@ -40,15 +43,18 @@ __all__ = [
     "Learner",
     "Kcca",
     "NumericalError",
+    "PoseDmp",
     "Robot",
     "Task",
     "UrdfError",
     "ViaPoint",
+    "joints_along_poses",
     "load_config",
     "minimum_jerk",
     "pi2",
     "packaged_robots",
     "robot_path",
     "run_experiment",
+    "time_normalised",
 ]
 __version__ = "0.1.0"

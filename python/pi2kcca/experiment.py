@@ -20,7 +20,7 @@ from . import _core, run_store
 from .config import GUIDED_METHODS, ExperimentConfig, dump_config, load_config
 from .config_errors import ConfigError, format_location
 from .config_limits import MAX_RUN_DOUBLES, run_doubles
-from .demonstration import build_demonstration
+from .demonstration import build_demonstrations
 from .errors import BadInput
 from .progress import Progress
 
@@ -35,6 +35,9 @@ class Experiment:
     demonstration: np.ndarray
     dmp: Any
     task: Any
+    # Every demonstration when the config gives several (N, steps, dofs); `demonstration`
+    # is then their mean.
+    demonstrations: Optional[np.ndarray] = None
 
     @property
     def time(self) -> np.ndarray:
@@ -61,14 +64,22 @@ def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Ex
     and not halfway through a run."""
     source = Path(source)
     robot = _build_robot(config, source)
-    demonstration = build_demonstration(config.demonstration, config.dmp, robot, source)
-    _check_sizes(config, *demonstration.shape, robot, source)
-    dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit(demonstration, config.dmp.dt, options=_core.DmpOptions(
+    demos = build_demonstrations(config, robot, source)
+    _check_sizes(config, *demos[0].shape, robot, source)
+    options = _core.DmpOptions(
         n_basis=config.dmp.n_basis, alpha_z=config.dmp.alpha_z, beta_z=config.dmp.beta_z,
         phase_end=config.dmp.phase_end, forcing_scaling=config.dmp.forcing_scaling,
-        fit_method=config.dmp.fit_method)))
+        fit_method=config.dmp.fit_method)
+    if len(demos) == 1:
+        demonstration, several = demos[0], None
+        dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit(demonstration, config.dmp.dt, options=options))
+    else:
+        # Every demonstration has duration/dt + 1 steps, so time normalisation keeps them.
+        several = np.stack(demos)
+        demonstration = several.mean(axis=0)
+        dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit_demonstrations(demos, config.dmp.dt, options=options))
     task = _core_call(source, "task", lambda: _build_task(config, robot))
-    experiment = Experiment(config, source, robot, demonstration, dmp, task)
+    experiment = Experiment(config, source, robot, demonstration, dmp, task, several)
     for method in config.learner.methods:
         _core_call(source, "learner", lambda: experiment.learner(method))
     return experiment
@@ -188,7 +199,8 @@ def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
     _claim_output(out, config)
     if not (out / run_store.DEMONSTRATION_FILE).is_file():
         run_store.save_demonstration(out, experiment.time, experiment.demonstration,
-                                     experiment.tool_path(experiment.demonstration))
+                                     experiment.tool_path(experiment.demonstration), experiment.demonstrations,
+                                     experiment.dmp.rollout(config.dmp.dt)["position"])
     return pending_runs(config, out)
 
 
@@ -199,40 +211,70 @@ def pending_runs(config: ExperimentConfig, out: Path) -> list[tuple[str, int]]:
 
 
 def is_finished(out: Path, config: ExperimentConfig, report: bool = True) -> bool:
-    """True when ``out`` holds this config's every run (and its report, if wanted);
-    reads only. Raises BadInput when ``out`` holds a different config."""
-    if not _saved_config_matches(out, config):
+    """True when ``out`` holds this config's every run (and its report, if wanted) and
+    running it would not widen the folder's config; reads only. Raises BadInput when
+    ``out`` holds a different config."""
+    saved = _compatible_saved_config(out, config)
+    if saved is None or _config_to_write(config, saved) is not None:
         return False
     return not pending_runs(config, out) and (not report or (out / "summary.json").is_file())
 
 
-def _saved_config_matches(out: Path, config: ExperimentConfig) -> bool:
-    """Whether ``out`` already holds this config: False when it holds none; raises
-    BadInput when it holds a different one (apart from where the folder is), so that a
-    rerun only resumes the same experiment."""
+def _compatible_saved_config(out: Path, config: ExperimentConfig) -> Optional[dict]:
+    """The config saved in ``out`` (None when there is none). Raises BadInput when it
+    differs from ``config`` in anything that shapes a run (docs/design.md §3), so that
+    finished runs stay valid."""
     saved_path = out / run_store.CONFIG_FILE
     if not saved_path.is_file():
-        return False
+        return None
     saved = yaml.safe_load(saved_path.read_text())
-    difference = first_difference(_without_output(saved), _without_output(config.model_dump(mode="json")))
+    difference = first_difference(run_identity(saved), run_identity(config.model_dump(mode="json")))
     if difference is not None:
         key, there, here = difference
         raise BadInput(f"{out}: holds results of a different config ({key}: {there!r} there, "
                        f"{here!r} now); choose another --out or remove the folder")
-    return True
+    return saved
+
+
+def _config_to_write(config: ExperimentConfig, saved: Optional[dict]) -> Optional[ExperimentConfig]:
+    """The config ``out`` must hold after this run (None: the saved one already is it). A
+    folder is extended: its config names every seed and method it holds, the old ones
+    and those asked for now; the report settings are the latest."""
+    if saved is None:
+        return config
+    widened = extended(config, saved)
+    same = first_difference(_without_output(saved), _without_output(widened.model_dump(mode="json"))) is None
+    return None if same else widened
 
 
 def _claim_output(out: Path, config: ExperimentConfig) -> None:
-    """With the writer lock held: writes the resolved config into ``out`` unless the
-    same one is there, and removes what an interrupted writer left half-done."""
-    if not _saved_config_matches(out, config):
+    """With the writer lock held: writes the config ``out`` must hold (see
+    _config_to_write), and removes what an interrupted writer left half-done."""
+    to_write = _config_to_write(config, _compatible_saved_config(out, config))
+    if to_write is not None:
         out.mkdir(parents=True, exist_ok=True)
-        run_store.write_text_atomically(out / run_store.CONFIG_FILE, dump_config(config))
+        run_store.write_text_atomically(out / run_store.CONFIG_FILE, dump_config(to_write))
     run_store.remove_partial_runs(out)
 
 
 def _without_output(data: dict) -> dict:
     return {key: value for key, value in data.items() if key != "output"}
+
+
+def run_identity(resolved: dict) -> dict:
+    """What decides each run's result: the resolved config without the folder, the seed
+    count, the method list and the report settings. Runs depend on (this, method, seed)
+    alone, so folders that agree on it can share runs."""
+    identity = {key: value for key, value in resolved.items() if key not in ("output", "seeds", "report")}
+    identity["learner"] = {key: value for key, value in resolved["learner"].items() if key != "methods"}
+    return identity
+
+
+def extended(config: ExperimentConfig, saved: dict) -> ExperimentConfig:
+    """``config`` widened to every seed and method that ``saved`` (a folder's config) holds:
+    the folder's methods first, in their order, then the new ones."""
+    methods = list(dict.fromkeys(saved["learner"]["methods"] + config.learner.methods))
+    return config.with_overrides(methods=methods, seeds=max(saved["seeds"], config.seeds))
 
 
 def first_difference(a: Any, b: Any, loc: tuple = ()) -> Optional[tuple[str, Any, Any]]:
