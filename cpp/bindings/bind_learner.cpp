@@ -58,6 +58,16 @@ class OptionDict {
   std::vector<std::string> used_;
 };
 
+EvolutionPathOptions to_path(const py::object& obj) {
+  EvolutionPathOptions path;
+  OptionDict d(obj, "cma.evolution_path");
+  d.read("enabled", path.enabled);
+  d.read("learning_rate", path.learning_rate);
+  d.read("decay", path.decay);
+  d.finish();
+  return path;
+}
+
 CmaOptions to_cma(const py::object& obj) {
   CmaOptions cma;
   OptionDict d(obj, "cma");
@@ -65,8 +75,21 @@ CmaOptions to_cma(const py::object& obj) {
   d.read("min_relative_eigenvalue", cma.bounds.relative_min);
   d.read("min_eigenvalue", cma.bounds.absolute_min);
   d.read("max_eigenvalue", cma.bounds.absolute_max);
+  py::object path = py::none();
+  d.read("evolution_path", path);
+  cma.path = to_path(path);
   d.finish();
   return cma;
+}
+
+CouplingOptions to_coupling(const py::object& obj, Method method) {
+  if (!obj.is_none() && method != Method::pi2_coupled)
+    throw InvalidArgument("coupling options are for method pi2-coupled, not " + method_name(method));
+  CouplingOptions c;
+  OptionDict d(obj, "coupling");
+  d.read("reference_joint", c.reference_joint);
+  d.finish();
+  return c;
 }
 
 KccaGuidanceOptions to_kcca(const py::object& obj, Method method) {
@@ -184,12 +207,14 @@ void bind_learner(py::module_& m) {
       });
 
   py::class_<Learner>(m, "Learner",
-                      "PI2 / PI2-CMA / PI^BB / PI2-KCCA learner of a DMP's weights for a task. run(seed)\n"
+                      "PI2 / PI2-CMA / PI^BB / PI2-KCCA / pi2-coupled / pi2-block learner of a DMP's weights\n"
+                      "for a task. run(seed)\n"
                       "executes a whole run in C++ with the GIL released.")
       .def(py::init([](const Dmp& dmp, const Task& task, const std::string& method, int rollouts,
                        int updates, double dt, std::optional<int> n_steps, const py::object& sigma,
                        const std::string& noise, double h, const std::string& covariance,
-                       double decay, int reuse, const py::object& cma, const py::object& kcca) {
+                       double decay, int reuse, const py::object& cma, const py::object& kcca,
+                       const py::object& coupling) {
              LearnerOptions o;
              o.method = parse_method(method);
              o.rollouts = rollouts;
@@ -204,16 +229,19 @@ void bind_learner(py::module_& m) {
              o.reuse = reuse;
              o.cma = to_cma(cma);
              o.kcca = to_kcca(kcca, o.method);
+             o.coupling = to_coupling(coupling, o.method);
              return Learner(dmp, task, o);
            }),
            py::arg("dmp"), py::arg("task"), py::arg("method") = "pi2-cma", py::arg("rollouts") = 10,
            py::arg("updates") = 100, py::arg("dt") = 0.001, py::arg("n_steps") = py::none(),
            py::arg("sigma") = 10.0, py::arg("noise") = "per_rollout", py::arg("h") = 10.0,
            py::arg("covariance") = "default", py::arg("decay") = 0.99, py::arg("reuse") = 0,
-           py::arg("cma") = py::none(), py::arg("kcca") = py::none(),
-           "method: pi2 | pi2-cma | pi2bb | pi2-kcca; sigma: initial exploration std (scalar or\n"
-           "per DOF); noise: per_rollout | per_step; covariance: default | decay | adapt; cma: dict\n"
-           "with learning_rate, min_relative_eigenvalue, min_eigenvalue, max_eigenvalue; kcca\n"
+           py::arg("cma") = py::none(), py::arg("kcca") = py::none(), py::arg("coupling") = py::none(),
+           "method: pi2 | pi2-cma | pi2bb | pi2-kcca | pi2-coupled | pi2-block; sigma: initial\n"
+           "exploration std (scalar or per DOF); noise: per_rollout | per_step; covariance: default |\n"
+           "decay | adapt; cma: dict with learning_rate, min_relative_eigenvalue, min_eigenvalue,\n"
+           "max_eigenvalue, evolution_path (dict: enabled (False), learning_rate (0.1), decay\n"
+           "(0.7)); coupling (pi2-coupled only): dict with reference_joint (0); kcca\n"
            "(pi2-kcca only): dict with trate_max (0.4), trate_min (0.2), n_max (100),\n"
            "reference_joint (0), kappa (0.01), reference_width and joint_width (0: median\n"
            "heuristic), significance (0.05).")

@@ -50,6 +50,10 @@ void bind_pi2(py::module_& m) {
       "delta theta of one DOF from activations and normalised basis (steps, K), probabilities\n"
       "(steps, R) and constant noise eps (R, K).");
   pi2.def(
+      "time_averaged_probabilities",
+      [](const py::object& p) { return from_vector(time_averaged_probabilities(to_matrix(p, "probabilities"))); },
+      py::arg("probabilities"), "sum_i (N-i) P[i,k] / sum_i (N-i) for P (steps, R): PI2-CMA's weights.");
+  pi2.def(
       "weighted_covariance",
       [](const py::object& eps, const py::object& w) {
         const Eigen::VectorXd weights = to_vector(w, "weights");

@@ -9,4 +9,5 @@ void bind_robot(pybind11::module_& m);
 void bind_learner(pybind11::module_& m);
 void bind_pi2(pybind11::module_& m);
 void bind_kcca(pybind11::module_& m);
+void bind_coupled(pybind11::module_& m);
 }  // namespace pi2kcca::bindings

@@ -9,4 +9,5 @@ PYBIND11_MODULE(_core, m) {
   pi2kcca::bindings::bind_learner(m);
   pi2kcca::bindings::bind_pi2(m);
   pi2kcca::bindings::bind_kcca(m);
+  pi2kcca::bindings::bind_coupled(m);
 }

@@ -71,9 +71,9 @@ void GaussianExploration::scale(double factor) {
   }
 }
 
-Eigen::VectorXd GaussianExploration::magnitude() const {
+Eigen::VectorXd Exploration::magnitude() const {
   Eigen::VectorXd m(n_dofs());
-  for (int d = 0; d < n_dofs(); ++d) m[d] = std::sqrt(covariances_[d].trace() / n_basis());
+  for (int d = 0; d < n_dofs(); ++d) m[d] = std::sqrt(covariance(d).trace() / n_basis());
   return m;
 }
 

@@ -1,4 +1,5 @@
-// The learning loop shared by PI², PI²-CMA, PI^BB and PI²-KCCA (DESIGN.md §2).
+// The learning loop shared by PI², PI²-CMA, PI^BB, PI²-KCCA, pi2-coupled and pi2-block
+// (docs/design.md §2).
 #include "pi2kcca/learner.hpp"
 
 #include <algorithm>
@@ -39,6 +40,8 @@ Eigen::VectorXd per_dof(const Eigen::VectorXd& sigma, int dofs) {
   return sigma.size() == 1 ? Eigen::VectorXd::Constant(dofs, sigma[0]) : sigma;
 }
 
+bool is_coupled(Method method) { return method == Method::pi2_coupled || method == Method::pi2_block; }
+
 bool adapts_covariance(const LearnerOptions& o) {
   if (o.covariance != CovarianceUpdate::method_default) return o.covariance == CovarianceUpdate::adapt;
   return o.method != Method::pi2;
@@ -58,6 +61,13 @@ class Run {
         theta_(dmp.weights().transpose()),
         gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
     if (o_.method == Method::pi2_kcca) guidance_.emplace(o_.kcca, dofs_);
+    if (is_coupled(o_.method)) {
+      coupled_.emplace(per_dof(options.sigma, dofs_), basis_);
+      mask_ = coupling_mask(dofs_, basis_, o_.coupling.reference_joint, o_.method == Method::pi2_coupled);
+      paths_.assign(1, Eigen::VectorXd::Zero(dofs_ * basis_));
+    } else {
+      paths_.assign(dofs_, Eigen::VectorXd::Zero(basis_));
+    }
     task_.check(dofs_, grid_);
   }
 
@@ -99,7 +109,7 @@ class Run {
     check_finite(mean_.costs.terms, u, "the noise-free rollout");
     h.cost_terms.row(u) = mean_.costs.terms.row(0);
     h.cost[u] = mean_.costs.terms.row(0).sum();
-    h.exploration.row(u) = exploration_.magnitude().transpose();
+    h.exploration.row(u) = explorer().magnitude().transpose();
     Eigen::MatrixXd w = theta_.transpose();
     h.weights.push_back(std::move(w));
   }
@@ -132,7 +142,7 @@ class Run {
     const int r_total = r_fresh + static_cast<int>(elites_.size());
     Workspace& w = batch_;
     if (o_.noise == NoiseMode::per_rollout) {
-      exploration_.sample(rng_, r_fresh, w.eps);
+      explorer().sample(rng_, r_fresh, w.eps);
       if (guidance_) guidance_->explore(u, exploration_, w.eps, log);
       w.weights = theta_.replicate(1, r_fresh) + w.eps;
       // Only the costs of the rollouts are needed: stream them, store no trajectory.
@@ -160,7 +170,7 @@ class Run {
     w.mixture.resize(static_cast<Eigen::Index>(r_fresh) * dofs_, steps);
     const Eigen::MatrixXd theta_rep = theta_.replicate(1, r_fresh);
     for (int n = 0; n < steps; ++n) {
-      exploration_.sample(rng_, r_fresh, w.eps_steps[n]);
+      explorer().sample(rng_, r_fresh, w.eps_steps[n]);
       w.mixture.col(n).noalias() = (theta_rep + w.eps_steps[n]).transpose() * grid_.basis_t.col(n);
     }
   }
@@ -222,16 +232,20 @@ class Run {
     keep_elites(totals, r_total);
 
     Eigen::MatrixXd eps_d(basis_, r_total);
+    Eigen::MatrixXd deltas(basis_, dofs_);  // δθ per DOF; in memory the stacked δθ (D·K)
     for (int d = 0; d < dofs_; ++d) {
       if (o_.noise == NoiseMode::per_rollout)
         for (int r = 0; r < r_total; ++r) eps_d.col(r) = w.eps.col(r * dofs_ + d);
       // PI^BB: θ_new = Σ_k P_k θ_k; PI²: eq. 6 with projection and time averaging.
-      const Eigen::VectorXd delta = episodic ? Eigen::VectorXd(episodic_delta(d, eps_d, p_rollout))
-                                             : pi2_parameter_update(grid_, p, w.coefficients[d]);
-      if (adapts_covariance(o_)) adapt_covariance(d, eps_d, p, p_rollout);
-      theta_.col(d) += delta;
+      deltas.col(d) = episodic ? Eigen::VectorXd(episodic_delta(d, eps_d, p_rollout))
+                               : pi2_parameter_update(grid_, p, w.coefficients[d]);
+      if (adapts_covariance(o_) && !coupled_) adapt_covariance(d, eps_d, p, p_rollout, deltas.col(d));
+      theta_.col(d) += deltas.col(d);
     }
-    if (!adapts_covariance(o_)) exploration_.scale(o_.decay);
+    if (!adapts_covariance(o_))
+      explorer().scale(o_.decay);
+    else if (coupled_)
+      adapt_coupled(p, p_rollout, deltas);
   }
 
   Eigen::VectorXd episodic_delta(int d, const Eigen::MatrixXd& eps_d, const Eigen::VectorXd& p) const {
@@ -245,26 +259,55 @@ class Run {
 
   // Σ_new from the noise of this update, low-pass filtered and bounded (PI²-CMA).
   void adapt_covariance(int d, const Eigen::MatrixXd& eps_d, const Eigen::MatrixXd& p,
-                        const Eigen::VectorXd& p_rollout) {
-    Eigen::MatrixXd estimate;
-    if (o_.noise == NoiseMode::per_rollout) {
-      estimate = weighted_covariance(eps_d, p_rollout);
-    } else {
-      // Σ_i (N−i) Σ_k P_{i,k} ε_{i,k} ε_{i,k}ᵀ / Σ_i (N−i), ε drawn per step.
-      const Eigen::VectorXd time_w = remaining_steps(grid_.n_steps());
-      estimate = Eigen::MatrixXd::Zero(basis_, basis_);
-      Eigen::MatrixXd e(basis_, o_.rollouts);
-      for (int n = 0; n < grid_.n_steps(); ++n) {
-        for (int r = 0; r < o_.rollouts; ++r) e.col(r) = batch_.eps_steps[n].col(r * dofs_ + d);
-        const Eigen::VectorXd weights =
-            p.size() ? Eigen::VectorXd(p.row(n).transpose()) : p_rollout;
-        estimate.noalias() += time_w[n] * (e * weights.asDiagonal() * e.transpose());
-      }
-      estimate /= time_w.sum();
-    }
-    const double eta = o_.cma.learning_rate;
-    const Eigen::MatrixXd blended = (1.0 - eta) * exploration_.covariance(d) + eta * estimate;
+                        const Eigen::VectorXd& p_rollout, const Eigen::VectorXd& delta) {
+    const Eigen::MatrixXd estimate =
+        o_.noise == NoiseMode::per_rollout ? weighted_covariance(eps_d, p_rollout)
+                                           : per_step_estimate(basis_, p, p_rollout, [&](int n, Eigen::MatrixXd& e) {
+                                               for (int r = 0; r < o_.rollouts; ++r)
+                                                 e.col(r) = batch_.eps_steps[n].col(r * dofs_ + d);
+                                             });
+    advance_path(d, delta, p_rollout);
+    const Eigen::MatrixXd blended =
+        blend_covariance(exploration_.covariance(d), estimate, o_.cma.learning_rate, o_.cma.path, paths_[d]);
     exploration_.set_covariance(d, clamp_eigenvalues(blended, o_.cma.bounds));
+  }
+
+  // pi2-coupled / pi2-block: the same estimate over the stacked noise of all DOFs, then
+  // the masked blend and the clamp of the whole matrix (coupled_covariance_step).
+  void adapt_coupled(const Eigen::MatrixXd& p, const Eigen::VectorXd& p_rollout, const Eigen::MatrixXd& deltas) {
+    const int n = dofs_ * basis_;
+    const Eigen::MatrixXd estimate =
+        o_.noise == NoiseMode::per_rollout
+            ? weighted_covariance(stacked_noise(batch_.eps, dofs_), p_rollout)
+            : per_step_estimate(n, p, p_rollout,
+                                [&](int s, Eigen::MatrixXd& e) { e = stacked_noise(batch_.eps_steps[s], dofs_); });
+    advance_path(0, Eigen::Map<const Eigen::VectorXd>(deltas.data(), n), p_rollout);
+    coupled_->set_joint_covariance(coupled_covariance_step(coupled_->joint_covariance(), estimate, mask_,
+                                                           o_.cma.learning_rate, o_.cma.path, paths_[0],
+                                                           o_.cma.bounds));
+  }
+
+  // Per-step noise: Σ_i (N−i) Σ_k P_{i,k} ε_{i,k} ε_{i,k}ᵀ / Σ_i (N−i) (PI^BB: P̄_k for every
+  // step). `noise_at(n, e)` writes step n's noise of the fresh rollouts into e (rows × R).
+  template <typename NoiseAt>
+  Eigen::MatrixXd per_step_estimate(int rows, const Eigen::MatrixXd& p, const Eigen::VectorXd& p_rollout,
+                                    NoiseAt&& noise_at) const {
+    const Eigen::VectorXd time_w = remaining_steps(grid_.n_steps());
+    Eigen::MatrixXd estimate = Eigen::MatrixXd::Zero(rows, rows);
+    Eigen::MatrixXd e(rows, o_.rollouts);
+    for (int n = 0; n < grid_.n_steps(); ++n) {
+      noise_at(n, e);
+      const Eigen::VectorXd weights = p.size() ? Eigen::VectorXd(p.row(n).transpose()) : p_rollout;
+      estimate.noalias() += time_w[n] * (e * weights.asDiagonal() * e.transpose());
+    }
+    return estimate / time_w.sum();
+  }
+
+  // The evolution path of the covariance `which` (a DOF, or 0 for the joint covariance)
+  // follows this update's mean step, weighted by μ_eff of the rollouts' P̄ (Hansen eq. 24).
+  void advance_path(int which, const Eigen::VectorXd& mean_step, const Eigen::VectorXd& p_rollout) {
+    if (!o_.cma.path.enabled) return;
+    pi2kcca::advance_path(paths_[which], mean_step, effective_samples(p_rollout), o_.cma.path.decay);
   }
 
   // The `reuse` cheapest rollouts of this update (fresh or re-used) carry over.
@@ -288,13 +331,18 @@ class Run {
     elites_ = std::move(kept);
   }
 
+  Exploration& explorer() { return coupled_ ? static_cast<Exploration&>(*coupled_) : exploration_; }
+
   const Dmp& dmp_;
   const Task& task_;
   const LearnerOptions& o_;
   std::mt19937_64 rng_;
   PhaseGrid grid_;
   int dofs_, basis_;
-  GaussianExploration exploration_;
+  GaussianExploration exploration_;             // per-DOF methods
+  std::optional<CoupledExploration> coupled_;   // pi2-coupled, pi2-block
+  Eigen::MatrixXd mask_;                        // their pattern
+  std::vector<Eigen::VectorXd> paths_;          // evolution path per covariance (per DOF, or one)
   Eigen::MatrixXd theta_;  // K × D
   Eigen::VectorXd gg_;     // gᵀg per step
   Workspace batch_, mean_;

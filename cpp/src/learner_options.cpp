@@ -10,7 +10,10 @@ Method parse_method(const std::string& name) {
   if (name == "pi2-cma") return Method::pi2_cma;
   if (name == "pi2bb") return Method::pi2bb;
   if (name == "pi2-kcca") return Method::pi2_kcca;
-  throw InvalidArgument("method must be one of pi2, pi2-cma, pi2bb, pi2-kcca; got '" + name + "'");
+  if (name == "pi2-coupled") return Method::pi2_coupled;
+  if (name == "pi2-block") return Method::pi2_block;
+  throw InvalidArgument("method must be one of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-coupled, pi2-block; got '" +
+                        name + "'");
 }
 
 std::string method_name(Method method) {
@@ -19,6 +22,8 @@ std::string method_name(Method method) {
     case Method::pi2_cma: return "pi2-cma";
     case Method::pi2bb: return "pi2bb";
     case Method::pi2_kcca: return "pi2-kcca";
+    case Method::pi2_coupled: return "pi2-coupled";
+    case Method::pi2_block: return "pi2-block";
   }
   return "?";
 }
@@ -48,6 +53,8 @@ void LearnerOptions::validate(int dofs) const {
     throw InvalidArgument("cma.learning_rate must be in (0, 1], got " +
                           std::to_string(cma.learning_rate));
   cma.bounds.validate();
+  cma.path.validate(cma.learning_rate);
+  if (method == Method::pi2_coupled) coupling.validate(dofs);
   if (method == Method::pi2_kcca) {
     if (noise != NoiseMode::per_rollout)
       throw InvalidArgument("pi2-kcca needs noise per rollout: the PCM pairs one ε per joint and rollout");

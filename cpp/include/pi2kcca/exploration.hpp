@@ -22,24 +22,39 @@ struct EigenvalueBounds {
 /// Σ rebuilt as VΛVᵀ with its eigenvalues clamped to `bounds` (input symmetrised first).
 Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
 
+/// What the learner and the guidance need of an exploration distribution over the D × K
+/// weights: per-DOF Gaussian (GaussianExploration) or one joint Gaussian over all of them
+/// (CoupledExploration).
+class Exploration {
+ public:
+  virtual ~Exploration() = default;
+  virtual int n_dofs() const = 0;
+  virtual int n_basis() const = 0;
+  /// The marginal covariance Σ_d of DOF d (K × K).
+  virtual const Eigen::MatrixXd& covariance(int dof) const = 0;
+  /// Multiplies the covariance by `factor` (the exploration decay of plain PI²).
+  virtual void scale(double factor) = 0;
+  /// Draws ε for R rollouts into `eps` (K × (R·D), column r·D + d).
+  virtual void sample(std::mt19937_64& rng, int rollouts, Eigen::MatrixXd& eps) const = 0;
+  /// √(trace(Σ_d)/K) per DOF: the exploration magnitude in weight units.
+  Eigen::VectorXd magnitude() const;
+};
+
 /// The exploration distribution of every DOF: one K × K covariance each.
-class GaussianExploration {
+class GaussianExploration : public Exploration {
  public:
   /// Σ_d = sigma_d²·I for each DOF (sigma has one entry per DOF).
   GaussianExploration(const Eigen::VectorXd& sigma, int n_basis);
 
-  int n_dofs() const { return static_cast<int>(covariances_.size()); }
-  int n_basis() const { return static_cast<int>(covariances_.front().rows()); }
-  const Eigen::MatrixXd& covariance(int dof) const { return covariances_[dof]; }
+  int n_dofs() const override { return static_cast<int>(covariances_.size()); }
+  int n_basis() const override { return static_cast<int>(covariances_.front().rows()); }
+  const Eigen::MatrixXd& covariance(int dof) const override { return covariances_[dof]; }
   /// Replaces Σ_d; it must be symmetric positive definite.
   void set_covariance(int dof, const Eigen::MatrixXd& covariance);
-  /// Multiplies every Σ_d by `factor` (the exploration decay of plain PI²).
-  void scale(double factor);
-  /// √(trace(Σ_d)/K) per DOF: the exploration magnitude in weight units.
-  Eigen::VectorXd magnitude() const;
+  void scale(double factor) override;
 
-  /// Draws ε for R rollouts into `eps` (K × (R·D), column r·D + d), DOF by DOF.
-  void sample(std::mt19937_64& rng, int rollouts, Eigen::MatrixXd& eps) const;
+  /// DOF by DOF: for each d, K × R standard normals (column by column) times L_d.
+  void sample(std::mt19937_64& rng, int rollouts, Eigen::MatrixXd& eps) const override;
   /// Draws ε_d for one DOF into each column of `eps` (K × n).
   void sample_dof(std::mt19937_64& rng, int dof, Eigen::Ref<Eigen::MatrixXd> eps) const;
 

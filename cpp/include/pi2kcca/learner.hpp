@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "pi2kcca/coupled_exploration.hpp"
 #include "pi2kcca/dmp.hpp"
+#include "pi2kcca/evolution_path.hpp"
 #include "pi2kcca/exploration.hpp"
 #include "pi2kcca/guidance.hpp"
 #include "pi2kcca/task.hpp"
@@ -16,19 +18,25 @@ namespace pi2kcca {
 /// pi2: PI² with exploration decay. pi2_cma: PI² mean update, covariance adaptation
 /// (Stulp & Sigaud 2012). pi2bb: episodic PI^BB (total cost, θ = Σ P_k θ_k).
 /// pi2_kcca: PI²-CMA whose exploration is guided by the KCCA pseudo covariance matrix.
-enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca };
-Method parse_method(const std::string& name);  ///< "pi2", "pi2-cma", "pi2bb", "pi2-kcca"
+/// pi2_coupled: PI² mean update, one covariance over all D·K weights with the PCM's
+/// pattern, adapted like PI²-CMA (coupled_exploration.hpp). pi2_block: the same without
+/// cross blocks (its control).
+enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca, pi2_coupled, pi2_block };
+/// "pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block"
+Method parse_method(const std::string& name);
 std::string method_name(Method method);
 
 /// How each update changes the exploration covariance.
 /// method_default: decay for pi2, adapt for the others.
 enum class CovarianceUpdate { method_default, decay, adapt };
 
-/// Covariance adaptation (PI²-CMA, PI^BB): Σ ← (1 − η)Σ + η Σ_new, eigenvalues bounded.
+/// Covariance adaptation (PI²-CMA, PI^BB, pi2-coupled, pi2-block): Σ ← (1 − η)Σ + η Σ_new,
+/// optionally with an evolution path's rank-one term, eigenvalues bounded.
 struct CmaOptions {
   double learning_rate = 0.5;  ///< η in (0, 1]; 1 is the plain Stulp & Sigaud update, which
                                ///< follows a 10-sample estimate and can let Σ swing wildly
   EigenvalueBounds bounds;
+  EvolutionPathOptions path;   ///< CMA-ES cumulation (off by default)
 };
 
 struct LearnerOptions {
@@ -45,6 +53,7 @@ struct LearnerOptions {
   int reuse = 0;                 ///< best earlier rollouts re-used in each update
   CmaOptions cma;
   KccaGuidanceOptions kcca;      ///< recording and guidance; used by pi2_kcca only
+  CouplingOptions coupling;      ///< the reference joint of pi2_coupled
 
   /// Throws InvalidArgument naming the first option out of range for a `dofs`-DOF DMP.
   void validate(int dofs) const;
