@@ -46,7 +46,11 @@ task:                         # costs of a rollout (paper eq. 4)
   joint_limit_weight: 0.0     # (≥ 0): weight of the squared joint-limit violation per step
 
 learner:                      # PI² and its variants
-  methods: [pi2, pi2-cma, pi2-kcca]   # any of pi2, pi2-cma, pi2bb, pi2-kcca, each once
+  methods: [pi2, pi2-cma, pi2-kcca]   # any of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-coupled,
+                              # pi2-block, each once. pi2-coupled: one covariance over all
+                              # joints' weights with the PCM's pattern (each joint's own block
+                              # and its blocks with the reference joint); pi2-block: the same
+                              # without cross blocks (the control of pi2-coupled)
   rollouts: 10                # K rollouts per update (≥ 2)
   updates: 100                # updates per run (≥ 1)
   sigma: 10.0                 # initial exploration std of the weights: one value, or one per DOF
@@ -56,17 +60,26 @@ learner:                      # PI² and its variants
                               # the others) | decay | adapt
   decay: 0.99                 # Σ × decay per update when it decays (pi2), in (0, 1]
   reuse: 0                    # best earlier rollouts re-used per update (< rollouts)
-  cma:                        # covariance adaptation (pi2-cma, pi2bb, pi2-kcca)
+  cma:                        # covariance adaptation (every method but pi2; pi2 too with
+                              # covariance: adapt)
     learning_rate: 0.5        # η in (0, 1]: Σ ← (1 − η)Σ + η Σ_new (1: follow a 10-sample estimate)
     min_relative_eigenvalue: 0.001   # eigenvalue floor relative to the largest, in [0, 1)
+                              # (pi2-coupled, pi2-block: the largest of the whole matrix)
     min_eigenvalue: 1e-10     # absolute eigenvalue floor (> 0)
     max_eigenvalue: 1e12      # absolute eigenvalue ceiling (> min_eigenvalue)
+    evolution_path:           # CMA-ES cumulation: a rank-one update c1·p·pᵀ along the
+                              # smoothed mean steps p, Σ ← (1 − η − c1)Σ + ηΣ_new + c1·p·pᵀ
+      enabled: false          # true: use it
+      learning_rate: 0.1      # c1 in (0, 1), with learning_rate + c1 ≤ 1
+      decay: 0.7              # path decay 1 − c_c in [0, 1): p ← decay·p + √((1 − decay²)μ_eff)·δθ
   kcca:                       # pi2-kcca: KCCA of the joints' noise and PCM guidance (§3)
     trate_max: 0.4            # Trate above this: record (fit KCCA, update the PCM)
     trate_min: 0.2            # Trate below this (≤ trate_max): guided exploration
     n_max: 100                # most noise samples kept for KCCA (≥ 2)
     kappa: 0.1                # KCCA regularisation κ (> 0)
     reference_joint: 0        # index of the reference joint (the paper's joint 1)
+  coupling:                   # pi2-coupled
+    reference_joint: 0        # index of the joint coupled to every other (the paper's joint 1)
 
 seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
 output: ../results/template   # optional: results folder; default results/<name> in the

@@ -106,3 +106,21 @@ def test_relations_between_keys(tmp_path):
     path = write_variant(tmp_path, lambda data: data["demonstration"]["goal"].update(position=[0, 0, 0]))
     with pytest.raises(ConfigError, match="demonstration.goal.position: not allowed when space is joint"):
         load_config(path)
+
+
+@pytest.mark.parametrize("change, expected", [
+    (_set(["learner", "methods"], ["pi2-coupled", "pi2-wobbly"]), "learner.methods[1]: input should be"),
+    (_set(["learner", "coupling"], {"reference_joint": -1}), "learner.coupling.reference_joint: input should be greater"),
+    (_set(["learner", "cma"], {"evolution_path": {"decay": 1.0}}), "learner.cma.evolution_path.decay: input should be less"),
+    (_set(["learner", "cma"], {"learning_rate": 0.95, "evolution_path": {"enabled": True, "learning_rate": 0.1}}),
+     "learner.cma.evolution_path.learning_rate: plus learner.cma.learning_rate must not exceed 1"),
+])
+def test_coupled_and_path_options_are_validated(change, expected, tmp_path):
+    with pytest.raises(ConfigError, match=expected.replace("[", r"\[").replace("]", r"\]")):
+        load_config(write_variant(tmp_path, change))
+
+
+def test_coupling_reference_joint_must_be_a_joint(tmp_path):
+    path = write_variant(tmp_path, _set(["learner", "coupling"], {"reference_joint": 4}))
+    with pytest.raises(ConfigError, match="learner.coupling.reference_joint: must be below the number of DOFs"):
+        build(load_config(path), path)

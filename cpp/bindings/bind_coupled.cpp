@@ -13,7 +13,12 @@ namespace pi2kcca::bindings {
 
 void bind_coupled(py::module_& m) {
   py::module_ c = m.def_submodule("coupled", "pi2-coupled / pi2-block covariance building blocks.");
-  c.def("coupling_mask", &coupling_mask, py::arg("dofs"), py::arg("n_basis"), py::arg("reference_joint") = 0,
+  c.def(
+      "coupling_mask",
+      [](int dofs, int n_basis, int reference_joint, bool cross_blocks) {
+        return from_matrix(coupling_mask(dofs, n_basis, reference_joint, cross_blocks));
+      },
+      py::arg("dofs"), py::arg("n_basis"), py::arg("reference_joint") = 0,
         py::arg("cross_blocks") = true,
         "(D*K, D*K) 0/1 pattern: diagonal blocks, and with cross_blocks the reference joint's row and\n"
         "column of blocks.");

@@ -20,6 +20,7 @@ from ._core import (
     Task,
     UrdfError,
     ViaPoint,
+    coupled,
     minimum_jerk,
     pi2,
 )
@@ -44,6 +45,7 @@ __all__ = [
     "Task",
     "UrdfError",
     "ViaPoint",
+    "coupled",
     "load_config",
     "minimum_jerk",
     "pi2",

@@ -218,12 +218,31 @@ class KccaGuidanceOptions(TypedDict, total=False):
     joint_width: float  # kernel width of the other joint (0: median heuristic)
     significance: float  # level of the one-sided held-out Fisher-z test (0.05)
 
+class EvolutionPathOptions(TypedDict, total=False):
+    """CMA-ES cumulation: Σ ← (1 − η − c1)Σ + ηΣ_new + c1·p·pᵀ."""
+
+    enabled: bool  # (False)
+    learning_rate: float  # c1 in (0, 1), η + c1 <= 1 (0.1)
+    decay: float  # 1 − c_c in [0, 1) (0.7)
+
+class CmaOptions(TypedDict, total=False):
+    learning_rate: float  # η (0.5)
+    min_relative_eigenvalue: float  # (1e-3)
+    min_eigenvalue: float  # (1e-10)
+    max_eigenvalue: float  # (1e12)
+    evolution_path: EvolutionPathOptions
+
+class CouplingOptions(TypedDict, total=False):
+    """pi2-coupled only; any other key raises InvalidArgument."""
+
+    reference_joint: int  # the joint coupled to every other (0)
+
 class Learner:
     def __init__(
         self,
         dmp: Dmp,
         task: Task,
-        method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca"] = "pi2-cma",
+        method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block"] = "pi2-cma",
         rollouts: int = 10,
         updates: int = 100,
         dt: float = 0.001,
@@ -234,8 +253,9 @@ class Learner:
         covariance: Literal["default", "decay", "adapt"] = "default",
         decay: float = 0.99,
         reuse: int = 0,
-        cma: Optional[dict[str, float]] = None,
+        cma: Optional[CmaOptions] = None,
         kcca: Optional[KccaGuidanceOptions] = None,
+        coupling: Optional[CouplingOptions] = None,
     ) -> None: ...
     @property
     def method(self) -> str: ...
@@ -247,8 +267,19 @@ class _Pi2Module:
     def episode_probabilities(self, costs: _ArrayLike, h: float = 10.0) -> _Array: ...
     def parameter_update(self, activations: _ArrayLike, basis: _ArrayLike, probabilities: _ArrayLike, eps: _ArrayLike) -> _Array: ...
     def weighted_covariance(self, eps: _ArrayLike, weights: _ArrayLike) -> _Array: ...
+    def time_averaged_probabilities(self, probabilities: _ArrayLike) -> _Array: ...
     def clamp_eigenvalues(
         self, covariance: _ArrayLike, min_relative_eigenvalue: float = 1e-3, min_eigenvalue: float = 1e-10, max_eigenvalue: float = 1e12
     ) -> _Array: ...
 
 pi2: _Pi2Module
+
+class _CoupledModule:
+    def coupling_mask(self, dofs: int, n_basis: int, reference_joint: int = 0, cross_blocks: bool = True) -> _Array: ...
+    def covariance_step(
+        self, covariance: _ArrayLike, estimate: _ArrayLike, mask: _ArrayLike, eta: float,
+        min_relative_eigenvalue: float = 1e-3, min_eigenvalue: float = 1e-10, max_eigenvalue: float = 1e12,
+        path_learning_rate: Optional[float] = None, path: Optional[_ArrayLike] = None,
+    ) -> _Array: ...
+
+coupled: _CoupledModule

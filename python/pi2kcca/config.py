@@ -23,8 +23,8 @@ from pydantic import field_validator
 
 from .config_errors import ConfigError, format_pydantic_error
 
-METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca")
-Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca"]
+METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block")
+Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block"]
 PositiveFloat = Annotated[float, Field(gt=0)]
 NonNegativeFloat = Annotated[float, Field(ge=0)]
 Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
@@ -103,11 +103,22 @@ class TaskConfig(Strict):
     joint_limit_weight: NonNegativeFloat = 0.0
 
 
+class EvolutionPathConfig(Strict):
+    enabled: bool = False
+    learning_rate: float = Field(0.1, gt=0, lt=1)
+    decay: float = Field(0.7, ge=0, lt=1)
+
+
 class CmaConfig(Strict):
     learning_rate: float = Field(0.5, gt=0, le=1)
     min_relative_eigenvalue: float = Field(1e-3, ge=0, lt=1)
     min_eigenvalue: PositiveFloat = 1e-10
     max_eigenvalue: PositiveFloat = 1e12
+    evolution_path: EvolutionPathConfig = EvolutionPathConfig()
+
+
+class CouplingConfig(Strict):
+    reference_joint: int = Field(0, ge=0)
 
 
 class KccaConfig(Strict):
@@ -130,6 +141,7 @@ class LearnerConfig(Strict):
     reuse: int = Field(0, ge=0)
     cma: CmaConfig = CmaConfig()
     kcca: KccaConfig = KccaConfig()
+    coupling: CouplingConfig = CouplingConfig()
 
 
 class ExperimentConfig(Strict):
@@ -234,6 +246,10 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
         problems.append(("learner.kcca.trate_min", "must not exceed learner.kcca.trate_max"))
     if learner.cma.min_eigenvalue >= learner.cma.max_eigenvalue:
         problems.append(("learner.cma.min_eigenvalue", "must be below learner.cma.max_eigenvalue"))
+    path = learner.cma.evolution_path
+    if path.enabled and learner.cma.learning_rate + path.learning_rate > 1:
+        problems.append(("learner.cma.evolution_path.learning_rate",
+                         "plus learner.cma.learning_rate must not exceed 1"))
     return problems
 
 

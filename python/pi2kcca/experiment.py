@@ -48,8 +48,10 @@ class Experiment:
     def learner(self, method: str) -> Any:
         settings = self.config.learner
         sigma = settings.sigma[0] if len(settings.sigma) == 1 else list(settings.sigma)
-        # The KCCA settings mean something to pi2-kcca only.
+        # The KCCA settings mean something to pi2-kcca only, the coupling to pi2-coupled.
         kcca = {"kcca": settings.kcca.model_dump()} if method == "pi2-kcca" else {}
+        if method == "pi2-coupled":
+            kcca["coupling"] = settings.coupling.model_dump()
         return _core.Learner(
             self.dmp, self.task, method=method, rollouts=settings.rollouts,
             updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,
@@ -112,8 +114,9 @@ def _check_sizes(config: ExperimentConfig, dofs: int, robot: Optional[Any], sour
                               f"needs {expected} values for space {via.space}, has {len(via.target)}")
     if len(config.learner.sigma) not in (1, dofs):
         raise ConfigError(source, "learner.sigma", f"needs one value or one per DOF ({dofs})")
-    if config.learner.kcca.reference_joint >= dofs:
-        raise ConfigError(source, "learner.kcca.reference_joint", f"must be below the number of DOFs ({dofs})")
+    for key in ("kcca", "coupling"):
+        if getattr(config.learner, key).reference_joint >= dofs:
+            raise ConfigError(source, f"learner.{key}.reference_joint", f"must be below the number of DOFs ({dofs})")
 
 
 def run_seed(seed: int) -> int:

@@ -26,7 +26,8 @@ from .run_store import RunRecord  # noqa: E402
 from .statistics import curve_band  # noqa: E402
 from .summary import METHOD_LABELS, via_step  # noqa: E402
 
-_COLOURS = {"pi2": "tab:blue", "pi2-cma": "tab:orange", "pi2bb": "tab:purple", "pi2-kcca": "tab:green"}
+_COLOURS = {"pi2": "tab:blue", "pi2-cma": "tab:orange", "pi2bb": "tab:purple", "pi2-kcca": "tab:green",
+            "pi2-coupled": "tab:red", "pi2-block": "tab:brown"}
 _FLAT_PATH = 1e-4  # m: a tool path whose height varies less than this is drawn in the plane
 _DPI = 120
 

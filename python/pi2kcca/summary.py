@@ -14,7 +14,8 @@ from .statistics import mann_whitney, reduction_rates, summarize
 
 SIGNIFICANCE = 0.05
 CHALLENGER, BASELINE = "pi2-kcca", "pi2-cma"
-METHOD_LABELS = {"pi2": "PI²", "pi2-cma": "PI²-CMA", "pi2bb": "PI^BB", "pi2-kcca": "PI²-KCCA"}
+METHOD_LABELS = {"pi2": "PI²", "pi2-cma": "PI²-CMA", "pi2bb": "PI^BB", "pi2-kcca": "PI²-KCCA",
+                 "pi2-coupled": "PI²-coupled", "pi2-block": "PI²-block"}
 
 
 def load_saved_config(out: Path) -> dict[str, Any]:
