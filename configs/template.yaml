@@ -46,11 +46,14 @@ task:                         # costs of a rollout (paper eq. 4)
   joint_limit_weight: 0.0     # (≥ 0): weight of the squared joint-limit violation per step
 
 learner:                      # PI² and its variants
-  methods: [pi2, pi2-cma, pi2-kcca]   # any of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-coupled,
-                              # pi2-block, each once. pi2-coupled: one covariance over all
-                              # joints' weights with the PCM's pattern (each joint's own block
-                              # and its blocks with the reference joint); pi2-block: the same
-                              # without cross blocks (the control of pi2-coupled)
+  methods: [pi2, pi2-cma, pi2-kcca]   # any of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-kcca-shuffled,
+                              # pi2-coupled, pi2-block (each once). pi2-kcca-shuffled is PI²-KCCA
+                              # with the reference joint's canonical variates permuted among the
+                              # batch's rollouts before they predict the other joints: the control
+                              # that keeps the guided noise's size and removes its link to joint 1.
+                              # pi2-coupled: one covariance over all joints' weights with the PCM's
+                              # pattern (each joint's own block and its blocks with the reference
+                              # joint); pi2-block: the same without cross blocks (its control)
   rollouts: 10                # K rollouts per update (≥ 2)
   updates: 100                # updates per run (≥ 1)
   sigma: 10.0                 # initial exploration std of the weights: one value, or one per DOF
@@ -72,15 +75,29 @@ learner:                      # PI² and its variants
       enabled: false          # true: use it
       learning_rate: 0.1      # c1 in (0, 1), with learning_rate + c1 ≤ 1
       decay: 0.7              # path decay 1 − c_c in [0, 1): p ← decay·p + √((1 − decay²)μ_eff)·δθ
-  kcca:                       # pi2-kcca: KCCA of the joints' noise and PCM guidance (§3)
+  guidance: none              # KCCA guidance of every listed base method (pi2, pi2-cma, pi2bb,
+                              # pi2-coupled, pi2-block): none | kcca | kcca-shuffled. pi2-kcca
+                              # is pi2-cma with kcca, pi2-kcca-shuffled pi2-cma with
+                              # kcca-shuffled (not listed together with a guidance here)
+  kcca:                       # the guidance (pi2-kcca(-shuffled), or guidance above): KCCA of
+                              # the joints' noise and PCM guidance (§3)
     trate_max: 0.4            # Trate above this: record (fit KCCA, update the PCM)
     trate_min: 0.2            # Trate below this (≤ trate_max): guided exploration
-    n_max: 100                # most noise samples kept for KCCA (≥ 2)
-    kappa: 0.1                # KCCA regularisation κ (> 0)
+    n_max: 100                # most noise samples kept for KCCA (≥ 7: 3 train + 4 test)
+    kappa: 0.01               # KCCA regularisation κ (> 0), ridge n·κ
     reference_joint: 0        # index of the reference joint (the paper's joint 1)
+    significance: 0.05        # level of the held-out Fisher-z test of each coupling, in (0, 1)
+    recorded_steps: 10        # noise per_step: evenly spaced time steps recorded per update
+                              # (each adds `rollouts` samples weighted by that step's P)
+    diagnostic_permutations: 10   # dependence diagnostic: refits per coupling and PCM fit with
+                              # the joint's noise permuted within each update (0: none)
   coupling:                   # pi2-coupled
     reference_joint: 0        # index of the joint coupled to every other (the paper's joint 1)
 
 seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
+report:                       # optional: settings of the report only (no run depends on them)
+  via_tolerance_mm: 1.0       # a Cartesian via-point missed by more than this (mm, > 0) after
+                              # the last update gets a convergence note in the verdict
+  via_tolerance_joint: 0.01   # the same for joint-space via-points (rad, or m for prismatic)
 output: ../results/template   # optional: results folder; default results/<name> in the
                               # current folder; `run --out` overrides it

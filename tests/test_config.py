@@ -69,7 +69,10 @@ def _set(keys, value):
 BAD_CONFIGS = {
     "unknown key": (_set(["task", "via_points", 0, "colour"], "red"), "task.via_points[0].colour: unknown key"),
     "wrong type": (_set(["learner", "rollouts"], "ten"), "learner.rollouts: input should be a valid integer"),
-    "out of range": (_set(["task", "via_points", 0, "time"], 0.7), "task.via_points[0].time: must be within (0, duration]"),
+    "out of range": (_set(["task", "via_points", 0, "time"], 0.7),
+                     "task.via_points[0].time: must be within (0, duration] = (0, 0.5] s, got 0.7"),
+    "zero via time": (_set(["task", "via_points", 0, "time"], 0.0),
+                      "task.via_points[0].time: must be within (0, duration] = (0, 0.5] s, got 0"),
     "negative": (_set(["task", "goal_weight"], -1.0), "task.goal_weight: input should be greater than or equal to 0"),
     "missing file": (_set(["robot", "urdf"], "nowhere.urdf"), "robot.urdf: file not found"),
     "missing key": (lambda data: data["dmp"].pop("duration"), "dmp.duration: required key is missing"),
@@ -124,3 +127,12 @@ def test_coupling_reference_joint_must_be_a_joint(tmp_path):
     path = write_variant(tmp_path, _set(["learner", "coupling"], {"reference_joint": 4}))
     with pytest.raises(ConfigError, match="learner.coupling.reference_joint: must be below the number of DOFs"):
         build(load_config(path), path)
+
+
+def test_guidance_is_not_listed_with_a_guided_method(tmp_path):
+    path = write_variant(tmp_path, lambda data: data["learner"].update(guidance="kcca", methods=["pi2-kcca"]))
+    with pytest.raises(ConfigError, match="learner.guidance: is part of method pi2-kcca"):
+        load_config(path)
+    path = write_variant(tmp_path, _set(["learner", "guidance"], "pcm"))
+    with pytest.raises(ConfigError, match="learner.guidance: input should be"):
+        load_config(path)

@@ -103,3 +103,22 @@ def test_bad_learner_options_name_the_key(scara_experiment, kwargs, message):
     _, dmp, task = scara_experiment
     with pytest.raises(pi2kcca.InvalidArgument, match=message):
         pi2kcca.Learner(dmp, task, **kwargs)
+
+
+def test_guidance_plugin_from_a_config_equals_pi2_kcca(tmp_path):
+    """pi2-cma with learner.guidance kcca is pi2-kcca, run for run (same seed)."""
+    from conftest import CONFIGS
+    from pi2kcca.config import load_config
+    from pi2kcca.experiment import build
+
+    base = load_config(CONFIGS / "scara_via_one.yaml")
+    data = base.model_dump()
+    data["learner"].update(updates=15, kcca={**data["learner"]["kcca"], "trate_max": 0.05, "trate_min": 0.05})
+    named = build(type(base).model_validate({**data, "learner": {**data["learner"], "methods": ["pi2-kcca"]}}))
+    plugin = build(type(base).model_validate(
+        {**data, "learner": {**data["learner"], "methods": ["pi2-cma"], "guidance": "kcca"}}))
+    a, b = named.learner("pi2-kcca").run(seed=1), plugin.learner("pi2-cma").run(seed=1)
+    assert "guided" in a.mode or "record" in a.mode
+    np.testing.assert_array_equal(a.cost, b.cost)
+    np.testing.assert_array_equal(a.weights, b.weights)
+    assert a.mode == b.mode

@@ -92,9 +92,10 @@ CouplingOptions to_coupling(const py::object& obj, Method method) {
   return c;
 }
 
-KccaGuidanceOptions to_kcca(const py::object& obj, Method method) {
-  if (!obj.is_none() && method != Method::pi2_kcca)
-    throw InvalidArgument("kcca options are for method pi2-kcca, not " + method_name(method));
+KccaGuidanceOptions to_kcca(const py::object& obj, const LearnerOptions& o) {
+  if (!obj.is_none() && o.effective_guidance() == Guidance::none)
+    throw InvalidArgument("kcca options are for a learner with guidance (methods pi2-kcca, pi2-kcca-shuffled, or "
+                          "guidance kcca / kcca-shuffled), not " + method_name(o.method) + " without guidance");
   KccaGuidanceOptions k;
   OptionDict d(obj, "kcca");
   d.read("trate_max", k.trate_max);
@@ -105,6 +106,8 @@ KccaGuidanceOptions to_kcca(const py::object& obj, Method method) {
   d.read("reference_width", k.kcca.width_x);
   d.read("joint_width", k.kcca.width_y);
   d.read("significance", k.significance);
+  d.read("recorded_steps", k.recorded_steps);
+  d.read("diagnostic_permutations", k.diagnostic_permutations);
   d.finish();
   return k;
 }
@@ -114,6 +117,32 @@ Eigen::VectorXd to_sigma(const py::object& obj) {
   const py::array a = py::array::ensure(obj);
   if (a && a.ndim() == 0) return to_vector(a.attr("reshape")(1), "sigma");
   return to_vector(obj, "sigma");
+}
+
+// The dependence diagnostic as arrays, one row per (PCM fit, joint).
+py::dict dependence_arrays(const std::vector<DependenceCheck>& checks, int permutations) {
+  const auto n = static_cast<py::ssize_t>(checks.size());
+  py::array_t<int> update(n), joint(n);
+  py::array_t<double> heldout(n), permuted({n, static_cast<py::ssize_t>(permutations)});
+  py::array_t<bool> significant(n);
+  auto u = update.mutable_unchecked<1>(), j = joint.mutable_unchecked<1>();
+  auto r = heldout.mutable_unchecked<1>();
+  auto p = permuted.mutable_unchecked<2>();
+  auto s = significant.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    u(i) = checks[i].update;
+    j(i) = checks[i].joint;
+    r(i) = checks[i].heldout_correlation;
+    s(i) = checks[i].significant;
+    for (int k = 0; k < permutations; ++k) p(i, k) = checks[i].permuted[k];
+  }
+  py::dict out;
+  out["update"] = update;
+  out["joint"] = joint;
+  out["heldout"] = heldout;
+  out["significant"] = significant;
+  out["permuted"] = permuted;
+  return out;
 }
 
 py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& mats, Eigen::Index rows, Eigen::Index cols) {
@@ -196,6 +225,11 @@ void bind_learner(py::module_& m) {
         const Eigen::Index d = h.exploration.cols();
         return stack(h.pcm, d, d);
       })
+      .def_property_readonly("dependence", [](const History& h) {
+        const int permutations = h.dependence.empty() ? 0 : static_cast<int>(h.dependence.front().permuted.size());
+        return dependence_arrays(h.dependence, permutations);
+      }, "Dependence diagnostic per (PCM fit, joint): update, joint (0-based), heldout (the real\n"
+         "held-out correlation), significant, permuted (fits × permutations).")
       .def_readonly("log", &History::log)
       .def_property_readonly("final", [](const History& h) {
         py::dict out;
@@ -214,7 +248,7 @@ void bind_learner(py::module_& m) {
                        int updates, double dt, std::optional<int> n_steps, const py::object& sigma,
                        const std::string& noise, double h, const std::string& covariance,
                        double decay, int reuse, const py::object& cma, const py::object& kcca,
-                       const py::object& coupling) {
+                       const py::object& coupling, const std::string& guidance) {
              LearnerOptions o;
              o.method = parse_method(method);
              o.rollouts = rollouts;
@@ -228,7 +262,8 @@ void bind_learner(py::module_& m) {
              o.decay = decay;
              o.reuse = reuse;
              o.cma = to_cma(cma);
-             o.kcca = to_kcca(kcca, o.method);
+             o.guidance = parse_guidance(guidance);
+             o.kcca = to_kcca(kcca, o);
              o.coupling = to_coupling(coupling, o.method);
              return Learner(dmp, task, o);
            }),
@@ -237,14 +272,16 @@ void bind_learner(py::module_& m) {
            py::arg("sigma") = 10.0, py::arg("noise") = "per_rollout", py::arg("h") = 10.0,
            py::arg("covariance") = "default", py::arg("decay") = 0.99, py::arg("reuse") = 0,
            py::arg("cma") = py::none(), py::arg("kcca") = py::none(), py::arg("coupling") = py::none(),
-           "method: pi2 | pi2-cma | pi2bb | pi2-kcca | pi2-coupled | pi2-block; sigma: initial\n"
-           "exploration std (scalar or per DOF); noise: per_rollout | per_step; covariance: default |\n"
-           "decay | adapt; cma: dict with learning_rate, min_relative_eigenvalue, min_eigenvalue,\n"
-           "max_eigenvalue, evolution_path (dict: enabled (False), learning_rate (0.1), decay\n"
-           "(0.7)); coupling (pi2-coupled only): dict with reference_joint (0); kcca\n"
-           "(pi2-kcca only): dict with trate_max (0.4), trate_min (0.2), n_max (100),\n"
+           py::arg("guidance") = "none",
+           "method: pi2 | pi2-cma | pi2bb | pi2-kcca | pi2-kcca-shuffled | pi2-coupled | pi2-block;\n"
+           "sigma: initial exploration std (scalar or per DOF); noise: per_rollout | per_step;\n"
+           "covariance: default | decay | adapt; cma: dict with learning_rate, min_relative_eigenvalue,\n"
+           "min_eigenvalue, max_eigenvalue, evolution_path (dict: enabled (False), learning_rate (0.1),\n"
+           "decay (0.7)); coupling (pi2-coupled only): dict with reference_joint (0); guidance: none |\n"
+           "kcca | kcca-shuffled, KCCA guidance of a base method (pi2-kcca is pi2-cma with kcca); kcca\n"
+           "(with guidance only): dict with trate_max (0.4), trate_min (0.2), n_max (100),\n"
            "reference_joint (0), kappa (0.01), reference_width and joint_width (0: median\n"
-           "heuristic), significance (0.05).")
+           "heuristic), significance (0.05), recorded_steps (10; per-step noise), diagnostic_permutations (10).")
       .def_property_readonly("method", [](const Learner& l) { return method_name(l.options().method); })
       .def(
           "run",

@@ -86,8 +86,10 @@ class Kcca:
     ) -> None: ...
     def fit(self, x: _ArrayLike, y: _ArrayLike) -> Kcca: ...
     def transform(self, x: _ArrayLike, y: _ArrayLike) -> tuple[_Array, _Array]: ...
-    def heldout_correlation(self, x_test: _ArrayLike, y_test: _ArrayLike) -> _Array: ...
-    def loo_correlation(self) -> _Array: ...
+    def heldout_correlation(self, x_test: _ArrayLike, y_test: _ArrayLike) -> float: ...
+    def heldout_correlations(self, x_test: _ArrayLike, y_test: _ArrayLike) -> _Array: ...
+    def loo_correlation(self) -> float: ...
+    def loo_correlations(self) -> _Array: ...
     @property
     def correlations(self) -> _Array: ...
     @property
@@ -203,11 +205,15 @@ class History:
     mode: list[Literal["random", "record", "guided"]]  # per update
     correlations: _Array  # (updates, dofs): held-out correlation of the PCM in force; NaN: none / reference
     pcm: _Array  # pi2-kcca: (updates, dofs, dofs), NaN before the first fit; other methods: (0, dofs, dofs)
+    # Dependence diagnostic, one row per (PCM fit, joint): update, joint (0-based), heldout,
+    # significant, permuted (rows × permutations): held-out correlation with joint j's noise
+    # permuted within each update.
+    dependence: dict[str, _Array]
     log: list[str]
     final: dict[str, _Array]
 
 class KccaGuidanceOptions(TypedDict, total=False):
-    """PI2-KCCA (method="pi2-kcca" only); any other key raises InvalidArgument."""
+    """PI2-KCCA (methods "pi2-kcca", "pi2-kcca-shuffled" only); any other key raises InvalidArgument."""
 
     trate_max: float  # record when Trate > trate_max (0.4)
     trate_min: float  # guide the next update when Trate < trate_min and a PCM exists (0.2)
@@ -217,6 +223,8 @@ class KccaGuidanceOptions(TypedDict, total=False):
     reference_width: float  # kernel width of the reference joint (0: median heuristic)
     joint_width: float  # kernel width of the other joint (0: median heuristic)
     significance: float  # level of the one-sided held-out Fisher-z test (0.05)
+    recorded_steps: int  # per-step noise: evenly spaced steps recorded per update (10)
+    diagnostic_permutations: int  # permuted refits per coupling and PCM fit (10; 0: none)
 
 class EvolutionPathOptions(TypedDict, total=False):
     """CMA-ES cumulation: Σ ← (1 − η − c1)Σ + ηΣ_new + c1·p·pᵀ."""
@@ -242,7 +250,7 @@ class Learner:
         self,
         dmp: Dmp,
         task: Task,
-        method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block"] = "pi2-cma",
+        method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block"] = "pi2-cma",
         rollouts: int = 10,
         updates: int = 100,
         dt: float = 0.001,
@@ -256,6 +264,7 @@ class Learner:
         cma: Optional[CmaOptions] = None,
         kcca: Optional[KccaGuidanceOptions] = None,
         coupling: Optional[CouplingOptions] = None,
+        guidance: Literal["none", "kcca", "kcca-shuffled"] = "none",
     ) -> None: ...
     @property
     def method(self) -> str: ...

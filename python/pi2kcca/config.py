@@ -23,8 +23,10 @@ from pydantic import field_validator
 
 from .config_errors import ConfigError, format_pydantic_error
 
-METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block")
-Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block"]
+METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block")
+Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block"]
+# The methods that explore with KCCA guidance (and read learner.kcca).
+GUIDED_METHODS = ("pi2-kcca", "pi2-kcca-shuffled")
 PositiveFloat = Annotated[float, Field(gt=0)]
 NonNegativeFloat = Annotated[float, Field(ge=0)]
 Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
@@ -88,7 +90,7 @@ class DemonstrationConfig(Strict):
 
 
 class ViaPointConfig(Strict):
-    time: PositiveFloat
+    time: float  # range checked against dmp.duration in check_relations, one message for both ends
     space: Literal["joint", "cartesian"] = "cartesian"
     target: Joints
     weight: PositiveFloat
@@ -124,9 +126,12 @@ class CouplingConfig(Strict):
 class KccaConfig(Strict):
     trate_max: float = Field(0.4, ge=0, le=1)
     trate_min: float = Field(0.2, ge=0, le=1)
-    n_max: int = Field(100, ge=2)
-    kappa: PositiveFloat = 0.1
+    n_max: int = Field(100, ge=7)
+    kappa: PositiveFloat = 0.01
     reference_joint: int = Field(0, ge=0)
+    significance: float = Field(0.05, gt=0, lt=1)
+    recorded_steps: int = Field(10, ge=1)
+    diagnostic_permutations: int = Field(10, ge=0, le=1000)
 
 
 class LearnerConfig(Strict):
@@ -142,6 +147,15 @@ class LearnerConfig(Strict):
     cma: CmaConfig = CmaConfig()
     kcca: KccaConfig = KccaConfig()
     coupling: CouplingConfig = CouplingConfig()
+    guidance: Literal["none", "kcca", "kcca-shuffled"] = "none"
+
+
+class ReportConfig(Strict):
+    """Settings of the report only: changing them changes no run (docs/design.md §3)."""
+
+    # A via-point the final movement misses by more than this gets a convergence note.
+    via_tolerance_mm: PositiveFloat = 1.0      # Cartesian via-points, in mm
+    via_tolerance_joint: PositiveFloat = 0.01  # joint-space via-points, in rad (m for prismatic)
 
 
 class ExperimentConfig(Strict):
@@ -155,6 +169,7 @@ class ExperimentConfig(Strict):
     learner: LearnerConfig
     seeds: int = Field(30, ge=1)
     output: Optional[str] = None
+    report: ReportConfig = ReportConfig()
 
     @field_validator("output")
     @classmethod
@@ -200,15 +215,20 @@ def load_config(path: Path | str) -> ExperimentConfig:
     """Reads and validates a config file; raises ConfigError (a BadInput) naming the file
     and the key path of the first problem."""
     path = Path(path)
+    return parse_config(load_yaml(path), path)
+
+
+def load_yaml(path: Path) -> Any:
+    """The YAML data of a file; raises ConfigError naming the file on unreadable files
+    and bad syntax."""
     try:
-        data = yaml.load(path.read_text(), Loader=_YamlLoader)
+        return yaml.load(path.read_text(), Loader=_YamlLoader)
     except OSError as exc:
         raise ConfigError(path, None, f"cannot read: {exc.strerror}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}: " if mark else ""
         raise ConfigError(path, None, f"{where}invalid YAML: {getattr(exc, 'problem', exc)}") from None
-    return parse_config(data, path)
 
 
 def parse_config(data: Any, path: Path) -> ExperimentConfig:
@@ -233,8 +253,9 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
     if dmp.dt >= dmp.duration:
         problems.append(("dmp.dt", "must be smaller than dmp.duration"))
     for i, via in enumerate(task.via_points):
-        if via.time > dmp.duration:
-            problems.append((f"task.via_points[{i}].time", "must be within (0, duration]"))
+        if not 0 < via.time <= dmp.duration:
+            problems.append((f"task.via_points[{i}].time",
+                             f"must be within (0, duration] = (0, {dmp.duration:g}] s, got {via.time:g}"))
         if via.space == "cartesian" and config.robot is None:
             problems.append((f"task.via_points[{i}].space", "cartesian needs a robot (key robot)"))
     problems += _demonstration_problems(demo, config.robot is not None)
@@ -246,6 +267,10 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
         problems.append(("learner.kcca.trate_min", "must not exceed learner.kcca.trate_max"))
     if learner.cma.min_eigenvalue >= learner.cma.max_eigenvalue:
         problems.append(("learner.cma.min_eigenvalue", "must be below learner.cma.max_eigenvalue"))
+    guided = [m for m in learner.methods if m in GUIDED_METHODS]
+    if learner.guidance != "none" and guided:
+        problems.append(("learner.guidance", f"is part of method {guided[0]}; with guidance "
+                         f"{learner.guidance} list its base method pi2-cma instead"))
     path = learner.cma.evolution_path
     if path.enabled and learner.cma.learning_rate + path.learning_rate > 1:
         problems.append(("learner.cma.evolution_path.learning_rate",
@@ -291,6 +316,7 @@ def dump_config(config: ExperimentConfig) -> str:
 __all__ = [
     "ConfigError",
     "ExperimentConfig",
+    "GUIDED_METHODS",
     "METHODS",
     "dump_config",
     "load_config",

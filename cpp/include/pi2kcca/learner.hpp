@@ -1,5 +1,5 @@
 #pragma once
-// Reinforcement learning of DMP weights: PI², PI²-CMA, PI^BB, PI²-KCCA (DESIGN.md §2). One call runs
+// Reinforcement learning of DMP weights: PI², PI²-CMA, PI^BB, PI²-KCCA (docs/design.md §2). One call runs
 // a whole learning run in C++; the History holds everything a report needs.
 #include <Eigen/Core>
 #include <cstdint>
@@ -18,13 +18,24 @@ namespace pi2kcca {
 /// pi2: PI² with exploration decay. pi2_cma: PI² mean update, covariance adaptation
 /// (Stulp & Sigaud 2012). pi2bb: episodic PI^BB (total cost, θ = Σ P_k θ_k).
 /// pi2_kcca: PI²-CMA whose exploration is guided by the KCCA pseudo covariance matrix.
+/// pi2_kcca_shuffled: its control, PI²-CMA with the shuffled guidance
+/// (KccaGuidanceOptions::shuffle_reference): same guided-noise distribution, no coupling.
 /// pi2_coupled: PI² mean update, one covariance over all D·K weights with the PCM's
 /// pattern, adapted like PI²-CMA (coupled_exploration.hpp). pi2_block: the same without
 /// cross blocks (its control).
-enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca, pi2_coupled, pi2_block };
-/// "pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-coupled", "pi2-block"
+enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca, pi2_kcca_shuffled, pi2_coupled, pi2_block };
+/// "pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block"
 Method parse_method(const std::string& name);
 std::string method_name(Method method);
+/// Whether the method explores with KCCA guidance (pi2-kcca and its shuffled control).
+bool uses_guidance(Method method);
+
+/// KCCA guidance as an exploration strategy of a base learner (pi2, pi2-cma, pi2bb,
+/// pi2-coupled, pi2-block): none, the PCM's guidance, or its shuffled control. The methods
+/// pi2-kcca and pi2-kcca-shuffled are pi2-cma with kcca and kcca_shuffled.
+enum class Guidance { none, kcca, kcca_shuffled };
+Guidance parse_guidance(const std::string& name);  ///< "none", "kcca", "kcca-shuffled"
+std::string guidance_name(Guidance guidance);
 
 /// How each update changes the exploration covariance.
 /// method_default: decay for pi2, adapt for the others.
@@ -52,11 +63,14 @@ struct LearnerOptions {
   double decay = 0.99;           ///< Σ ← decay·Σ per update when the covariance decays
   int reuse = 0;                 ///< best earlier rollouts re-used in each update
   CmaOptions cma;
-  KccaGuidanceOptions kcca;      ///< recording and guidance; used by pi2_kcca only
+  Guidance guidance = Guidance::none;  ///< guidance of a base method (not of pi2-kcca*)
+  KccaGuidanceOptions kcca;      ///< recording and guidance; used by the guided methods only
   CouplingOptions coupling;      ///< the reference joint of pi2_coupled
 
   /// Throws InvalidArgument naming the first option out of range for a `dofs`-DOF DMP.
   void validate(int dofs) const;
+  /// The guidance of the run: the method's own (pi2-kcca*) or the `guidance` option.
+  Guidance effective_guidance() const;
 };
 
 /// The record of one learning run. Index 0 of the per-update arrays of size updates + 1
@@ -75,6 +89,7 @@ struct History {
   std::vector<ExplorationMode> mode;  ///< per update
   Eigen::MatrixXd correlations;       ///< PI²-KCCA: held-out correlation ref vs joint of the PCM in force after each update, updates × D (NaN: none / the reference)
   std::vector<Eigen::MatrixXd> pcm;   ///< PI²-KCCA: the PCM in force after each update (empty if none yet)
+  std::vector<DependenceCheck> dependence;  ///< PI²-KCCA: the dependence diagnostic of every PCM fit
   std::vector<std::string> log;       ///< notable events (e.g. a guidance fallback and why)
   PhaseGrid grid;                     ///< the time grid of every rollout
   TrajectoryBatch final_trajectory;   ///< noise-free rollout of the final weights
