@@ -34,5 +34,11 @@ learner:
   updates: 100
   sigma: 10.0             # weight units; a rollout strays a few cm from the mean movement
   noise: per_rollout
+  cma:                    # covariance adaptation of every method but pi2 (template.yaml)
+    learning_rate: 0.5    # η, the project's default; the README's coupled-exploration
+                          # benchmark compares methods at this η
+    evolution_path: {enabled: false}   # off: the benchmark does not support turning it on
+  coupling: {reference_joint: 0}       # pi2-coupled: the paper's joint 1
+  guidance: none          # KCCA guidance of the base methods (pi2-kcca has its own)
 seeds: 30
 output: ../results/scara_via_one
