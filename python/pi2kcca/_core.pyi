@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import os
-from typing import Literal, Optional, TypedDict, Union
+from typing import Literal, Optional, Sequence, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -140,6 +140,10 @@ class Dmp:
         velocities: Optional[_ArrayLike] = None,
         accelerations: Optional[_ArrayLike] = None,
     ) -> Dmp: ...
+    @staticmethod
+    def fit_demonstrations(
+        demonstrations: Sequence[_ArrayLike], dt: float, options: Optional[DmpOptions] = None
+    ) -> Dmp: ...
     @property
     def n_dofs(self) -> int: ...
     @property
@@ -161,6 +165,37 @@ class Dmp:
     def rollout_batch(self, weights: _ArrayLike, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
 
 def minimum_jerk(start: _ArrayLike, goal: _ArrayLike, duration: float, dt: float) -> _Array: ...
+def time_normalised(
+    demonstrations: Sequence[_ArrayLike], dt: float, options: Optional[DmpOptions] = None
+) -> list[_Array]: ...
+
+# --- Task-space DMPs (position + unit quaternion; Ude et al. 2014) ---------------------
+
+class PoseDmp:
+    @staticmethod
+    def fit(
+        positions: _ArrayLike, quaternions: _ArrayLike, dt: float, options: Optional[DmpOptions] = None
+    ) -> PoseDmp: ...
+    @property
+    def n_basis(self) -> int: ...
+    tau: float
+    @property
+    def start_position(self) -> _Array: ...
+    @property
+    def goal_position(self) -> _Array: ...
+    @property
+    def start_quaternion(self) -> _Array: ...
+    @property
+    def goal_quaternion(self) -> _Array: ...
+    def set_goal(self, position: _ArrayLike, quaternion: _ArrayLike) -> None: ...
+    weights: _Array
+    def rollout(self, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
+    def rollout_batch(self, weights: _ArrayLike, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
+
+def joints_along_poses(
+    robot: Robot, positions: _ArrayLike, quaternions: _ArrayLike, dt: float, seed: _ArrayLike,
+    ik_options: Optional[IkOptions] = None,
+) -> dict[str, _Array]: ...
 
 # --- Tasks and learners (paper eqs. 4-6; PI2-CMA; PI^BB) ------------------------------
 
