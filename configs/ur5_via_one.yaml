@@ -38,7 +38,7 @@ learner:
   cma:                    # covariance adaptation of every method but pi2 (template.yaml)
     learning_rate: 0.5    # η, the project's default; the README's coupled-exploration
                           # benchmark compares methods at this η
-    evolution_path: {enabled: false}   # off: the benchmark does not support turning it on
+    evolution_path: {enabled: false}   # off: not better everywhere (README, coupled exploration)
   coupling: {reference_joint: 0}       # pi2-coupled: the paper's joint 1
   guidance: none          # KCCA guidance of the base methods (pi2-kcca has its own)
 seeds: 30
