@@ -5,10 +5,13 @@ BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 OUT ?= results/demo
 # The demo is the paper's Experiment 1 at a size that runs in minutes on 2 cores; the
-# full tables are `make paper` (30 seeds of each experiment).
+# full tables are `make paper`: 30 seeds of each experiment with every method of its config
+# (PI²-KCCA's shuffled control included), in the default regime (configs/*.yaml, results/)
+# and in the paper's (configs/paper/*.yaml: per-step noise, via weight 1e12/m²; results/paper/).
 DEMO_SEEDS ?= 10
 METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
+PAPER_CONFIGS ?= $(foreach name,scara_via_one scara_via_two ur5_via_one,configs/$(name).yaml configs/paper/$(name).yaml)
 
 .PHONY: setup demo paper test cpp-test py-test bench clean
 
@@ -20,9 +23,8 @@ demo: setup
 		--workers $(JOBS) --out $(OUT)
 
 paper: setup
-	for name in scara_via_one scara_via_two ur5_via_one; do \
-		$(VENV)/bin/pi2kcca-cli run configs/$$name.yaml --seeds $(PAPER_SEEDS) --methods $(METHODS) \
-			--workers $(JOBS) --out results/$$name || exit $$?; \
+	for config in $(PAPER_CONFIGS); do \
+		$(VENV)/bin/pi2kcca-cli run $$config --seeds $(PAPER_SEEDS) --workers $(JOBS) --quiet || exit $$?; \
 	done
 
 # The same generator (Ninja) and flags as the extension's build, so that ccache serves the

@@ -22,10 +22,12 @@ task:
   goal_weight: 1e6
   control_weight: 1e-8
 learner:
-  methods: [pi2, pi2-cma, pi2-kcca]
+  methods: [pi2, pi2-cma, pi2-kcca, pi2-kcca-shuffled]
   rollouts: 10
   updates: 100
   sigma: 10.0
   noise: per_rollout
 seeds: 30
 output: ../results/scara_via_two
+report:
+  paper_experiment: 2

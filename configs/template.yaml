@@ -77,6 +77,13 @@ learner:                      # PI² and its variants
     diagnostic_permutations: 10   # dependence diagnostic: refits per coupling and PCM fit with
                               # the joint's noise permuted within each update (0: none)
 
-seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
+seeds: 30                     # runs per method (≥ 1)
+first_seed: 0                 # the seeds are first_seed … first_seed + seeds − 1 (≥ 0); a seed's
+                              # run is the same whatever the others; `run --first-seed` overrides it
 output: ../results/template   # optional: results folder; default results/<name> in the
                               # current folder; `run --out` overrides it
+report:                       # what the report shows beyond the final numbers
+  early_update: 20            # also the reduction rate after this many updates (≥ 1; capped
+                              # at learner.updates), as the paper's curves flatten early
+  paper_experiment: null      # null | 1 | 2 | 3: the paper's experiment whose Table 4 rates and
+                              # implied initial cost the report shows beside the measured ones

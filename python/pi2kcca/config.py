@@ -137,6 +137,13 @@ class LearnerConfig(Strict):
     kcca: KccaConfig = KccaConfig()
 
 
+class ReportConfig(Strict):
+    """What the report shows beyond the final numbers."""
+
+    early_update: int = Field(20, ge=1)  # the early horizon of the reduction rate (capped at updates)
+    paper_experiment: Optional[Literal[1, 2, 3]] = None  # the paper's experiment shown beside
+
+
 class ExperimentConfig(Strict):
     """A whole experiment: one robot, demonstration and task; several methods × seeds."""
 
@@ -147,7 +154,14 @@ class ExperimentConfig(Strict):
     task: TaskConfig
     learner: LearnerConfig
     seeds: int = Field(30, ge=1)
+    first_seed: int = Field(0, ge=0)
     output: Optional[str] = None
+    report: ReportConfig = ReportConfig()
+
+    @property
+    def seed_range(self) -> range:
+        """The experiment's seeds: first_seed … first_seed + seeds − 1."""
+        return range(self.first_seed, self.first_seed + self.seeds)
 
     @field_validator("output")
     @classmethod

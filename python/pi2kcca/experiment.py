@@ -130,8 +130,9 @@ def compute_run(experiment: Experiment, method: str, seed: int) -> run_store.Run
 def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional[Sequence[str]] = None,
                    seeds: Optional[int] = None, out: Union[Path, str, None] = None, workers: int = 1,
                    updates: Optional[int] = None, progress: bool = True, report: bool = True,
-                   source: Union[Path, str, None] = None) -> Path:
-    """Runs every method × seed (seeds 0..N−1) not yet finished in ``out``, then writes
+                   source: Union[Path, str, None] = None, first_seed: Optional[int] = None) -> Path:
+    """Runs every method × seed (seeds first_seed … first_seed + seeds − 1; a seed's run
+    does not depend on the others) not yet finished in ``out``, then writes
     the summary and plots. Arguments left None come from the config; ``source`` names
     the config file in error messages. Returns ``out``.
 
@@ -142,7 +143,7 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     source = Path(source or "<config>")
     out = Path(out or config.output or Path("results") / (config.name or source.stem)).resolve()
     config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
-                                   updates=updates, output=str(out))
+                                   updates=updates, output=str(out), first_seed=first_seed)
     experiment = build(config, source)
     pending = open_results(experiment, out)
     from .backends import run_local  # built on this module
@@ -179,7 +180,7 @@ def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
 
 def pending_runs(config: ExperimentConfig, out: Path) -> list[tuple[str, int]]:
     """The (method, seed) runs of ``config`` not finished in ``out``."""
-    return [(m, s) for m in config.learner.methods for s in range(config.seeds)
+    return [(m, s) for m in config.learner.methods for s in config.seed_range
             if not run_store.is_finished(out, m, s)]
 
 

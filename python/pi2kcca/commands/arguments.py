@@ -6,14 +6,23 @@ import argparse
 from ..config import METHODS
 
 
-def positive_int(text: str) -> int:
+def _bounded_int(text: str, low: int, high: int) -> int:
     try:
         value = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if not 1 <= value <= 10_000_000:
-        raise argparse.ArgumentTypeError(f"must be between 1 and 10000000: {value}")
+    if not low <= value <= high:
+        raise argparse.ArgumentTypeError(f"must be between {low} and {high}: {value}")
     return value
+
+
+def positive_int(text: str) -> int:
+    return _bounded_int(text, 1, 10_000_000)
+
+
+def non_negative_int(text: str) -> int:
+    """A seed: 0 … 2³² − 1."""
+    return _bounded_int(text, 0, 2**32 - 1)
 
 
 def method_list(text: str) -> list[str]:

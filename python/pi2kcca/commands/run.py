@@ -8,13 +8,15 @@ from pathlib import Path
 
 from ..config import load_config
 from ..experiment import run_experiment
-from .arguments import method_list, positive_int
+from .arguments import method_list, non_negative_int, positive_int
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run an experiment config (methods × seeds), write results and report")
     p.add_argument("config", type=Path, help="experiment YAML file (see configs/template.yaml)")
-    p.add_argument("--seeds", type=positive_int, help="number of seeds, 0..N-1 (default: the config's)")
+    p.add_argument("--seeds", type=positive_int, help="number of seeds (default: the config's)")
+    p.add_argument("--first-seed", type=non_negative_int,
+                   help="run seeds N … N+seeds-1, e.g. fresh seeds to confirm a finding (default: the config's, 0)")
     p.add_argument("--methods", type=method_list, help="comma-separated, e.g. pi2,pi2-cma,pi2-kcca")
     p.add_argument("--updates", type=positive_int, help="updates per run (default: the config's)")
     p.add_argument("--out", type=Path, help="results folder (default: the config's output)")
@@ -28,7 +30,7 @@ def run(args: argparse.Namespace) -> int:
     config = load_config(args.config)
     out = run_experiment(config, methods=args.methods, seeds=args.seeds, out=args.out,
                          workers=args.workers, updates=args.updates, progress=not args.quiet,
-                         source=args.config)
+                         source=args.config, first_seed=args.first_seed)
     print(json.loads((out / "summary.json").read_text())["verdict"])
     print(f"wrote {out}/summary.md, summary.json, plots/ and runs/")
     return 0
