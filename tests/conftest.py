@@ -11,6 +11,8 @@ import pi2kcca
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "configs"
 EXPERIMENT_CONFIGS = ["scara_via_one.yaml", "scara_via_two.yaml", "ur5_via_one.yaml"]
+# The same experiments in the paper's regime (per-step noise, via weight 1e12/m²).
+PAPER_CONFIGS = [f"paper/{name}" for name in EXPERIMENT_CONFIGS]
 
 
 METHODS = ["pi2", "pi2-cma", "pi2-kcca"]

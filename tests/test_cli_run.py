@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS
+from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS, PAPER_CONFIGS
 from pi2kcca.cli import main
 
 SMALL = ["--seeds", "2", "--updates", "4", "--methods", ",".join(METHODS)]
@@ -40,7 +40,7 @@ def scara_out(tmp_path_factory) -> Path:
     return out
 
 
-@pytest.mark.parametrize("name", EXPERIMENT_CONFIGS)
+@pytest.mark.parametrize("name", EXPERIMENT_CONFIGS + PAPER_CONFIGS)
 def test_each_experiment_runs_and_writes_every_file(name, tmp_path, capsys):
     out = tmp_path / "results"
     assert run_cli(CONFIGS / name, out, "--workers", "2") == 0
@@ -123,5 +123,28 @@ def test_report_of_a_folder_without_results_exits_2(tmp_path, capsys):
 
 def test_table_command_prints_one_row_per_folder(scara_out, capsys):
     assert main(["table", str(scara_out), str(scara_out)]) == 0
-    lines = capsys.readouterr().out.splitlines()
-    assert len(lines) == 4 and lines[2].startswith("| scara_via_one | 2 | ")
+    out = capsys.readouterr().out
+    rates = out.split("### ")[1].splitlines()
+    assert rates[0].startswith("Mean reduction rate")
+    assert [line.startswith("| scara_via_one | per_rollout | ") for line in rates[4:6]] == [True, True]
+    assert "### Against PI²-CMA, paired by seed" in out
+
+
+def test_a_seed_gives_the_same_run_whatever_the_first_seed(scara_out, tmp_path):
+    later = tmp_path / "later"
+    assert main(["run", str(CONFIGS / "scara_via_one.yaml"), "--out", str(later), "--quiet",
+                 "--seeds", "1", "--first-seed", "1", "--updates", "4", "--methods", ",".join(METHODS)]) == 0
+    summary = json.loads((later / "summary.json").read_text())
+    assert summary["first_seed"] == 1 and {r["seed"] for r in summary["runs"]} == {1}
+    for method in METHODS:
+        folder = Path("runs") / method / "seed_1"
+        for name in ("history.csv", "history.npz", "final.npz"):
+            assert (later / folder / name).read_bytes() == (scara_out / folder / name).read_bytes(), name
+    assert not (later / "runs" / METHODS[0] / "seed_0").exists()
+
+
+def test_first_seed_must_be_a_non_negative_integer(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["run", str(CONFIGS / "scara_via_one.yaml"), "--first-seed", "-1"])
+    assert exit_info.value.code == 2
+    assert "argument --first-seed: must be between 0 and" in capsys.readouterr().err

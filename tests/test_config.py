@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS
+from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS, PAPER_CONFIGS
 from pi2kcca.cli import main
 from pi2kcca.config import ConfigError, load_config
 from pi2kcca.experiment import build
 
-SHIPPED = EXPERIMENT_CONFIGS + ["template.yaml", "sensitivity/scara_via_one_trate_0.1.yaml",
+SHIPPED = EXPERIMENT_CONFIGS + PAPER_CONFIGS + ["template.yaml", "sensitivity/scara_via_one_trate_0.1.yaml",
                                 "sensitivity/ur5_via_one_trate_0.1.yaml"]
 
 
@@ -106,3 +106,19 @@ def test_relations_between_keys(tmp_path):
     path = write_variant(tmp_path, lambda data: data["demonstration"]["goal"].update(position=[0, 0, 0]))
     with pytest.raises(ConfigError, match="demonstration.goal.position: not allowed when space is joint"):
         load_config(path)
+
+
+@pytest.mark.parametrize("name", EXPERIMENT_CONFIGS)
+def test_paper_regime_differs_from_the_default_only_where_its_file_says(name):
+    default = load_config(CONFIGS / name).model_dump()
+    paper = load_config(CONFIGS / "paper" / name).model_dump()
+    assert paper["learner"].pop("noise") == "per_step" and default["learner"].pop("noise") == "per_rollout"
+    for d, p in zip(default["task"].pop("via_points"), paper["task"].pop("via_points")):
+        assert (d.pop("weight"), p.pop("weight")) == (1e8, 1e12)  # 1e8 per cm² is 1e12 per m²
+        assert d == p
+    assert paper.pop("name") == "paper_" + default.pop("name")
+    assert paper.pop("report") == {"early_update": 20, "paper_experiment": default["report"]["paper_experiment"]}
+    default.pop("report")
+    assert paper.pop("output").endswith(f"results/paper/{Path(name).stem}")
+    default.pop("output")
+    assert paper == default

@@ -6,7 +6,8 @@ import pytest
 from scipy import stats
 
 from pi2kcca.statistics import bootstrap_interval, curve_band, mann_whitney, reduction_rates, summarize
-from pi2kcca.summary import via_step, verdict
+from pi2kcca.statistics import holm
+from pi2kcca.summary import compare_with_baseline, via_step, verdict
 
 SAMPLE = [3.0, 1.0, 4.0, 1.5, 9.0, 2.6]
 
@@ -66,12 +67,28 @@ def _methods(**medians):
     return {m.replace("_", "-"): {"final_cost": {"median": v}} for m, v in medians.items()}
 
 
-def test_verdict_names_the_winner_and_the_significance():
-    comparison = {"significant": True, "alpha": 0.05, "u": 12.0, "p_value": 0.001,
-                  "rank_biserial": -0.8, "n_a": 30, "n_b": 30}
-    text = verdict(_methods(pi2=5.0, pi2_cma=3.0, pi2_kcca=2.0), comparison)
-    assert text.startswith("PI²-KCCA reached the lowest median final cost (2;")
-    assert "is lower than PI²-CMA's, and the difference is significant at α = 0.05" in text
-    text = verdict(_methods(pi2_cma=3.0, pi2_kcca=4.0), dict(comparison, significant=False, p_value=0.4))
-    assert text.startswith("PI²-CMA reached") and "higher than PI²-CMA's" in text and "not significant" in text
-    assert verdict(_methods(pi2=1.0), None) == "PI² reached the lowest median final cost (1)."
+def _runs(method, finals):
+    return [{"method": method, "seed": seed, "final_cost": cost, "early_cost": 2 * cost}
+            for seed, cost in enumerate(finals)]
+
+
+def test_every_method_is_compared_with_pi2_cma_paired_and_holm_corrected():
+    cma = [10.0, 12.0, 9.0, 15.0, 11.0, 13.0, 10.5, 14.0]
+    kcca = [0.5 * c for c in cma]  # lower in every seed
+    shuffled = list(cma)          # equal in every seed
+    pi2 = [c + (1.0 if i % 2 else -1.0) for i, c in enumerate(cma)]
+    per_run = _runs("pi2-cma", cma) + _runs("pi2-kcca", kcca) + _runs("pi2-kcca-shuffled", shuffled) + _runs("pi2", pi2)
+    comparisons = compare_with_baseline(per_run, ["pi2", "pi2-cma", "pi2-kcca", "pi2-kcca-shuffled"])
+    assert [(c["method"], c["horizon"]) for c in comparisons] == [
+        (m, h) for m in ("pi2", "pi2-kcca", "pi2-kcca-shuffled") for h in ("final", "early")]
+    raw = [c["wilcoxon"]["p_value"] for c in comparisons]
+    assert [c["holm_p"] for c in comparisons] == pytest.approx(holm(raw))
+    kcca_final = comparisons[2]["wilcoxon"]
+    assert kcca_final["p_value"] == pytest.approx(stats.wilcoxon(kcca, cma).pvalue)
+    assert kcca_final["median_ratio"] == pytest.approx(0.5) and kcca_final["share_lower"] == 1.0
+    assert comparisons[4]["wilcoxon"]["p_value"] == 1.0 and comparisons[4]["wilcoxon"]["share_equal"] == 1.0
+    text = verdict(_methods(pi2=12.0, pi2_cma=11.5, pi2_kcca=5.75, pi2_kcca_shuffled=11.5), comparisons)
+    assert text.startswith("PI²-KCCA reached the lowest median final cost (5.75;")
+    assert "PI²-KCCA/PI²-CMA final cost: median per-seed ratio 0.5, lower in 8 of 8 seeds" in text
+    assert "PI²-KCCA shuffled/PI²-CMA final cost: median per-seed ratio 1, lower in 0 of 8 seeds (equal in 8)" in text
+    assert verdict(_methods(pi2=1.0), []) == "PI² reached the lowest median final cost (1)."

@@ -9,8 +9,8 @@ from typing import Any
 
 from . import run_store
 from .errors import BadInput
-from .summary import BASELINE, CHALLENGER, METHOD_LABELS, load_finished_runs, load_saved_config
-from .summary import summarize_results
+from .summary import load_finished_runs, load_saved_config, summarize_results
+from .tables import markdown_table, report_tables
 
 
 def write_report(out: Path) -> dict[str, Any]:
@@ -30,79 +30,16 @@ def write_report(out: Path) -> dict[str, Any]:
     return summary
 
 
-def _g(value: float) -> str:
-    return f"{value:.4g}"
-
-
-def _percent(value: float) -> str:
-    return f"{100 * value:.2f}"
-
-
-def _ci(stats: dict[str, float], scale=_g) -> str:
-    return f"[{scale(stats['ci_low'])}, {scale(stats['ci_high'])}]"
-
-
-def _table(header: list[str], rows: list[list[str]]) -> list[str]:
-    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + \
-           ["| " + " | ".join(row) + " |" for row in rows]
-
-
 def markdown(summary: dict[str, Any], plots: list[Path]) -> str:
-    """summary.md: the verdict, then final cost, reduction rate, via-point error and the
-    rank test, each as a table."""
+    """summary.md: the verdict, then every table of ``tables.report_tables``."""
     methods = summary["per_method"]
-    label = lambda m: METHOD_LABELS[m]  # noqa: E731
-    title = summary["name"] or "experiment"
-    lines = [f"# {title}", "",
-             f"{summary['seeds']} seeds × {len(methods)} methods, {summary['updates']} updates of "
-             f"{summary['rollouts_per_update']} rollouts each. Costs are the noise-free cost of eq. 4.", "",
-             f"**Result.** {summary['verdict']}", "",
-             "## Final cost (paper Tables 1–3)", ""]
-    lines += _table(["method", "runs", "initial cost", "mean", "median", "std", "95 % CI of mean"],
-                    [[label(m), str(s["runs"]), _g(s["initial_cost"]["median"]), _g(s["final_cost"]["mean"]),
-                      _g(s["final_cost"]["median"]), _g(s["final_cost"]["std"]), _ci(s["final_cost"])]
-                     for m, s in methods.items()])
-    lines += ["", "## Reduction rate 1 − J_final/J_0 per run, in % (paper Table 4)", ""]
-    lines += _table(["method", "mean", "median", "std", "95 % CI of mean"],
-                    [[label(m), _percent(s["reduction_rate"]["mean"]), _percent(s["reduction_rate"]["median"]),
-                      _percent(s["reduction_rate"]["std"]), _ci(s["reduction_rate"], _percent)]
-                     for m, s in methods.items()])
-    if {CHALLENGER, BASELINE} <= set(methods):
-        gain = methods[CHALLENGER]["reduction_rate"]["mean"] - methods[BASELINE]["reduction_rate"]["mean"]
-        lines += ["", f"Optimization (the paper's last column: PI²-KCCA's mean reduction rate minus "
-                      f"PI²-CMA's): {100 * gain:+.1f} percentage points."]
-    lines += _via_section(summary)
-    lines += _comparison_section(summary["comparison"])
-    lines += _modes_section(methods)
-    lines += ["", "## Plots", ""] + [f"- [{plot.name}]({plot.as_posix()})" for plot in plots]
+    seeds = range(summary["first_seed"], summary["first_seed"] + summary["seeds"])
+    lines = [f"# {summary['name'] or 'experiment'}", "",
+             f"Seeds {seeds.start}–{seeds.stop - 1} × {len(methods)} methods, {summary['updates']} updates of "
+             f"{summary['rollouts_per_update']} rollouts each, noise {summary['noise']}. Costs are the "
+             "noise-free cost of eq. 4; every method of one seed uses the same random stream.", "",
+             f"**Result.** {summary['verdict']}", ""]
+    for table in report_tables(summary):
+        lines += markdown_table(table)
+    lines += ["## Plots", ""] + [f"- [{plot.name}]({plot.as_posix()})" for plot in plots]
     return "\n".join(lines) + "\n"
-
-
-def _via_section(summary: dict[str, Any]) -> list[str]:
-    vias = summary["via_points"]
-    if not vias:
-        return []
-    header = ["method"] + [f"via {i + 1} at {v['time']} s: median (max) [{v['unit']}]" for i, v in enumerate(vias)]
-    rows = [[METHOD_LABELS[m]] + [f"{_g(e['median'])} ({_g(e['max'])})" for e in s["via_errors"]]
-            for m, s in summary["per_method"].items()]
-    return ["", "## Via-point error of the learned movement", ""] + _table(header, rows)
-
-
-def _comparison_section(comparison: Any) -> list[str]:
-    if comparison is None:
-        return []
-    return ["", "## PI²-KCCA against PI²-CMA (final cost)", "",
-            f"Two-sided Mann–Whitney U test: U = {comparison['u']:.1f}, p = {comparison['p_value']:.3g} "
-            f"({'' if comparison['significant'] else 'not '}significant at α = {comparison['alpha']}), "
-            f"rank-biserial r = {comparison['rank_biserial']:+.2f} (negative: PI²-KCCA's costs tend to be "
-            f"lower), {comparison['n_a']} vs {comparison['n_b']} runs."]
-
-
-def _modes_section(methods: dict[str, Any]) -> list[str]:
-    if CHALLENGER not in methods:
-        return []
-    modes = methods[CHALLENGER]["modes"]
-    total = sum(modes.values())
-    return ["", "## PI²-KCCA exploration modes", "",
-            f"Over all runs' {total} updates: " + ", ".join(f"{name} {count}" for name, count in modes.items())
-            + " (record: KCCA fitted after a large cost drop; guided: noise drawn through the PCM)."]

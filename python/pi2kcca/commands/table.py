@@ -1,6 +1,7 @@
-"""``pi2kcca-cli table DIR...``: one markdown table across experiments, like the paper's
-Table 4 (mean reduction rate per method and PI²-KCCA's gain over PI²-CMA), from each
-folder's summary.json. The README's results section is this command's output."""
+"""``pi2kcca-cli table DIR...``: several experiments side by side, from each folder's
+summary.json: mean reduction rates early and at the end beside the paper's Table 4, every
+method against PI²-CMA paired by seed, and what the guidance did with the dependence
+diagnostic. The README's results section is this command's output."""
 from __future__ import annotations
 
 import argparse
@@ -8,24 +9,19 @@ import json
 from pathlib import Path
 
 from ..errors import BadInput
-from ..summary import BASELINE, CHALLENGER, METHOD_LABELS
+from ..tables import experiments_tables, markdown_table
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("table", help="print a Table-4-like markdown table of several results folders")
+    p = sub.add_parser("table", help="print markdown tables (like the paper's Table 4) of several results folders")
     p.add_argument("dirs", type=Path, nargs="+", help="results folders written by `run`")
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
     summaries = [_load(folder) for folder in args.dirs]
-    methods = list(dict.fromkeys(m for s in summaries for m in s["methods"]))
-    header = (["experiment", "seeds"] + [f"{METHOD_LABELS[m]} reduction % (median final cost)" for m in methods]
-              + ["PI²-KCCA − PI²-CMA [pp]", "Mann–Whitney p", "lowest median cost"])
-    print("| " + " | ".join(header) + " |")
-    print("|" + "---|" * len(header))
-    for summary in summaries:
-        print("| " + " | ".join(_row(summary, methods)) + " |")
+    for table in experiments_tables(summaries):
+        print("\n".join(markdown_table(table, heading="###")))
     return 0
 
 
@@ -33,21 +29,7 @@ def _load(folder: Path) -> dict:
     path = folder / "summary.json"
     if not path.is_file():
         raise BadInput(f"{folder}: no summary.json (run `pi2kcca-cli report {folder}` first)")
-    return json.loads(path.read_text())
-
-
-def _row(summary: dict, methods: list[str]) -> list[str]:
-    per_method = summary["per_method"]
-    cells = [summary["name"] or "?", str(summary["seeds"])]
-    for method in methods:
-        numbers = per_method.get(method)
-        cells.append("–" if numbers is None else
-                     f"{100 * numbers['reduction_rate']['mean']:.2f} ({numbers['final_cost']['median']:.4g})")
-    comparison = summary["comparison"]
-    if comparison is None:
-        cells += ["–", "–"]
-    else:
-        gain = per_method[CHALLENGER]["reduction_rate"]["mean"] - per_method[BASELINE]["reduction_rate"]["mean"]
-        cells += [f"{100 * gain:+.2f}", f"{comparison['p_value']:.3g}"]
-    best = min(per_method, key=lambda m: per_method[m]["final_cost"]["median"])
-    return cells + [METHOD_LABELS[best]]
+    summary = json.loads(path.read_text())
+    if "comparisons" not in summary:
+        raise BadInput(f"{folder}: summary.json is of an older version (run `pi2kcca-cli report {folder}`)")
+    return summary
