@@ -8,6 +8,7 @@ computes, a retried task gives the very same runs.
 """
 from __future__ import annotations
 
+import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
 from typing import Any, Callable, Iterator, Optional, Sequence
@@ -24,12 +25,14 @@ Deliver = Callable[[str, list[FinishedRun]], None]
 
 
 def run_local(tasks: Sequence[Task], workers: int, deliver: Deliver) -> None:
-    """Executes tasks in this process (one worker) or on a pool of ``workers`` processes."""
-    if workers <= 1 or len(tasks) <= 1:
+    """Executes tasks in this process (one worker) or on a pool of ``workers`` processes,
+    at most one per task and per core: more would only cost start-up time and memory."""
+    workers = min(workers, len(tasks), os.cpu_count() or 1)
+    if workers <= 1:
         for task in tasks:
             deliver(*execute(task))
         return
-    with ProcessPoolExecutor(min(workers, len(tasks))) as pool:
+    with ProcessPoolExecutor(workers) as pool:
         for future in as_completed([pool.submit(execute, task) for task in tasks]):
             deliver(*future.result())
 
