@@ -4,10 +4,13 @@ VENV ?= .venv
 BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 OUT ?= results/demo
-# The demo is the paper's Experiment 1 at a size that runs in minutes on 2 cores; the
-# full tables are `make paper`: 30 seeds of each experiment with every method of its config
-# (PI²-KCCA's shuffled control included), in the default regime (configs/*.yaml, results/)
-# and in the paper's (configs/paper/*.yaml: per-step noise, via weight 1e12/m²; results/paper/).
+# The demo is the paper's Experiment 3 (UR5), where PI²-KCCA's recording and guidance act
+# with the paper's thresholds (in the SCARA experiments they hardly ever do), at a size that
+# runs in seconds. The full tables are `make paper`: 30 seeds of each experiment with every
+# method of its config (PI²-KCCA's shuffled control included), in the default regime
+# (configs/*.yaml, results/) and in the paper's (configs/paper/*.yaml: per-step noise, via
+# weight 1e12/m²; results/paper/).
+DEMO_CONFIG ?= configs/ur5_via_one.yaml
 DEMO_SEEDS ?= 10
 METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
@@ -19,7 +22,7 @@ setup:
 	bash scripts/setup.sh
 
 demo: setup
-	$(VENV)/bin/pi2kcca-cli run configs/scara_via_one.yaml --seeds $(DEMO_SEEDS) --methods $(METHODS) \
+	$(VENV)/bin/pi2kcca-cli run $(DEMO_CONFIG) --seeds $(DEMO_SEEDS) --methods $(METHODS) \
 		--workers $(JOBS) --out $(OUT)
 
 paper: setup

@@ -12,13 +12,15 @@ import numpy as np
 import yaml
 
 from . import run_store
-from .config import GUIDED_METHODS
+from .config import GUIDED_METHODS, ReportConfig
+from .convergence import convergence_notes
+from .formatting import number, p_value
 from .statistics import COST_BOUNDS, RATE_BOUNDS, holm, mann_whitney, reduction_rates, summarize
 from .statistics import wilcoxon_signed_rank
 
 SIGNIFICANCE = 0.05
 CHALLENGER, BASELINE, CONTROL = "pi2-kcca", "pi2-cma", "pi2-kcca-shuffled"
-METHOD_LABELS = {"pi2": "PI²", "pi2-cma": "PI²-CMA", "pi2bb": "PI^BB", "pi2-kcca": "PI²-KCCA",
+METHOD_LABELS = {"pi2": "PI²", "pi2-cma": "PI²-CMA", "pi2bb": "PIᴮᴮ", "pi2-kcca": "PI²-KCCA",
                  "pi2-kcca-shuffled": "PI²-KCCA shuffled"}
 
 # The paper's figures: final costs of Tables 1–3 (one PI²-CMA run, five PI²-KCCA runs) and
@@ -58,7 +60,7 @@ def seed_range(config: dict[str, Any]) -> range:
 
 def early_update(config: dict[str, Any]) -> int:
     """The report's early horizon, capped at the number of updates."""
-    return min(config.get("report", {}).get("early_update", 20), config["learner"]["updates"])
+    return min(_report_settings(config)["early_update"], config["learner"]["updates"])
 
 
 def load_finished_runs(out: Path, config: dict[str, Any]) -> dict[str, list[run_store.RunRecord]]:
@@ -105,12 +107,19 @@ def summarize_results(out: Path) -> dict[str, Any]:
         "noise": config["learner"]["noise"],
         "via_points": [{"time": v["time"], "space": v["space"], "unit": _via_unit(v)}
                        for v in config["task"]["via_points"]],
-        "paper": paper_figures(config.get("report", {}).get("paper_experiment")),
+        "paper": paper_figures(_report_settings(config)["paper_experiment"]),
         "runs": per_run,
         "per_method": methods,
         "comparisons": comparisons,
         "verdict": verdict(methods, comparisons),
+        "convergence": convergence_notes(per_run, config["task"]["via_points"], _report_settings(config),
+                                         config["learner"]["updates"], METHOD_LABELS),
     }
+
+
+def _report_settings(config: dict[str, Any]) -> dict[str, Any]:
+    """The saved config's report section (folders written before it existed: defaults)."""
+    return ReportConfig.model_validate(config.get("report") or {}).model_dump()
 
 
 def _via_unit(via: dict[str, Any]) -> str:
@@ -234,8 +243,8 @@ def describe_comparison(c: dict[str, Any]) -> str:
     lower, equal = round(w["share_lower"] * w["n_pairs"]), round(w["share_equal"] * w["n_pairs"])
     equal_text = f" (equal in {equal})" if equal else ""
     return (f"{METHOD_LABELS[c['method']]}/{METHOD_LABELS[c['baseline']]} {c['horizon']} cost: median per-seed "
-            f"ratio {w['median_ratio']:.3g}, lower in {lower} of {w['n_pairs']} seeds{equal_text}, "
-            f"Wilcoxon p = {w['p_value']:.3g}, Holm p = {c['holm_p']:.3g}")
+            f"ratio {number(w['median_ratio'], 3)}, lower in {lower} of {w['n_pairs']} seeds{equal_text}, "
+            f"Wilcoxon p = {p_value(w['p_value'])}, Holm p = {p_value(c['holm_p'])}")
 
 
 def verdict(methods: dict[str, Any], comparisons: list[dict[str, Any]]) -> str:
@@ -245,8 +254,8 @@ def verdict(methods: dict[str, Any], comparisons: list[dict[str, Any]]) -> str:
         return "No finished runs."
     medians = {m: numbers["final_cost"]["median"] for m, numbers in methods.items()}
     ranked = sorted(medians, key=medians.get)
-    others = ", ".join(f"{METHOD_LABELS[m]} {medians[m]:.4g}" for m in ranked[1:])
-    sentence = f"{METHOD_LABELS[ranked[0]]} reached the lowest median final cost ({medians[ranked[0]]:.4g}"
+    others = ", ".join(f"{METHOD_LABELS[m]} {number(medians[m])}" for m in ranked[1:])
+    sentence = f"{METHOD_LABELS[ranked[0]]} reached the lowest median final cost ({number(medians[ranked[0]])}"
     sentence += f"; {others})." if others else ")."
     for method in (CHALLENGER, CONTROL):
         c = find_comparison(comparisons, method)

@@ -1,30 +1,35 @@
-"""The report's tables as data (title, header, rows of text cells, a note), built from a
-``summary.json`` alone: ``summary.md`` renders them as markdown, other reports (HTML) can
-render the same rows. ``experiments_tables`` puts several results folders side by side
-(the README's results: ``pi2kcca-cli table``)."""
+"""The report's tables as data (title, header, rows of formatted cells, a note), built once
+from a summary and rendered both into summary.md and into report.html, so the two never
+disagree; ``experiments_tables`` puts several results folders side by side (the README's
+results: ``pi2kcca-cli table``). Every number is formatted by :mod:`pi2kcca.formatting`."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Optional
 
+from .formatting import MISSING, number, p_value
+from .formatting import percent as _percent_text
 from .summary import BASELINE, CHALLENGER, METHOD_LABELS
 
 
 @dataclass(frozen=True)
 class Table:
-    key: str
     title: str
     header: list[str]
     rows: list[list[str]]
-    notes: list[str] = field(default_factory=list)
+    note: str = ""  # one or two sentences shown under the table
 
 
 def _g(value: float) -> str:
-    return f"{value:.4g}"
+    return number(value)
 
 
 def _percent(value: float) -> str:
-    return f"{100 * value:.1f}"
+    return _percent_text(value, 1)
+
+
+def _ratio(value: float) -> str:
+    return number(value, 3)
 
 
 def _ci(stats: dict[str, float], scale=_g) -> str:
@@ -32,7 +37,7 @@ def _ci(stats: dict[str, float], scale=_g) -> str:
 
 
 def _label(method: str) -> str:
-    return METHOD_LABELS[method]
+    return METHOD_LABELS.get(method, method)
 
 
 def report_tables(summary: dict[str, Any]) -> list[Table]:
@@ -45,22 +50,23 @@ def report_tables(summary: dict[str, Any]) -> list[Table]:
 def _final_cost(summary: dict[str, Any]) -> Table:
     rows = [[_label(m), str(s["runs"]), _g(s["final_cost"]["mean"]), _g(s["final_cost"]["median"]),
              _g(s["final_cost"]["std"]), _ci(s["final_cost"])] for m, s in summary["per_method"].items()]
-    return Table("final_cost", "Final cost (paper Tables 1–3)",
+    return Table("Final cost (paper Tables 1–3)",
                  ["method", "runs", "mean", "median", "std", "95 % CI of mean"], rows,
-                 ["CI: seeded percentile bootstrap (10 000 resamples), within [0, ∞)."])
+                 "The noise-free cost of eq. 4 after the last update. CI: seeded percentile bootstrap "
+                 "(10 000 resamples), within [0, ∞).")
 
 
 def _initial_cost(summary: dict[str, Any]) -> Table:
     initial = next(iter(summary["per_method"].values()))["initial_cost"]
     header, row = ["J₀ median", "J₀ range"], [_g(initial["median"]), f"{_g(initial['min'])} – {_g(initial['max'])}"]
-    paper, notes = summary["paper"], []
+    paper, note = summary["paper"], ""
     if paper:
         implied = paper["implied_initial_cost"]
         header += ["paper's J₀ implied by its PI²-CMA run", "by its PI²-KCCA runs"]
         row += [_g(implied[BASELINE]), _g(implied[CHALLENGER])]
-        notes = ["The paper gives no J₀; its final costs (Tables 1–3) over 1 − its rates (Table 4) imply one."]
-    return Table("initial_cost", "Initial cost J₀ (the demonstration's noise-free cost, every method)",
-                 header, [row], notes)
+        note = "The paper gives no J₀; its final costs (Tables 1–3) over 1 − its rates (Table 4) imply one."
+    return Table("Initial cost J₀ (the demonstration's noise-free cost, every method)",
+                 header, [row], note)
 
 
 def _reduction(summary: dict[str, Any]) -> Table:
@@ -76,10 +82,10 @@ def _reduction(summary: dict[str, Any]) -> Table:
                _percent(s["reduction_rate"]["median"])]
         if paper:
             rate = paper["reduction_rate"].get(m)
-            row.append("–" if rate is None else _percent(rate))
+            row.append(MISSING if rate is None else _percent(rate))
         rows.append(row)
-    return Table("reduction_rate", "Reduction rate 1 − J/J₀ per run, in % (paper Table 4)", header, rows,
-                 ["CI: seeded percentile bootstrap, within (−∞, 100 %]."])
+    return Table("Reduction rate 1 − J/J₀ per run, in % (paper Table 4)", header, rows,
+                 "CI: seeded percentile bootstrap, within (−∞, 100 %].")
 
 
 def _comparisons(summary: dict[str, Any]) -> Optional[Table]:
@@ -89,17 +95,17 @@ def _comparisons(summary: dict[str, Any]) -> Optional[Table]:
     rows = []
     for c in comparisons:
         w = c["wilcoxon"]
-        rows.append([_label(c["method"]), c["horizon"], f"{w['median_ratio']:.3g}",
-                     f"[{w['ratio_ci_low']:.3g}, {w['ratio_ci_high']:.3g}]",
+        rows.append([_label(c["method"]), c["horizon"], _ratio(w["median_ratio"]),
+                     f"[{_ratio(w['ratio_ci_low'])}, {_ratio(w['ratio_ci_high'])}]",
                      f"{round(w['share_lower'] * w['n_pairs'])} / {w['n_pairs']}",
-                     str(round(w["share_equal"] * w["n_pairs"])), f"{w['p_value']:.3g}", f"{c['holm_p']:.3g}",
-                     f"{c['mann_whitney']['p_value']:.3g}"])
-    return Table("comparisons", f"Each method against {_label(BASELINE)}, paired by seed",
+                     str(round(w["share_equal"] * w["n_pairs"])), p_value(w["p_value"]), p_value(c["holm_p"]),
+                     p_value(c["mann_whitney"]["p_value"])])
+    return Table(f"Each method against {_label(BASELINE)}, paired by seed",
                  ["method", "cost at", "median ratio", "95 % CI", "seeds lower", "seeds equal",
                   "Wilcoxon p", "Holm p", "Mann–Whitney p"], rows,
-                 ["Ratio: the method's cost over PI²-CMA's of the same seed (below 1: lower). Primary test: "
-                  "two-sided Wilcoxon signed-rank on the paired costs (zero differences dropped); Holm's "
-                  "correction over every row; Mann–Whitney (unpaired) as a secondary check."])
+                 "Ratio: the method's cost over PI²-CMA's of the same seed (below 1: lower). Primary test: "
+                 "two-sided Wilcoxon signed-rank on the paired costs (zero differences dropped); Holm's "
+                 "correction over every row; Mann–Whitney (unpaired) as a secondary check.")
 
 
 def _guided(summary: dict[str, Any]) -> dict[str, Any]:
@@ -115,11 +121,11 @@ def _guidance(summary: dict[str, Any]) -> Optional[Table]:
              f"{g['couplings_passed']} / {g['couplings_tested']}"]
             for m, s in guided.items() for g in [s["guidance"]]]
     total_updates = summary["updates"]
-    return Table("guidance", "What the guidance did",
+    return Table("What the guidance did",
                  ["method", "runs with a PCM", "runs recording", "recorded updates", "runs guided",
                   "guided updates", "couplings passing the held-out test"], rows,
-                 [f"Updates summed over runs ({total_updates} per run). A coupling is tested at every "
-                  "PCM fit; at level 0.05 about 5 % pass without any dependence."])
+                 f"Updates summed over runs ({total_updates} per run). A coupling is tested at every "
+                 "PCM fit; at level 0.05 about 5 % pass without any dependence.")
 
 
 def _dependence(summary: dict[str, Any]) -> Optional[Table]:
@@ -127,17 +133,17 @@ def _dependence(summary: dict[str, Any]) -> Optional[Table]:
     for m, s in _guided(summary).items():
         d = s["dependence"]
         if d["cases"] == 0:
-            rows.append([_label(m), "0", "–", "–", "–", "–"])
+            rows.append([_label(m), "0"] + [MISSING] * 4)
             continue
-        rows.append([_label(m), str(d["cases"]), f"{d['heldout_median']:.3f}", f"{d['permuted_median']:.3f}",
+        rows.append([_label(m), str(d["cases"]), number(d["heldout_median"], 3), number(d["permuted_median"], 3),
                      _percent(d["share_beating_all"]), _percent(d["chance_share"])])
     if not rows:
         return None
-    return Table("dependence", "Dependence diagnostic of the recorded noise",
+    return Table("Dependence diagnostic of the recorded noise",
                  ["method", "(run, joint) cases", "median held-out r", "median r, ε_j permuted",
                   "% beating every permutation", "% by chance"], rows,
-                 ["Per run and joint, the last PCM fit: the held-out canonical correlation of (ε₁, ε_j) "
-                  "against the same fit with ε_j permuted among the samples of each update."])
+                 "Per run and joint, the last PCM fit: the held-out canonical correlation of (ε₁, ε_j) "
+                 "against the same fit with ε_j permuted among the samples of each update.")
 
 
 def _per_run_guidance(summary: dict[str, Any]) -> Optional[Table]:
@@ -151,8 +157,8 @@ def _per_run_guidance(summary: dict[str, Any]) -> Optional[Table]:
         ratio = r["final_cost"] / baseline[r["seed"]] if r["seed"] in baseline else float("nan")
         rows.append([_label(r["method"]), str(r["seed"]), "yes" if g["pcm_fitted"] else "no",
                      str(g["recorded_updates"]), str(g["guided_updates"]),
-                     f"{g['couplings_passed']} / {g['couplings_tested']}", f"{ratio:.4g}"])
-    return Table("per_run_guidance", "Per run: the guidance's counts",
+                     f"{g['couplings_passed']} / {g['couplings_tested']}", _g(ratio)])
+    return Table("Per run: the guidance's counts",
                  ["method", "seed", "PCM fitted", "recorded updates", "guided updates",
                   "couplings passed / tested", f"final cost / {_label(BASELINE)}'s"], rows)
 
@@ -161,10 +167,11 @@ def _via(summary: dict[str, Any]) -> Optional[Table]:
     vias = summary["via_points"]
     if not vias:
         return None
-    header = ["method"] + [f"via {i + 1} at {v['time']} s: median (max) [{v['unit']}]" for i, v in enumerate(vias)]
+    header = ["method"] + [f"via {i + 1} at {v['time']:g} s: median (max) [{v['unit']}]" for i, v in enumerate(vias)]
     rows = [[_label(m)] + [f"{_g(e['median'])} ({_g(e['max'])})" for e in s["via_errors"]]
             for m, s in summary["per_method"].items()]
-    return Table("via_errors", "Via-point error of the learned movement", header, rows)
+    return Table("Via-point error of the learned movement", header, rows,
+                 "Distance of the final movement from each via-point at its via time.")
 
 
 def experiments_tables(summaries: list[dict[str, Any]]) -> list[Table]:
@@ -175,40 +182,40 @@ def experiments_tables(summaries: list[dict[str, Any]]) -> list[Table]:
     for s in summaries:
         name = s["name"] or "?"
         cells = [name, s["noise"], _g(_median_initial(s))]
-        cells += ["–" if m not in s["per_method"] else
+        cells += [MISSING if m not in s["per_method"] else
                   f"{_percent(s['per_method'][m]['early_reduction_rate']['mean'])} → "
                   f"{_percent(s['per_method'][m]['reduction_rate']['mean'])}" for m in methods]
         paper = s["paper"]
-        cells.append("–" if not paper else
+        cells.append(MISSING if not paper else
                      f"{_percent(paper['reduction_rate'][BASELINE])} / {_percent(paper['reduction_rate'][CHALLENGER])}"
                      f" (J₀ {_g(paper['implied_initial_cost'][BASELINE])})")
         rates.append(cells)
         for c in s["comparisons"]:
             w = c["wilcoxon"]
-            comparisons.append([name, _label(c["method"]), c["horizon"], f"{w['median_ratio']:.3g}",
-                                f"[{w['ratio_ci_low']:.3g}, {w['ratio_ci_high']:.3g}]",
+            comparisons.append([name, _label(c["method"]), c["horizon"], _ratio(w["median_ratio"]),
+                                f"[{_ratio(w['ratio_ci_low'])}, {_ratio(w['ratio_ci_high'])}]",
                                 f"{round(w['share_lower'] * w['n_pairs'])} / {w['n_pairs']}",
-                                f"{w['p_value']:.3g}", f"{c['holm_p']:.3g}"])
+                                p_value(w["p_value"]), p_value(c["holm_p"])])
         for m, numbers in s["per_method"].items():
             if "guidance" not in numbers:
                 continue
             g, d = numbers["guidance"], numbers["dependence"]
-            diagnostic = ("–" if d["cases"] == 0 else
-                          f"{d['heldout_median']:.3f} vs {d['permuted_median']:.3f}; "
+            diagnostic = (MISSING if d["cases"] == 0 else
+                          f"{number(d['heldout_median'], 3)} vs {number(d['permuted_median'], 3)}; "
                           f"{_percent(d['share_beating_all'])} % (chance {_percent(d['chance_share'])} %)")
             guidance.append([name, _label(m), f"{g['runs_with_pcm']} / {numbers['runs']}",
                              str(g["recorded_updates"]), str(g["guided_updates"]),
                              f"{g['couplings_passed']} / {g['couplings_tested']}", diagnostic])
     early = sorted({s["early_update"] for s in summaries})
     return [
-        Table("rates", "Mean reduction rate in %, early → end",
+        Table("Mean reduction rate in %, early → end",
               ["experiment", "noise", "J₀ (median)"] + [_label(m) for m in methods] +
               ["paper PI²-CMA / PI²-KCCA (implied J₀)"], rates,
-              [f"Early: after update {', '.join(map(str, early))}; end: after the last update."]),
-        Table("comparisons", f"Against {_label(BASELINE)}, paired by seed",
+              f"Early: after update {', '.join(map(str, early))}; end: after the last update."),
+        Table(f"Against {_label(BASELINE)}, paired by seed",
               ["experiment", "method", "cost at", "median ratio", "95 % CI", "seeds lower", "Wilcoxon p",
-               "Holm p"], comparisons, ["Holm's correction over the rows of one experiment."]),
-        Table("guidance", "What the guidance did and the dependence diagnostic",
+               "Holm p"], comparisons, "Holm's correction over the rows of one experiment."),
+        Table("What the guidance did and the dependence diagnostic",
               ["experiment", "method", "runs with a PCM", "recorded updates", "guided updates",
                "couplings passed / tested", "held-out r vs permuted; % beating all 10 permutations"],
               guidance),
@@ -219,11 +226,4 @@ def _median_initial(summary: dict[str, Any]) -> float:
     return next(iter(summary["per_method"].values()))["initial_cost"]["median"]
 
 
-def markdown_table(table: Table, heading: str = "##") -> list[str]:
-    """A table as markdown lines: heading, table, notes."""
-    lines = [f"{heading} {table.title}", "", "| " + " | ".join(table.header) + " |", "|" + "---|" * len(table.header)]
-    lines += ["| " + " | ".join(row) + " |" for row in table.rows]
-    return lines + [""] + table.notes + ([""] if table.notes else [])
-
-
-__all__ = ["Table", "experiments_tables", "markdown_table", "report_tables"]
+__all__ = ["Table", "experiments_tables", "report_tables"]

@@ -8,8 +8,10 @@ import argparse
 import json
 from pathlib import Path
 
+from .. import run_store
 from ..errors import BadInput
-from ..tables import experiments_tables, markdown_table
+from ..report import markdown_table
+from ..tables import experiments_tables
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -26,10 +28,15 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _load(folder: Path) -> dict:
+    """A folder's summary.json; a one-line error that says what the folder lacks."""
+    if not folder.is_dir():
+        raise BadInput(f"{folder}: no such folder")
+    if not (folder / run_store.CONFIG_FILE).is_file():
+        raise BadInput(f"{folder}: not a results folder (no {run_store.CONFIG_FILE}; `pi2kcca-cli run` writes one)")
     path = folder / "summary.json"
     if not path.is_file():
-        raise BadInput(f"{folder}: no summary.json (run `pi2kcca-cli report {folder}` first)")
+        raise BadInput(f"{folder}: no summary.json yet (`pi2kcca-cli report {folder}` writes it)")
     summary = json.loads(path.read_text())
     if "comparisons" not in summary:
-        raise BadInput(f"{folder}: summary.json is of an older version (run `pi2kcca-cli report {folder}`)")
+        raise BadInput(f"{folder}: summary.json is of an older version (`pi2kcca-cli report {folder}` rewrites it)")
     return summary
