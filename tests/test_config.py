@@ -120,8 +120,7 @@ def test_paper_regime_differs_from_the_default_only_where_its_file_says(name):
         assert (d.pop("weight"), p.pop("weight")) == (1e8, 1e12)  # 1e8 per cm² is 1e12 per m²
         assert d == p
     assert paper.pop("name") == "paper_" + default.pop("name")
-    assert paper.pop("report") == {"early_update": 20, "paper_experiment": default["report"]["paper_experiment"]}
-    default.pop("report")
+    assert paper["report"]["early_update"] == 20 and paper["report"]["paper_experiment"] is not None
     assert paper.pop("output").endswith(f"results/paper/{Path(name).stem}")
     default.pop("output")
     assert paper == default

@@ -89,6 +89,6 @@ def test_every_method_is_compared_with_pi2_cma_paired_and_holm_corrected():
     assert comparisons[4]["wilcoxon"]["p_value"] == 1.0 and comparisons[4]["wilcoxon"]["share_equal"] == 1.0
     text = verdict(_methods(pi2=12.0, pi2_cma=11.5, pi2_kcca=5.75, pi2_kcca_shuffled=11.5), comparisons)
     assert text.startswith("PI²-KCCA reached the lowest median final cost (5.750;")
-    assert "PI²-KCCA/PI²-CMA final cost: median per-seed ratio 0.500, lower in 8 of 8 seeds" in text
-    assert "PI²-KCCA shuffled/PI²-CMA final cost: median per-seed ratio 1.00, lower in 0 of 8 seeds (equal in 8)" in text
+    assert "PI²-KCCA/PI²-CMA final cost: median per-seed ratio 0.500, lower in 8 and higher in 0 of 8 seeds" in text
+    assert "PI²-KCCA shuffled/PI²-CMA final cost: median per-seed ratio 1.00, lower in 0 and higher in 0 of 8 seeds" in text
     assert verdict(_methods(pi2=1.0), []) == "PI² reached the lowest median final cost (1.000)."

@@ -1,6 +1,6 @@
 # Sensitivity check of scara_via_one.yaml: identical except that PI2-KCCA records and guides at
 # Trate thresholds of 0.1, so that the guidance acts far more often than with the paper's
-# 0.4 / 0.2. Only PI2-CMA and PI2-KCCA are compared.
+# 0.4 / 0.2. PI2-CMA, PI2-KCCA and its shuffled control are compared.
 # Paper §4.1, Experiment 1: the SCARA passes one via-point.
 # Facts from docs/design.md §5; every key is explained in template.yaml.
 #
@@ -32,7 +32,7 @@ task:
   goal_weight: 1e6
   control_weight: 1e-8
 learner:
-  methods: [pi2-cma, pi2-kcca]
+  methods: [pi2-cma, pi2-kcca, pi2-kcca-shuffled]
   rollouts: 10
   updates: 100
   sigma: 10.0             # weight units; a rollout strays a few cm from the mean movement

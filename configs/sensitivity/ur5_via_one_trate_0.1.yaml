@@ -1,6 +1,6 @@
 # Sensitivity check of ur5_via_one.yaml: identical except that PI2-KCCA records and guides at
 # Trate thresholds of 0.1, so that the guidance acts far more often than with the paper's
-# 0.4 / 0.2. Only PI2-CMA and PI2-KCCA are compared.
+# 0.4 / 0.2. PI2-CMA, PI2-KCCA and its shuffled control are compared.
 # Paper §4.3, Experiment 3: the UR5 passes one via-point far from the demonstration.
 # Start, goal and via-point are the paper's (mm in the paper, m here, base frame); the
 # start and goal joints come from position-only IK, seeded at a common elbow-up pose.
@@ -33,7 +33,7 @@ task:
   goal_weight: 1e6
   control_weight: 1e-8
 learner:
-  methods: [pi2-cma, pi2-kcca]
+  methods: [pi2-cma, pi2-kcca, pi2-kcca-shuffled]
   rollouts: 10
   updates: 100
   sigma: 10.0

@@ -237,13 +237,13 @@ def find_comparison(comparisons: list[dict[str, Any]], method: str, horizon: str
 
 
 def describe_comparison(c: dict[str, Any]) -> str:
-    """e.g. "PI²-KCCA/PI²-CMA final cost: median per-seed ratio 0.98, lower in 14 of 30
-    seeds (equal in 3), Wilcoxon p = 0.41, Holm p = 1"."""
+    """e.g. "PI²-KCCA/PI²-CMA final cost: median per-seed ratio 0.98, lower in 14 and higher
+    in 13 of 30 seeds, Wilcoxon p = 0.41, Holm p = 1"."""
     w = c["wilcoxon"]
     lower, equal = round(w["share_lower"] * w["n_pairs"]), round(w["share_equal"] * w["n_pairs"])
-    equal_text = f" (equal in {equal})" if equal else ""
     return (f"{METHOD_LABELS[c['method']]}/{METHOD_LABELS[c['baseline']]} {c['horizon']} cost: median per-seed "
-            f"ratio {number(w['median_ratio'], 3)}, lower in {lower} of {w['n_pairs']} seeds{equal_text}, "
+            f"ratio {number(w['median_ratio'], 3)}, lower in {lower} and higher in {w['n_pairs'] - lower - equal} "
+            f"of {w['n_pairs']} seeds, "
             f"Wilcoxon p = {p_value(w['p_value'])}, Holm p = {p_value(c['holm_p'])}")
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Optional
 
+from .config import GUIDED_METHODS
 from .formatting import MISSING, number, p_value
 from .formatting import percent as _percent_text
 from .summary import BASELINE, CHALLENGER, METHOD_LABELS
@@ -97,15 +98,21 @@ def _comparisons(summary: dict[str, Any]) -> Optional[Table]:
         w = c["wilcoxon"]
         rows.append([_label(c["method"]), c["horizon"], _ratio(w["median_ratio"]),
                      f"[{_ratio(w['ratio_ci_low'])}, {_ratio(w['ratio_ci_high'])}]",
-                     f"{round(w['share_lower'] * w['n_pairs'])} / {w['n_pairs']}",
-                     str(round(w["share_equal"] * w["n_pairs"])), p_value(w["p_value"]), p_value(c["holm_p"]),
+                     _lower_higher(w), str(round(w["share_equal"] * w["n_pairs"])), p_value(w["p_value"]),
+                     p_value(c["holm_p"]),
                      p_value(c["mann_whitney"]["p_value"])])
     return Table(f"Each method against {_label(BASELINE)}, paired by seed",
-                 ["method", "cost at", "median ratio", "95 % CI", "seeds lower", "seeds equal",
+                 ["method", "cost at", "median ratio", "95 % CI", "seeds lower / higher", "seeds equal",
                   "Wilcoxon p", "Holm p", "Mann–Whitney p"], rows,
                  "Ratio: the method's cost over PI²-CMA's of the same seed (below 1: lower). Primary test: "
                  "two-sided Wilcoxon signed-rank on the paired costs (zero differences dropped); Holm's "
                  "correction over every row; Mann–Whitney (unpaired) as a secondary check.")
+
+
+def _lower_higher(w: dict[str, Any]) -> str:
+    """Seeds where the method's cost is lower / higher than the baseline's."""
+    lower, equal = round(w["share_lower"] * w["n_pairs"]), round(w["share_equal"] * w["n_pairs"])
+    return f"{lower} / {w['n_pairs'] - lower - equal}"
 
 
 def _guided(summary: dict[str, Any]) -> dict[str, Any]:
@@ -190,11 +197,11 @@ def experiments_tables(summaries: list[dict[str, Any]]) -> list[Table]:
                      f"{_percent(paper['reduction_rate'][BASELINE])} / {_percent(paper['reduction_rate'][CHALLENGER])}"
                      f" (J₀ {_g(paper['implied_initial_cost'][BASELINE])})")
         rates.append(cells)
-        for c in s["comparisons"]:
+        for c in (c for c in s["comparisons"] if c["method"] in GUIDED_METHODS):
             w = c["wilcoxon"]
             comparisons.append([name, _label(c["method"]), c["horizon"], _ratio(w["median_ratio"]),
                                 f"[{_ratio(w['ratio_ci_low'])}, {_ratio(w['ratio_ci_high'])}]",
-                                f"{round(w['share_lower'] * w['n_pairs'])} / {w['n_pairs']}",
+                                _lower_higher(w), str(round(w["share_equal"] * w["n_pairs"])),
                                 p_value(w["p_value"]), p_value(c["holm_p"])])
         for m, numbers in s["per_method"].items():
             if "guidance" not in numbers:
@@ -212,9 +219,10 @@ def experiments_tables(summaries: list[dict[str, Any]]) -> list[Table]:
               ["experiment", "noise", "J₀ (median)"] + [_label(m) for m in methods] +
               ["paper PI²-CMA / PI²-KCCA (implied J₀)"], rates,
               f"Early: after update {', '.join(map(str, early))}; end: after the last update."),
-        Table(f"Against {_label(BASELINE)}, paired by seed",
-              ["experiment", "method", "cost at", "median ratio", "95 % CI", "seeds lower", "Wilcoxon p",
-               "Holm p"], comparisons, "Holm's correction over the rows of one experiment."),
+        Table(f"PI²-KCCA and its shuffled control against {_label(BASELINE)}, paired by seed",
+              ["experiment", "method", "cost at", "median ratio", "95 % CI", "seeds lower / higher",
+               "seeds equal", "Wilcoxon p", "Holm p"], comparisons, "Holm's correction over every comparison of one experiment's "
+               "report (PI² against PI²-CMA included; each summary.md lists them all)."),
         Table("What the guidance did and the dependence diagnostic",
               ["experiment", "method", "runs with a PCM", "recorded updates", "guided updates",
                "couplings passed / tested", "held-out r vs permuted; % beating all 10 permutations"],

@@ -23,7 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     summaries = [_load(folder) for folder in args.dirs]
     for table in experiments_tables(summaries):
-        print("\n".join(markdown_table(table, heading="###")))
+        print("\n".join([f"### {table.title}", ""] + markdown_table(table) + [""]))
     return 0
 
 
