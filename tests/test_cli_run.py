@@ -157,7 +157,7 @@ def test_table_command_prints_one_row_per_folder(scara_out, capsys):
     rates = out.split("### ")[1].splitlines()
     assert rates[0].startswith("Mean reduction rate")
     assert [line.startswith("| scara_via_one | per_rollout | ") for line in rates[4:6]] == [True, True]
-    assert "### Against PI²-CMA, paired by seed" in out
+    assert "### PI²-KCCA and its shuffled control against PI²-CMA, paired by seed" in out
 
 
 def test_a_seed_gives_the_same_run_whatever_the_first_seed(scara_out, tmp_path):
