@@ -6,11 +6,15 @@ JOBS ?= $(shell nproc)
 OUT ?= results/demo
 # The demo is the paper's Experiment 3 (UR5), where PI²-KCCA's recording and guidance act
 # with the paper's thresholds (in the SCARA experiments they hardly ever do), at a size that
-# runs in seconds; the full tables are `make paper` (30 seeds of each experiment).
+# runs in seconds. The full tables are `make paper`: 30 seeds of each experiment with every
+# method of its config (PI²-KCCA's shuffled control included), in the default regime
+# (configs/*.yaml, results/) and in the paper's (configs/paper/*.yaml: per-step noise, via
+# weight 1e12/m²; results/paper/).
 DEMO_CONFIG ?= configs/ur5_via_one.yaml
 DEMO_SEEDS ?= 10
 METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
+PAPER_CONFIGS ?= $(foreach name,scara_via_one scara_via_two ur5_via_one,configs/$(name).yaml configs/paper/$(name).yaml)
 
 .PHONY: setup demo paper test cpp-test py-test bench clean
 
@@ -22,9 +26,8 @@ demo: setup
 		--workers $(JOBS) --out $(OUT)
 
 paper: setup
-	for name in scara_via_one scara_via_two ur5_via_one; do \
-		$(VENV)/bin/pi2kcca-cli run configs/$$name.yaml --seeds $(PAPER_SEEDS) --methods $(METHODS) \
-			--workers $(JOBS) --out results/$$name || exit $$?; \
+	for config in $(PAPER_CONFIGS); do \
+		$(VENV)/bin/pi2kcca-cli run $$config --seeds $(PAPER_SEEDS) --workers $(JOBS) --quiet || exit $$?; \
 	done
 
 # The same generator (Ninja) and flags as the extension's build, so that ccache serves the

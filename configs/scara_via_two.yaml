@@ -22,7 +22,7 @@ task:
   goal_weight: 1e6
   control_weight: 1e-8
 learner:
-  methods: [pi2, pi2-cma, pi2-kcca]
+  methods: [pi2, pi2-cma, pi2-kcca, pi2-kcca-shuffled]
   rollouts: 10
   updates: 100
   sigma: 10.0
@@ -35,3 +35,5 @@ learner:
   guidance: none          # KCCA guidance of the base methods (pi2-kcca has its own)
 seeds: 30
 output: ../results/scara_via_two
+report:
+  paper_experiment: 2

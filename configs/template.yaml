@@ -98,10 +98,16 @@ learner:                      # PI² and its variants
   coupling:                   # pi2-coupled
     reference_joint: 0        # index of the joint coupled to every other (the paper's joint 1)
 
-seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
+seeds: 30                     # runs per method (≥ 1)
+first_seed: 0                 # the seeds are first_seed … first_seed + seeds − 1 (≥ 0); a seed's
+                              # run is the same whatever the others; `run --first-seed` overrides it
 report:                       # optional: settings of the report only (no run depends on them)
   via_tolerance_mm: 1.0       # a Cartesian via-point missed by more than this (mm, > 0) after
                               # the last update gets a convergence note in the verdict
   via_tolerance_joint: 0.01   # the same for joint-space via-points (rad, or m for prismatic)
+  early_update: 20            # also the reduction rate after this many updates (≥ 1; capped
+                              # at learner.updates), as the paper's curves flatten early
+  paper_experiment: null      # null | 1 | 2 | 3: the paper's experiment whose Table 4 rates and
+                              # implied initial cost the report shows beside the measured ones
 output: ../results/template   # optional: results folder; default results/<name> in the
                               # current folder; `run --out` overrides it

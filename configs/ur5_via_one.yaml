@@ -30,7 +30,7 @@ task:
   goal_weight: 1e6
   control_weight: 1e-8
 learner:
-  methods: [pi2, pi2-cma, pi2-kcca]
+  methods: [pi2, pi2-cma, pi2-kcca, pi2-kcca-shuffled]
   rollouts: 10
   updates: 100
   sigma: 10.0
@@ -43,3 +43,5 @@ learner:
   guidance: none          # KCCA guidance of the base methods (pi2-kcca has its own)
 seeds: 30
 output: ../results/ur5_via_one
+report:
+  paper_experiment: 3

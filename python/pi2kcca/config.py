@@ -167,6 +167,8 @@ class ReportConfig(Strict):
     # A via-point the final movement misses by more than this gets a convergence note.
     via_tolerance_mm: PositiveFloat = 1.0      # Cartesian via-points, in mm
     via_tolerance_joint: PositiveFloat = 0.01  # joint-space via-points, in rad (m for prismatic)
+    early_update: int = Field(20, ge=1)  # the early horizon of the reduction rate (capped at updates)
+    paper_experiment: Optional[Literal[1, 2, 3]] = None  # the paper's experiment shown beside
 
 
 class ExperimentConfig(Strict):
@@ -179,8 +181,14 @@ class ExperimentConfig(Strict):
     task: TaskConfig
     learner: LearnerConfig
     seeds: int = Field(30, ge=1)
+    first_seed: int = Field(0, ge=0)
     output: Optional[str] = None
     report: ReportConfig = ReportConfig()
+
+    @property
+    def seed_range(self) -> range:
+        """The experiment's seeds: first_seed … first_seed + seeds − 1."""
+        return range(self.first_seed, self.first_seed + self.seeds)
 
     @field_validator("output")
     @classmethod
