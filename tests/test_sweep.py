@@ -55,6 +55,8 @@ def test_explicit_points_and_list_items_by_index(tmp_path):
     ({"grid": {"learner.sigmaa": [1.0]}}, "grid.learner.sigmaa", "learner.sigmaa is not a key of the base config"),
     ({"grid": {"task.via_points[3].weight": [1.0]}}, "grid.task.via_points[3].weight", "is not a key"),
     ({"grid": {"seeds": [3]}}, "grid.seeds", "cannot be varied"),
+    ({"grid": {"first_seed": [3]}}, "grid.first_seed", "cannot be varied"),
+    ({"seeds": {"first_seed": -1, "count": 2}}, "seeds.first_seed", "greater than or equal to 0"),
     ({"grid": {"learner.sigma": []}}, "grid.learner.sigma", "at least 1 item"),
     ({"grid": {"learner.sigma": [5.0, -1.0]}}, "grid.learner.sigma",
      "at learner.sigma=-1.0: learner.sigma[0]: input should be greater than 0"),
@@ -92,7 +94,7 @@ def test_dry_run_counts_points_and_runs_and_writes_nothing(tmp_path, capsys):
     path = write_sweep(tmp_path)
     assert main(["sweep", str(path), "--dry-run", "--workers", "2"]) == 0
     out = capsys.readouterr().out
-    assert "4 points × 2 methods (pi2-cma, pi2-kcca) × 2 seeds = 16 runs, 16 to do" in out
+    assert "4 points × 2 methods (pi2-cma, pi2-kcca) × 2 seeds (0 … 1) = 16 runs, 16 to do" in out
     assert "estimated time:" in out and "on 2 workers" in out
     assert out.count("4 to do") == 4
     assert not (tmp_path / "out").exists()
@@ -190,3 +192,14 @@ def test_the_template_is_valid_and_documents_every_key():
 def test_the_worked_example_is_valid():
     sweep = load_sweep(CONFIGS / "sweeps" / "scara_kcca_thresholds.yaml")
     assert sweep.runs == 9 * 2 * 30
+
+
+def test_a_seed_gives_the_same_run_whatever_the_first_seed_of_its_sweep(local_sweep, tmp_path):
+    sweep, out = local_sweep  # seeds 0 and 1
+    later = load_sweep(write_sweep(tmp_path, seeds={"first_seed": 1, "count": 2}))
+    assert later.points[0].config.seed_range == range(1, 3)
+    shifted = run_sweep(later, tmp_path / "shifted", workers=1, progress=False, report=False)
+    runs = run_contents(shifted)
+    assert len(runs) == 4 * 2 * 2 * 3 and not [k for k in runs if "/seed_0/" in k]
+    assert_same_runs({k: v for k, v in runs.items() if "/seed_1/" in k},
+                     {k: v for k, v in run_contents(out).items() if "/seed_1/" in k})

@@ -16,11 +16,12 @@ grid:                              # every combination of the values, in this or
 # points:                          # or explicit points, each a mapping key path: value
 #   - {learner.kcca.trate_max: 0.1, learner.kcca.trate_min: 0.05}
 #   - {learner.kcca.trate_max: 0.4, learner.kcca.trate_min: 0.2, learner.sigma: 20.0}
-# Not variable: name, output, seeds and learner.methods (the keys below set them).
+# Not variable: name, output, seeds, first_seed and learner.methods (the keys below set them).
 
 methods: [pi2-cma, pi2-kcca]       # optional: default the base config's learner.methods
-seeds:                             # optional: default the base config's seeds
-  count: 30                        # runs per method and point, seeds 0 .. count−1 (≥ 1)
+seeds:                             # optional: default the base config's first_seed and seeds
+  first_seed: 0                    # the first seed (≥ 0); a seed's run is the same in any sweep
+  count: 30                        # runs per method and point: first_seed … first_seed + count − 1
 updates: 100                       # optional: updates per run; default the base config's
                                    # (not together with a varied learner.updates)
 output: ../../results/sweeps/template   # optional: the sweep's folder; default

@@ -23,12 +23,13 @@ from .config_errors import ConfigError, format_location, format_pydantic_error
 
 # Keys that the sweep itself sets (methods, seeds, updates) or that say where results go;
 # varying them would make a point's folder something else than one point.
-_FIXED_KEYS = ("name", "output", "seeds", "learner.methods")
+_FIXED_KEYS = ("name", "output", "seeds", "first_seed", "learner.methods")
 _PATH_PART = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)")
 Values = Annotated[list[Any], Field(min_length=1)]
 
 
 class SeedsConfig(Strict):
+    first_seed: int = Field(0, ge=0)
     count: int = Field(30, ge=1)
 
 
@@ -72,6 +73,7 @@ class Sweep:
     parameters: list[str]      # the varied key paths, in the file's order
     points: list[Point]
     methods: list[str]
+    first_seed: int
     seeds: int
     output: Path
 
@@ -82,7 +84,7 @@ class Sweep:
     def describe(self) -> dict[str, Any]:
         """What ``sweep.json`` records: enough to rebuild the sweep's summary."""
         return {"name": self.name, "parameters": self.parameters, "methods": self.methods,
-                "seeds": self.seeds,
+                "first_seed": self.first_seed, "seeds": self.seeds,
                 "points": [{"name": p.name, "values": p.values} for p in self.points]}
 
 
@@ -111,8 +113,9 @@ def load_sweep(path: Path | str) -> Sweep:
     points = [_point(path, where, values, base, sweep, name) for (where, values), name in zip(settings, names)]
     name = sweep.name or path.stem
     output = Path(sweep.output) if sweep.output else Path("results") / "sweeps" / name
+    seeds = sweep.seeds or SeedsConfig(first_seed=base.first_seed, count=base.seeds)
     return Sweep(path, name, parameters, points, list(sweep.methods or base.learner.methods),
-                 sweep.seeds.count if sweep.seeds else base.seeds, output.resolve())
+                 seeds.first_seed, seeds.count, output.resolve())
 
 
 def _settings(sweep: SweepConfig, path: Path) -> list[tuple[str, dict[str, Any]]]:
@@ -170,7 +173,7 @@ def _point(path: Path, where: str, values: dict[str, Any], base: ExperimentConfi
     if sweep.methods is not None:
         data["learner"]["methods"] = list(sweep.methods)
     if sweep.seeds is not None:
-        data["seeds"] = sweep.seeds.count
+        data["first_seed"], data["seeds"] = sweep.seeds.first_seed, sweep.seeds.count
     if sweep.updates is not None:
         data["learner"]["updates"] = sweep.updates
     for key, value in values.items():

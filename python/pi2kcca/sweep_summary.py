@@ -20,12 +20,12 @@ SWEEP_FILE = "sweep.json"
 POINTS_DIR = "points"
 
 
-def final_costs(folder: Path, methods: list[str], seeds: int) -> dict[str, dict[int, float]]:
+def final_costs(folder: Path, methods: list[str], seeds: range) -> dict[str, dict[int, float]]:
     """Per method, seed → final noise-free cost of the finished runs of one point."""
     costs: dict[str, dict[int, float]] = {}
     for method in methods:
         costs[method] = {}
-        for seed in range(seeds):
+        for seed in seeds:
             if run_store.is_finished(folder, method, seed):
                 table, _ = run_store.read_history_csv(run_store.run_dir(folder, method, seed) / "history.csv")
                 costs[method][seed] = float(table["cost"][-1])
@@ -38,13 +38,14 @@ def summarize_sweep(out: Path) -> dict[str, Any]:
     methods = sweep["methods"]
     points = []
     for point in sweep["points"]:
-        costs = final_costs(out / POINTS_DIR / point["name"], methods, sweep["seeds"])
+        seeds = range(sweep["first_seed"], sweep["first_seed"] + sweep["seeds"])
+        costs = final_costs(out / POINTS_DIR / point["name"], methods, seeds)
         points.append({"name": point["name"], "values": point["values"],
                        "methods": {m: _cost_numbers(costs[m]) for m in methods if costs[m]},
                        "comparisons": _comparisons(costs, methods)})
     _holm_over_the_sweep(points)
     return {"name": sweep["name"], "parameters": sweep["parameters"], "methods": methods,
-            "seeds": sweep["seeds"], "baseline": BASELINE if BASELINE in methods else None,
+            "first_seed": sweep["first_seed"], "seeds": sweep["seeds"], "baseline": BASELINE if BASELINE in methods else None,
             "alpha": SIGNIFICANCE, "points": points}
 
 
@@ -132,7 +133,8 @@ def markdown(summary: dict[str, Any], plots: list[Path]) -> str:
     tests = [t for point in summary["points"] for t in point["comparisons"].values()]
     significant = sum(t["significant"] for t in tests)
     lines = [f"# Sweep {summary['name']}", "",
-             f"{len(summary['points'])} points × {len(summary['methods'])} methods × {summary['seeds']} seeds; "
+             f"{len(summary['points'])} points × {len(summary['methods'])} methods × {summary['seeds']} seeds "
+             f"({summary['first_seed']} … {summary['first_seed'] + summary['seeds'] - 1}); "
              f"varied: {', '.join(summary['parameters'])}. Final cost: the noise-free cost of eq. 4 after the "
              "last update; each point's own report is in points/<point>/summary.md.", ""]
     if tests:

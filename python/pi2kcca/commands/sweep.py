@@ -51,7 +51,8 @@ def dry_run(sweep: Sweep, out: Path, workers: int) -> str:
     experiments = build_points(sweep)
     plan = estimate(sweep, experiments, pending(sweep, out))
     lines = [f"{sweep.source}: {len(sweep.points)} points × {len(sweep.methods)} methods "
-             f"({', '.join(sweep.methods)}) × {sweep.seeds} seeds = {sweep.runs} runs, "
+             f"({', '.join(sweep.methods)}) × {sweep.seeds} seeds ({sweep.first_seed} … "
+             f"{sweep.first_seed + sweep.seeds - 1}) = {sweep.runs} runs, "
              f"{plan.runs} to do in {out}"]
     for point in sweep.points:
         lines.append(f"  {point.name}: {len(plan.pending[point.name])} to do, "
