@@ -9,12 +9,13 @@ import yaml
 from conftest import CONFIGS
 
 
-def write_sweep(folder: Path, updates: int = 4, seeds: int = 2, **keys) -> Path:
-    """A 2 × 2 grid (σ × Trate_max) of PI²-CMA and PI²-KCCA on scara_via_one; ``keys``
-    replace or add sweep keys."""
+def write_sweep(folder: Path, updates: int = 4, seeds: int | dict = 2, **keys) -> Path:
+    """A 2 × 2 grid (σ × Trate_max) of PI²-CMA and PI²-KCCA on scara_via_one; ``seeds``
+    a count or the sweep's whole seeds key; ``keys`` replace or add sweep keys."""
     data = {"base": str(CONFIGS / "scara_via_one.yaml"),
             "grid": {"learner.sigma": [5.0, 10.0], "learner.kcca.trate_max": [0.3, 0.4]},
-            "methods": ["pi2-cma", "pi2-kcca"], "seeds": {"count": seeds}, "updates": updates,
+            "methods": ["pi2-cma", "pi2-kcca"], "updates": updates,
+            "seeds": seeds if isinstance(seeds, dict) else {"count": seeds},
             "output": str(folder / "out")}
     data.update(keys)
     path = folder / "sweep.yaml"
