@@ -11,7 +11,10 @@ Method parse_method(const std::string& name) {
   if (name == "pi2bb") return Method::pi2bb;
   if (name == "pi2-kcca") return Method::pi2_kcca;
   if (name == "pi2-kcca-shuffled") return Method::pi2_kcca_shuffled;
-  throw InvalidArgument("method must be one of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-kcca-shuffled; got '" +
+  if (name == "pi2-coupled") return Method::pi2_coupled;
+  if (name == "pi2-block") return Method::pi2_block;
+  throw InvalidArgument("method must be one of pi2, pi2-cma, pi2bb, pi2-kcca, pi2-kcca-shuffled, pi2-coupled, "
+                        "pi2-block; got '" +
                         name + "'");
 }
 
@@ -22,11 +25,35 @@ std::string method_name(Method method) {
     case Method::pi2bb: return "pi2bb";
     case Method::pi2_kcca: return "pi2-kcca";
     case Method::pi2_kcca_shuffled: return "pi2-kcca-shuffled";
+    case Method::pi2_coupled: return "pi2-coupled";
+    case Method::pi2_block: return "pi2-block";
   }
   return "?";
 }
 
 bool uses_guidance(Method method) { return method == Method::pi2_kcca || method == Method::pi2_kcca_shuffled; }
+
+Guidance parse_guidance(const std::string& name) {
+  if (name == "none") return Guidance::none;
+  if (name == "kcca") return Guidance::kcca;
+  if (name == "kcca-shuffled") return Guidance::kcca_shuffled;
+  throw InvalidArgument("guidance must be one of none, kcca, kcca-shuffled; got '" + name + "'");
+}
+
+std::string guidance_name(Guidance guidance) {
+  switch (guidance) {
+    case Guidance::none: return "none";
+    case Guidance::kcca: return "kcca";
+    case Guidance::kcca_shuffled: return "kcca-shuffled";
+  }
+  return "?";
+}
+
+Guidance LearnerOptions::effective_guidance() const {
+  if (method == Method::pi2_kcca) return Guidance::kcca;
+  if (method == Method::pi2_kcca_shuffled) return Guidance::kcca_shuffled;
+  return guidance;
+}
 
 void LearnerOptions::validate(int dofs) const {
   if (rollouts < 2) throw InvalidArgument("rollouts must be >= 2, got " + std::to_string(rollouts));
@@ -53,7 +80,12 @@ void LearnerOptions::validate(int dofs) const {
     throw InvalidArgument("cma.learning_rate must be in (0, 1], got " +
                           std::to_string(cma.learning_rate));
   cma.bounds.validate();
-  if (uses_guidance(method)) kcca.validate(dofs);
+  cma.path.validate(cma.learning_rate);
+  if (method == Method::pi2_coupled) coupling.validate(dofs);
+  if (uses_guidance(method) && guidance != Guidance::none)
+    throw InvalidArgument("guidance is part of method " + method_name(method) +
+                          "; for another guidance give its base method pi2-cma");
+  if (effective_guidance() != Guidance::none) kcca.validate(dofs);
 }
 
 }  // namespace pi2kcca

@@ -49,13 +49,18 @@ class Experiment:
     def learner(self, method: str) -> Any:
         settings = self.config.learner
         sigma = settings.sigma[0] if len(settings.sigma) == 1 else list(settings.sigma)
-        # The KCCA settings mean something to the guided methods only.
-        kcca = {"kcca": settings.kcca.model_dump()} if method in GUIDED_METHODS else {}
+        # The KCCA settings mean something to a guided learner only (pi2-kcca*, or a base
+        # method with learner.guidance), the coupling to pi2-coupled only.
+        extra: dict[str, Any] = {} if method in GUIDED_METHODS else {"guidance": settings.guidance}
+        if method in GUIDED_METHODS or settings.guidance != "none":
+            extra["kcca"] = settings.kcca.model_dump()
+        if method == "pi2-coupled":
+            extra["coupling"] = settings.coupling.model_dump()
         return _core.Learner(
             self.dmp, self.task, method=method, rollouts=settings.rollouts,
             updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,
             h=settings.h, covariance=settings.covariance, decay=settings.decay,
-            reuse=settings.reuse, cma=settings.cma.model_dump(), **kcca)
+            reuse=settings.reuse, cma=settings.cma.model_dump(), **extra)
 
 
 def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Experiment:
@@ -121,8 +126,9 @@ def _check_sizes(config: ExperimentConfig, dofs: int, robot: Optional[Any], sour
                               f"needs {expected} values for space {via.space}, has {len(via.target)}")
     if len(config.learner.sigma) not in (1, dofs):
         raise ConfigError(source, "learner.sigma", f"needs one value or one per DOF ({dofs})")
-    if config.learner.kcca.reference_joint >= dofs:
-        raise ConfigError(source, "learner.kcca.reference_joint", f"must be below the number of DOFs ({dofs})")
+    for key in ("kcca", "coupling"):
+        if getattr(config.learner, key).reference_joint >= dofs:
+            raise ConfigError(source, f"learner.{key}.reference_joint", f"must be below the number of DOFs ({dofs})")
 
 
 def run_seed(seed: int) -> int:

@@ -21,7 +21,7 @@ from .statistics import wilcoxon_signed_rank
 SIGNIFICANCE = 0.05
 CHALLENGER, BASELINE, CONTROL = "pi2-kcca", "pi2-cma", "pi2-kcca-shuffled"
 METHOD_LABELS = {"pi2": "PI²", "pi2-cma": "PI²-CMA", "pi2bb": "PIᴮᴮ", "pi2-kcca": "PI²-KCCA",
-                 "pi2-kcca-shuffled": "PI²-KCCA shuffled"}
+                 "pi2-kcca-shuffled": "PI²-KCCA shuffled", "pi2-coupled": "PI²-coupled", "pi2-block": "PI²-block"}
 
 # The paper's figures: final costs of Tables 1–3 (one PI²-CMA run, five PI²-KCCA runs) and
 # the reduction rates of Table 4 (fractions). Its initial cost is not given; 1 − rate =

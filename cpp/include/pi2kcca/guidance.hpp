@@ -80,7 +80,7 @@ struct GuidanceOutcome {
 /// Replaces, in `eps` (K × (R·D), plain draws from `exploration`), the noise of every
 /// joint whose coupling is significant by its guided noise (see the file comment). With
 /// `shuffle` the scores are permuted by it first (the shuffled control).
-GuidanceOutcome guide_noise(const PseudoCovariance& pcm, const GaussianExploration& exploration,
+GuidanceOutcome guide_noise(const PseudoCovariance& pcm, const Exploration& exploration,
                             Eigen::MatrixXd& eps, std::mt19937_64* shuffle = nullptr);
 
 /// How the exploration noise of an update was produced (History.mode): plain random
@@ -97,9 +97,9 @@ class KccaGuidance {
   /// Before update `update`'s rollouts: guides the plain noise batches (one per rollout
   /// set, or one per time step with per-step noise) if the last Trate asked for it; one
   /// `log` line per joint left plain, saying why (and at how many steps).
-  void explore(int update, const GaussianExploration& exploration, const std::vector<Eigen::MatrixXd*>& batches,
+  void explore(int update, const Exploration& exploration, const std::vector<Eigen::MatrixXd*>& batches,
                std::vector<std::string>& log);
-  void explore(int update, const GaussianExploration& exploration, Eigen::MatrixXd& eps,
+  void explore(int update, const Exploration& exploration, Eigen::MatrixXd& eps,
                std::vector<std::string>& log);
 
   /// After the update: `trate` is its cost-decrease rate, `batches` the noise of the
