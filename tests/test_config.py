@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS
+from conftest import CONFIGS, EXPERIMENT_CONFIGS, METHODS, PAPER_CONFIGS
 from pi2kcca.cli import main
 from pi2kcca.config import ConfigError, load_config
 from pi2kcca.experiment import build
 
-SHIPPED = EXPERIMENT_CONFIGS + ["template.yaml", "sensitivity/scara_via_one_trate_0.1.yaml",
+SHIPPED = EXPERIMENT_CONFIGS + PAPER_CONFIGS + ["template.yaml", "sensitivity/scara_via_one_trate_0.1.yaml",
                                 "sensitivity/ur5_via_one_trate_0.1.yaml"]
 
 
@@ -109,3 +109,45 @@ def test_relations_between_keys(tmp_path):
     path = write_variant(tmp_path, lambda data: data["demonstration"]["goal"].update(position=[0, 0, 0]))
     with pytest.raises(ConfigError, match="demonstration.goal.position: not allowed when space is joint"):
         load_config(path)
+
+
+@pytest.mark.parametrize("change, expected", [
+    (_set(["learner", "methods"], ["pi2-coupled", "pi2-wobbly"]), "learner.methods[1]: input should be"),
+    (_set(["learner", "coupling"], {"reference_joint": -1}), "learner.coupling.reference_joint: input should be greater"),
+    (_set(["learner", "cma"], {"evolution_path": {"decay": 1.0}}), "learner.cma.evolution_path.decay: input should be less"),
+    (_set(["learner", "cma"], {"learning_rate": 0.95, "evolution_path": {"enabled": True, "learning_rate": 0.1}}),
+     "learner.cma.evolution_path.learning_rate: plus learner.cma.learning_rate must not exceed 1"),
+])
+def test_coupled_and_path_options_are_validated(change, expected, tmp_path):
+    with pytest.raises(ConfigError, match=expected.replace("[", r"\[").replace("]", r"\]")):
+        load_config(write_variant(tmp_path, change))
+
+
+def test_coupling_reference_joint_must_be_a_joint(tmp_path):
+    path = write_variant(tmp_path, _set(["learner", "coupling"], {"reference_joint": 4}))
+    with pytest.raises(ConfigError, match="learner.coupling.reference_joint: must be below the number of DOFs"):
+        build(load_config(path), path)
+
+
+def test_guidance_is_not_listed_with_a_guided_method(tmp_path):
+    path = write_variant(tmp_path, lambda data: data["learner"].update(guidance="kcca", methods=["pi2-kcca"]))
+    with pytest.raises(ConfigError, match="learner.guidance: is part of method pi2-kcca"):
+        load_config(path)
+    path = write_variant(tmp_path, _set(["learner", "guidance"], "pcm"))
+    with pytest.raises(ConfigError, match="learner.guidance: input should be"):
+        load_config(path)
+
+
+@pytest.mark.parametrize("name", EXPERIMENT_CONFIGS)
+def test_paper_regime_differs_from_the_default_only_where_its_file_says(name):
+    default = load_config(CONFIGS / name).model_dump()
+    paper = load_config(CONFIGS / "paper" / name).model_dump()
+    assert paper["learner"].pop("noise") == "per_step" and default["learner"].pop("noise") == "per_rollout"
+    for d, p in zip(default["task"].pop("via_points"), paper["task"].pop("via_points")):
+        assert (d.pop("weight"), p.pop("weight")) == (1e8, 1e12)  # 1e8 per cm² is 1e12 per m²
+        assert d == p
+    assert paper.pop("name") == "paper_" + default.pop("name")
+    assert paper["report"]["early_update"] == 20 and paper["report"]["paper_experiment"] is not None
+    assert paper.pop("output").endswith(f"results/paper/{Path(name).stem}")
+    default.pop("output")
+    assert paper == default

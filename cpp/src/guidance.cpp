@@ -63,7 +63,7 @@ std::vector<int> recorded_step_indices(int n_steps, int count) {
   return steps;
 }
 
-GuidanceOutcome guide_noise(const PseudoCovariance& pcm, const GaussianExploration& exploration,
+GuidanceOutcome guide_noise(const PseudoCovariance& pcm, const Exploration& exploration,
                             Eigen::MatrixXd& eps, std::mt19937_64* shuffle) {
   const int dofs = exploration.n_dofs(), ref = pcm.reference_joint;
   require_shape(eps, exploration.n_basis(), -1, "noise to guide");
@@ -117,7 +117,7 @@ KccaGuidance::KccaGuidance(const KccaGuidanceOptions& options, int dofs, std::ui
   diagnostic_rng_.seed(diagnostic_seed);
 }
 
-void KccaGuidance::explore(int update, const GaussianExploration& exploration,
+void KccaGuidance::explore(int update, const Exploration& exploration,
                            const std::vector<Eigen::MatrixXd*>& batches, std::vector<std::string>& log) {
   guided_now_ = false;
   if (!guide_next_) return;
@@ -140,7 +140,7 @@ void KccaGuidance::explore(int update, const GaussianExploration& exploration,
   }
 }
 
-void KccaGuidance::explore(int update, const GaussianExploration& exploration, Eigen::MatrixXd& eps,
+void KccaGuidance::explore(int update, const Exploration& exploration, Eigen::MatrixXd& eps,
                            std::vector<std::string>& log) {
   explore(update, exploration, std::vector<Eigen::MatrixXd*>{&eps}, log);
 }

@@ -27,8 +27,8 @@ from .config_limits import (MAX_BASIS, MAX_CONFIG_BYTES, MAX_KCCA_SAMPLES, MAX_S
                             CostWeight, Eigenvalue, Gain, Joints, PositiveCostWeight,
                             PositiveFloat, Sigma, Vector3)
 
-METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled")
-Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled"]
+METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block")
+Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block"]
 # The methods that explore with KCCA guidance (and read learner.kcca).
 GUIDED_METHODS = ("pi2-kcca", "pi2-kcca-shuffled")
 
@@ -116,11 +116,22 @@ class TaskConfig(Strict):
     joint_limit_weight: CostWeight = 0.0
 
 
+class EvolutionPathConfig(Strict):
+    enabled: bool = False
+    learning_rate: float = Field(0.1, gt=0, lt=1)
+    decay: float = Field(0.7, ge=0, lt=1)
+
+
 class CmaConfig(Strict):
     learning_rate: float = Field(0.5, gt=0, le=1)
     min_relative_eigenvalue: float = Field(1e-3, ge=0, lt=1)
     min_eigenvalue: Eigenvalue = 1e-10
     max_eigenvalue: Eigenvalue = 1e12
+    evolution_path: EvolutionPathConfig = EvolutionPathConfig()
+
+
+class CouplingConfig(Strict):
+    reference_joint: int = Field(0, ge=0)
 
 
 class KccaConfig(Strict):
@@ -146,6 +157,8 @@ class LearnerConfig(Strict):
     reuse: int = Field(0, ge=0)
     cma: CmaConfig = CmaConfig()
     kcca: KccaConfig = KccaConfig()
+    coupling: CouplingConfig = CouplingConfig()
+    guidance: Literal["none", "kcca", "kcca-shuffled"] = "none"
 
 
 class ReportConfig(Strict):
@@ -154,6 +167,8 @@ class ReportConfig(Strict):
     # A via-point the final movement misses by more than this gets a convergence note.
     via_tolerance_mm: PositiveFloat = 1.0      # Cartesian via-points, in mm
     via_tolerance_joint: PositiveFloat = 0.01  # joint-space via-points, in rad (m for prismatic)
+    early_update: int = Field(20, ge=1)  # the early horizon of the reduction rate (capped at updates)
+    paper_experiment: Optional[Literal[1, 2, 3]] = None  # the paper's experiment shown beside
 
 
 class ExperimentConfig(Strict):
@@ -166,8 +181,14 @@ class ExperimentConfig(Strict):
     task: TaskConfig
     learner: LearnerConfig
     seeds: int = Field(30, ge=1, le=MAX_SEEDS)
+    first_seed: int = Field(0, ge=0)
     output: Optional[str] = None
     report: ReportConfig = ReportConfig()
+
+    @property
+    def seed_range(self) -> range:
+        """The experiment's seeds: first_seed … first_seed + seeds − 1."""
+        return range(self.first_seed, self.first_seed + self.seeds)
 
     @field_validator("output")
     @classmethod
@@ -327,6 +348,14 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
         problems.append(("learner.kcca.trate_min", "must not exceed learner.kcca.trate_max"))
     if learner.cma.min_eigenvalue >= learner.cma.max_eigenvalue:
         problems.append(("learner.cma.min_eigenvalue", "must be below learner.cma.max_eigenvalue"))
+    guided = [m for m in learner.methods if m in GUIDED_METHODS]
+    if learner.guidance != "none" and guided:
+        problems.append(("learner.guidance", f"is part of method {guided[0]}; with guidance "
+                         f"{learner.guidance} list its base method pi2-cma instead"))
+    path = learner.cma.evolution_path
+    if path.enabled and learner.cma.learning_rate + path.learning_rate > 1:
+        problems.append(("learner.cma.evolution_path.learning_rate",
+                         "plus learner.cma.learning_rate must not exceed 1"))
     return problems
 
 

@@ -50,13 +50,18 @@ class Experiment:
     def learner(self, method: str) -> Any:
         settings = self.config.learner
         sigma = settings.sigma[0] if len(settings.sigma) == 1 else list(settings.sigma)
-        # The KCCA settings mean something to the guided methods only.
-        kcca = {"kcca": settings.kcca.model_dump()} if method in GUIDED_METHODS else {}
+        # The KCCA settings mean something to a guided learner only (pi2-kcca*, or a base
+        # method with learner.guidance), the coupling to pi2-coupled only.
+        extra: dict[str, Any] = {} if method in GUIDED_METHODS else {"guidance": settings.guidance}
+        if method in GUIDED_METHODS or settings.guidance != "none":
+            extra["kcca"] = settings.kcca.model_dump()
+        if method == "pi2-coupled":
+            extra["coupling"] = settings.coupling.model_dump()
         return _core.Learner(
             self.dmp, self.task, method=method, rollouts=settings.rollouts,
             updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,
             h=settings.h, covariance=settings.covariance, decay=settings.decay,
-            reuse=settings.reuse, cma=settings.cma.model_dump(), **kcca)
+            reuse=settings.reuse, cma=settings.cma.model_dump(), **extra)
 
 
 def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Experiment:
@@ -123,8 +128,9 @@ def _check_sizes(config: ExperimentConfig, demonstration_steps: int, dofs: int, 
                               f"needs {expected} values for space {via.space}, has {len(via.target)}")
     if len(config.learner.sigma) not in (1, dofs):
         raise ConfigError(source, "learner.sigma", f"needs one value or one per DOF ({dofs})")
-    if config.learner.kcca.reference_joint >= dofs:
-        raise ConfigError(source, "learner.kcca.reference_joint", f"must be below the number of DOFs ({dofs})")
+    for key in ("kcca", "coupling"):
+        if getattr(config.learner, key).reference_joint >= dofs:
+            raise ConfigError(source, f"learner.{key}.reference_joint", f"must be below the number of DOFs ({dofs})")
     learner, steps = config.learner, demonstration_steps
     doubles = run_doubles(learner.rollouts, steps, dofs, config.dmp.n_basis, learner.updates,
                           learner.noise == "per_step")
@@ -151,8 +157,9 @@ def compute_run(experiment: Experiment, method: str, seed: int) -> run_store.Run
 def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional[Sequence[str]] = None,
                    seeds: Optional[int] = None, out: Union[Path, str, None] = None, workers: int = 1,
                    updates: Optional[int] = None, progress: bool = True, report: bool = True,
-                   source: Union[Path, str, None] = None) -> Path:
-    """Runs every method × seed (seeds 0..N−1) not yet finished in ``out``, then writes
+                   source: Union[Path, str, None] = None, first_seed: Optional[int] = None) -> Path:
+    """Runs every method × seed (seeds first_seed … first_seed + seeds − 1; a seed's run
+    does not depend on the others) not yet finished in ``out``, then writes
     the summary and plots. Arguments left None come from the config; ``source`` names
     the config file in error messages. Returns ``out``.
 
@@ -163,7 +170,7 @@ def run_experiment(config: Union[ExperimentConfig, Path, str], methods: Optional
     source = Path(source or "<config>")
     out = Path(out or config.output or Path("results") / (config.name or source.stem)).resolve()
     config = config.with_overrides(methods=list(methods) if methods else None, seeds=seeds,
-                                   updates=updates, output=str(out))
+                                   updates=updates, output=str(out), first_seed=first_seed)
     experiment = build(config, source)
     if is_finished(out, config, report):
         return out  # nothing to do, so nothing is written (a read-only folder reruns fine)
@@ -206,7 +213,7 @@ def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
 
 def pending_runs(config: ExperimentConfig, out: Path) -> list[tuple[str, int]]:
     """The (method, seed) runs of ``config`` not finished in ``out``."""
-    return [(m, s) for m in config.learner.methods for s in range(config.seeds)
+    return [(m, s) for m in config.learner.methods for s in config.seed_range
             if not run_store.is_finished(out, m, s)]
 
 

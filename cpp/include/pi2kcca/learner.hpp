@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "pi2kcca/coupled_exploration.hpp"
 #include "pi2kcca/dmp.hpp"
+#include "pi2kcca/evolution_path.hpp"
 #include "pi2kcca/exploration.hpp"
 #include "pi2kcca/guidance.hpp"
 #include "pi2kcca/task.hpp"
@@ -18,22 +20,34 @@ namespace pi2kcca {
 /// pi2_kcca: PI²-CMA whose exploration is guided by the KCCA pseudo covariance matrix.
 /// pi2_kcca_shuffled: its control, PI²-CMA with the shuffled guidance
 /// (KccaGuidanceOptions::shuffle_reference): same guided-noise distribution, no coupling.
-enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca, pi2_kcca_shuffled };
-/// "pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled"
+/// pi2_coupled: PI² mean update, one covariance over all D·K weights with the PCM's
+/// pattern, adapted like PI²-CMA (coupled_exploration.hpp). pi2_block: the same without
+/// cross blocks (its control).
+enum class Method { pi2, pi2_cma, pi2bb, pi2_kcca, pi2_kcca_shuffled, pi2_coupled, pi2_block };
+/// "pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block"
 Method parse_method(const std::string& name);
 std::string method_name(Method method);
 /// Whether the method explores with KCCA guidance (pi2-kcca and its shuffled control).
 bool uses_guidance(Method method);
 
+/// KCCA guidance as an exploration strategy of a base learner (pi2, pi2-cma, pi2bb,
+/// pi2-coupled, pi2-block): none, the PCM's guidance, or its shuffled control. The methods
+/// pi2-kcca and pi2-kcca-shuffled are pi2-cma with kcca and kcca_shuffled.
+enum class Guidance { none, kcca, kcca_shuffled };
+Guidance parse_guidance(const std::string& name);  ///< "none", "kcca", "kcca-shuffled"
+std::string guidance_name(Guidance guidance);
+
 /// How each update changes the exploration covariance.
 /// method_default: decay for pi2, adapt for the others.
 enum class CovarianceUpdate { method_default, decay, adapt };
 
-/// Covariance adaptation (PI²-CMA, PI^BB): Σ ← (1 − η)Σ + η Σ_new, eigenvalues bounded.
+/// Covariance adaptation (PI²-CMA, PI^BB, pi2-coupled, pi2-block): Σ ← (1 − η)Σ + η Σ_new,
+/// optionally with an evolution path's rank-one term, eigenvalues bounded.
 struct CmaOptions {
   double learning_rate = 0.5;  ///< η in (0, 1]; 1 is the plain Stulp & Sigaud update, which
                                ///< follows a 10-sample estimate and can let Σ swing wildly
   EigenvalueBounds bounds;
+  EvolutionPathOptions path;   ///< CMA-ES cumulation (off by default)
 };
 
 struct LearnerOptions {
@@ -49,10 +63,14 @@ struct LearnerOptions {
   double decay = 0.99;           ///< Σ ← decay·Σ per update when the covariance decays
   int reuse = 0;                 ///< best earlier rollouts re-used in each update
   CmaOptions cma;
+  Guidance guidance = Guidance::none;  ///< guidance of a base method (not of pi2-kcca*)
   KccaGuidanceOptions kcca;      ///< recording and guidance; used by the guided methods only
+  CouplingOptions coupling;      ///< the reference joint of pi2_coupled
 
   /// Throws InvalidArgument naming the first option out of range for a `dofs`-DOF DMP.
   void validate(int dofs) const;
+  /// The guidance of the run: the method's own (pi2-kcca*) or the `guidance` option.
+  Guidance effective_guidance() const;
 };
 
 /// The record of one learning run. Index 0 of the per-update arrays of size updates + 1
