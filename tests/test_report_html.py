@@ -2,6 +2,7 @@
 every figure embedded), checked by parsing and in a real headless Chromium."""
 from __future__ import annotations
 
+import csv
 import json
 import re
 import shutil
@@ -105,3 +106,22 @@ def test_page_displays_every_figure_in_headless_chromium(report, tmp_path):
     assert result["errors"] == [] and result["fetched"] == []
     console = [line for line in done.stderr.splitlines() if ":CONSOLE" in line]
     assert console == [], console
+
+
+def test_console_says_how_often_the_guidance_acted(report, capsys):
+    assert main(["report", str(report)]) == 0
+    out = capsys.readouterr().out
+    modes = [row["mode"] for path in sorted((report / "runs" / "pi2-kcca").glob("seed_*/history.csv"))
+             for row in csv.DictReader(path.open()) if row["mode"]]
+    assert f"PI²-KCCA recorded in {modes.count('record')} update" in out
+    assert f"guided {modes.count('guided')} update" in out and f"of {len(modes)} (3 runs × 10 updates)" in out
+
+
+def test_the_demo_runs_a_config_in_which_the_guidance_acts(tmp_path):
+    makefile = (CONFIGS.parent / "Makefile").read_text()
+    demo_config = re.search(r"^DEMO_CONFIG \?= (\S+)$", makefile, flags=re.MULTILINE).group(1)
+    out = tmp_path / "demo"
+    assert main(["run", str(CONFIGS.parent / demo_config), "--out", str(out), "--quiet", "--workers", "1",
+                 "--seeds", "3", "--methods", "pi2-kcca"]) == 0
+    modes = json.loads((out / "summary.json").read_text())["per_method"]["pi2-kcca"]["modes"]
+    assert modes["record"] > 0 and modes["guided"] > 0, modes

@@ -293,7 +293,6 @@ def _pcm(runs: list[RunRecord], config: dict[str, Any]) -> tuple[plt.Figure, str
     run, recorded = pcm_run(runs)
     kcca = config["learner"].get("kcca", {})
     if run is None:
-        ax.text(0.5, 0.5, "no PCM was recorded", ha="center", va="center", transform=ax.transAxes, fontsize="large")
         ax.set_axis_off()
         recorded_updates = sum(run.modes.count("record") for run in runs)
         why = (f"the cost never dropped by more than trate_max = {kcca.get('trate_max', 0.4)} in one update"
@@ -301,6 +300,7 @@ def _pcm(runs: list[RunRecord], config: dict[str, Any]) -> tuple[plt.Figure, str
                f"they recorded noise in {count(recorded_updates, 'update')} in all, too few distinct rollouts for "
                "a KCCA fit with its held-out test (docs/design.md §2)")
         caption = f"None of the {count(len(runs), 'PI²-KCCA run')} has a PCM to draw: {why}."
+        ax.text(0.5, 0.5, caption, ha="center", va="center", transform=ax.transAxes, wrap=True)
         return fig, "Pseudo covariance matrix", caption
     pcms = run.arrays["pcm"]
     last = max(u for u in range(len(pcms)) if np.any(np.isfinite(pcms[u])))
