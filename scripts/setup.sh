@@ -48,13 +48,26 @@ else
   echo "setup: building pi2kcca: the first build compiles the C++ core and the Python module, about"
   echo "       6 minutes on 2 cores (ccache then serves the objects to 'make test' and later builds)"
 fi
+# Line by line as pip writes them (mawk, Debian's awk, would read the pipe in blocks).
+show_progress() {
+  local line re_step='^ *\[([0-9]+/[0-9]+)\] .* ([^ ]+)$'
+  while IFS= read -r line; do
+    if [[ $line == Collecting\ * ]]; then
+      read -r -a words <<<"$line"
+      echo "  dependency ${words[1]}"
+    elif [[ $line == "Installing collected packages"* ]]; then
+      echo "  installing ${line#*: }"
+    elif [[ $line =~ $re_step ]]; then
+      echo "  [${BASH_REMATCH[1]}] ${BASH_REMATCH[2]}"
+    elif [[ $line == *error:* || $line == *"CMake Error"* ]]; then
+      echo "  $line"
+    fi
+  done
+}
 started=$SECONDS
 # No build isolation: the build directory build/python is reused between installs. The
 # extra "ray" (the sweep's distributed backend) is installed so that its tests run too.
-if ! "$VENV/bin/python" -m pip install -v --no-build-isolation ".[test,ray]" 2>&1 | tee "$LOG" | awk '
-    /^Collecting / { print "  dependency " $2; fflush(); next }
-    /^ *\[[0-9]+\/[0-9]+\] / { sub(/^ */, ""); n = split($0, w, " "); print "  " w[1] " " w[n]; fflush(); next }
-    /error:|Error:|^CMake Error/ { print "  " $0; fflush() }'; then
+if ! "$VENV/bin/python" -m pip install -v --no-build-isolation ".[test,ray]" 2>&1 | tee "$LOG" | show_progress; then
   echo "setup: the build failed; the last lines of $LOG:" >&2
   tail -n 40 "$LOG" >&2
   exit 1
