@@ -10,7 +10,9 @@ joints left out, which run a panel shows):
   demonstration and each method's median run are at each via time, with a zoom on each
   via-point (Figs. 5, 8, 11);
 - ``pcm.png``: a pseudo covariance matrix of PI²-KCCA, from a run that recorded one;
-- ``exploration_modes.png``: how many PI²-KCCA runs recorded or were guided at each update.
+- ``exploration_modes.png``: how many PI²-KCCA runs recorded or were guided at each update;
+- ``demonstrations.png``: with several demonstrations, each of them, their spread and the
+  DMP fitted to them (``demonstration_plots``).
 
 The "median run" of a method is its run with the median final cost (the lower of the two
 middle ones for an even count), so the pictures show a typical run, not the best.
@@ -28,6 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .formatting import count, number  # noqa: E402
+from .demonstration_plots import demonstration_spread  # noqa: E402
 from .run_store import RunRecord  # noqa: E402
 from .statistics import curve_band  # noqa: E402
 from .summary import METHOD_LABELS, via_step  # noqa: E402
@@ -75,6 +78,8 @@ def draw_figures(runs: dict[str, list[RunRecord]], demonstration: dict[str, np.n
                "joint_trajectories.png": _joint_trajectories(typical, demonstration, config, joint_units)}
     if "tool" in demonstration:
         figures["tool_path.png"] = _tool_path(typical, demonstration, config)
+    if "demonstrations" in demonstration:
+        figures["demonstrations.png"] = demonstration_spread(demonstration)
     if "pi2-kcca" in runs:
         figures["pcm.png"] = _pcm(runs["pi2-kcca"], config)
         figures["exploration_modes.png"] = _exploration_modes(runs["pi2-kcca"])
