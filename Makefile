@@ -27,11 +27,15 @@ paper: setup
 			--workers $(JOBS) --out results/$$name || exit $$?; \
 	done
 
-# The same generator (Ninja) and flags as the extension's build, so that ccache serves the
-# core's objects from that build instead of compiling them a second time.
+# The same generator (Ninja), flags and compiler as the extension's build, so that ccache
+# serves the core's objects from that build instead of compiling them a second time. The
+# compiler is read from the extension's CMake cache: scikit-build-core picks g++ where
+# CMake alone picks c++, and ccache keys on the compiler's name, so with c++ every object
+# missed.
 cpp-test:
+	cxx=$$(sed -n 's/^CMAKE_CXX_COMPILER:FILEPATH=//p' build/python/CMakeCache.txt 2>/dev/null); \
 	$(VENV)/bin/cmake -G Ninja -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPI2KCCA_BUILD_TESTS=ON \
-		-DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja
+		-DCMAKE_MAKE_PROGRAM=$(abspath $(VENV))/bin/ninja $${cxx:+-DCMAKE_CXX_COMPILER=$$cxx}
 	$(VENV)/bin/cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS)
 

@@ -45,8 +45,9 @@ mkdir -p build
 if [[ -d build/python/CMakeFiles ]]; then
   echo "setup: updating pi2kcca (only changed files are compiled; a few seconds to a minute)"
 else
-  echo "setup: building pi2kcca: the first build compiles the C++ core and the Python module, about"
-  echo "       6 minutes on 2 cores (ccache then serves the objects to 'make test' and later builds)"
+  echo "setup: first build: installs the Python dependencies (ray is the largest), then compiles the"
+  echo "       C++ core and the Python module; several minutes on 2 free cores, up to half an hour on a"
+  echo "       busy machine (ccache then serves the objects to 'make test' and later builds)"
 fi
 # Line by line as pip writes them (mawk, Debian's awk, would read the pipe in blocks).
 show_progress() {
