@@ -123,5 +123,5 @@ def test_the_demo_runs_a_config_in_which_the_guidance_acts(tmp_path):
     out = tmp_path / "demo"
     assert main(["run", str(CONFIGS.parent / demo_config), "--out", str(out), "--quiet", "--workers", "1",
                  "--seeds", "3", "--methods", "pi2-kcca"]) == 0
-    modes = json.loads((out / "summary.json").read_text())["per_method"]["pi2-kcca"]["modes"]
-    assert modes["record"] > 0 and modes["guided"] > 0, modes
+    guidance = json.loads((out / "summary.json").read_text())["per_method"]["pi2-kcca"]["guidance"]
+    assert guidance["recorded_updates"] > 0 and guidance["guided_updates"] > 0, guidance
