@@ -1,11 +1,12 @@
-// One PI²-CMA update (10 rollouts, UR5, 500 steps, Cartesian via-point) and whole
-// 100-update PI²-CMA and PI²-KCCA runs (DESIGN.md §6 targets: ≤ 50 µs per batch with
-// costs, ≤ 50 ms per PI²-KCCA run).
+// One PI²-CMA update (10 rollouts, UR5, 500 steps, Cartesian via-point): its rollouts with
+// costs, its update step, and whole 100-update PI²-CMA and PI²-KCCA runs (docs/design.md §6
+// targets: update step ≤ 25 µs, rollouts + costs ≤ 40 µs, a PI²-CMA run ≤ 10 ms).
 #include <algorithm>
 #include <cstdio>
 #include <utility>
 
 #include "pi2kcca/learner.hpp"
+#include "pi2kcca/pi2.hpp"
 #include "pi2kcca/robot.hpp"
 #include "timing.hpp"
 
@@ -57,6 +58,51 @@ int main() {
               " stored then evaluated\n", per_stored_batch * 1e6);
   std::printf("rollouts+costs  UR5, 10 rollouts x 6 DOF x 500 steps, Cartesian via: %.1f us per batch"
               " streamed (the learner's path)\n", per_batch * 1e6);
+
+  // The update step alone, as the learner calls it for per-rollout noise: probabilities
+  // (eq. 5), every DOF's projected and time-averaged δθ (eq. 6) from the noise's
+  // projections (formed once per update for the rollouts' mixture, so not counted here),
+  // then per DOF the weighted covariance, the blend and the eigenvalue clamp (PI²-CMA).
+  const Eigen::MatrixXd eps = weights - dmp.weights().transpose().replicate(1, 10);
+  const Eigen::MatrixXd projections = eps.transpose() * grid.basis_t;
+  const Eigen::MatrixXd per_step_costs = costs.per_step;
+  Eigen::MatrixXd theta = dmp.weights().transpose();
+  const auto update_step = [&](GaussianExploration& exploration) {
+    const Eigen::MatrixXd p = path_probabilities(cost_to_go(per_step_costs), o.h);
+    const Eigen::VectorXd p_rollout = time_averaged_probabilities(p);
+    theta += pi2_parameter_updates(grid, p, projections, 6);
+    Eigen::MatrixXd eps_d(dmp.n_basis(), 10);
+    for (int d = 0; d < 6; ++d) {
+      for (int r = 0; r < 10; ++r) eps_d.col(r) = eps.col(r * 6 + d);
+      const double eta = o.cma.learning_rate;
+      const Eigen::MatrixXd blended =
+          (1.0 - eta) * exploration.covariance(d) + eta * weighted_covariance(eps_d, p_rollout);
+      exploration.set_covariance(d, clamp_eigenvalues(blended, o.cma.bounds));
+    }
+  };
+  // At the first update Σ = σ²I blends into a covariance with no eigenvalue out of bounds;
+  // after a few tens of updates the directions the rollouts do not explore have decayed
+  // and the clamp binds (in about 70% of a 100-update run's covariance updates).
+  const GaussianExploration initial(o.sigma.replicate(6, 1), dmp.n_basis());
+  GaussianExploration decayed = initial;
+  for (int u = 0; u < 30; ++u) update_step(decayed);
+  using Start = std::pair<const char*, const GaussianExploration*>;
+  for (const auto& [label, state] : {Start{"first update, no eigenvalue clamped", &initial},
+                                     Start{"after 30 updates, eigenvalues clamped", &decayed}}) {
+    GaussianExploration exploration = *state;
+    const double seconds = bench::best_seconds_per_call(
+        [&] {
+          exploration = *state;
+          update_step(exploration);
+        },
+        2000);
+    std::printf("pi2_update_step UR5, 10 rollouts x 6 DOF x 10 basis x 500 steps, %s: %.1f us\n", label,
+                seconds * 1e6);
+  }
+  const double projecting = bench::best_seconds_per_call(
+      [&] { Eigen::MatrixXd m = eps.transpose() * grid.basis_t; }, 2000);
+  std::printf("noise projections g^T eps, shared by the rollouts' mixture and the update: %.1f us\n",
+              projecting * 1e6);
 
   o.updates = 1;
   const Learner one(dmp, task, o);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "pi2kcca/checks.hpp"
 
@@ -148,32 +149,49 @@ void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Mat
 void Dmp::stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                        const StepVisitor& visit) const {
   check_grid(grid);
-  const int rollouts = check_weights(weights);
+  stream_steps(grid, check_weights(weights), WeightMixture(grid, weights), visit);
+}
+
+template <typename MixtureAt>
+void Dmp::stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
+                       const StepVisitor& visit) const {
   // One step's worth of buffers, overwritten step after step.
-  Eigen::MatrixXd step(weights.cols(), 3);
+  Eigen::MatrixXd step(static_cast<Eigen::Index>(rollouts) * n_dofs(), 3);
   const std::array<double*, 3> columns{step.col(0).data(), step.col(1).data(), step.col(2).data()};
   integrate(
-      grid, rollouts, WeightMixture(grid, weights), [&](int) { return columns; },
+      grid, rollouts, std::forward<MixtureAt>(mixture_at), [&](int) { return columns; },
       [&](int n) { visit(n, columns[0], columns[1], columns[2]); });
 }
 
-void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
-                          TrajectoryBatch& out) const {
+int Dmp::check_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture) const {
   check_grid(grid);
   const int d = n_dofs();
   if (mixture.cols() != grid.n_steps() || mixture.rows() == 0 || mixture.rows() % d != 0)
     throw InvalidArgument("mixture has shape (" + std::to_string(mixture.rows()) + ", " +
                           std::to_string(mixture.cols()) + "), expected (R·" + std::to_string(d) +
                           ", " + std::to_string(grid.n_steps()) + ")");
-  const int rollouts = static_cast<int>(mixture.rows() / d);
-  out.resize(rollouts, d, grid.n_steps());
-  const Eigen::Index channels = mixture.rows();
-  integrate(
-      grid, rollouts,
-      [&](int n, double* m) {
-        for (Eigen::Index c = 0; c < channels; ++c) m[c] = mixture(c, n);
-      },
-      stored_columns(out), nothing_after);
+  return static_cast<int>(mixture.rows() / d);
+}
+
+namespace {
+
+// Step n's mixture is column n of a given (R·D) × steps matrix.
+auto given_mixture(const Eigen::Ref<const Eigen::MatrixXd>& mixture) {
+  return [&mixture](int n, double* m) { std::copy_n(mixture.col(n).data(), mixture.rows(), m); };
+}
+
+}  // namespace
+
+void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                          TrajectoryBatch& out) const {
+  const int rollouts = check_mixture(grid, mixture);
+  out.resize(rollouts, n_dofs(), grid.n_steps());
+  integrate(grid, rollouts, given_mixture(mixture), stored_columns(out), nothing_after);
+}
+
+void Dmp::stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                         const StepVisitor& visit) const {
+  stream_steps(grid, check_mixture(grid, mixture), given_mixture(mixture), visit);
 }
 
 namespace {

@@ -24,6 +24,17 @@ Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const Eigen
                           std::to_string(covariance.cols()) + ")");
   require_finite(covariance, "covariance");
   const Eigen::MatrixXd symmetric = 0.5 * (covariance + covariance.transpose());
+  // Often no eigenvalue is out of bounds and Σ is returned as it is, proved without the
+  // eigendecomposition (the costly part): if Σ − f·I has a Cholesky factor with
+  // f = max(relative_min·trace, absolute_min), every λ > f > 0, so λ_max ≤ trace, the floor
+  // max(relative_min·λ_max, absolute_min) ≤ f < λ_min, and trace ≤ absolute_max bounds λ_max.
+  const double trace = symmetric.trace();
+  if (trace <= bounds.absolute_max) {
+    const double sure_floor = std::max(bounds.relative_min * trace, bounds.absolute_min);
+    const Eigen::LLT<Eigen::MatrixXd> shifted(
+        symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
+    if (shifted.info() == Eigen::Success) return symmetric;
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric);
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),

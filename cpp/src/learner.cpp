@@ -26,8 +26,8 @@ struct Elite {
 struct Workspace {
   Eigen::MatrixXd eps;                      // K × (R·D), per-rollout noise
   std::vector<Eigen::MatrixXd> eps_steps;   // per-step noise: one K × (R·D) per step
-  Eigen::MatrixXd weights;                  // K × (R·D)
-  Eigen::MatrixXd mixture;                  // (R·D) × steps (per-step noise)
+  Eigen::MatrixXd projections;              // (R·D) × steps: g_iᵀε, per-rollout noise
+  Eigen::MatrixXd mixture;                  // (R·D) × steps: the forcing mixture g_iᵀ(θ + ε)
   TrajectoryBatch trajectories;
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
@@ -134,10 +134,15 @@ class Run {
     if (o_.noise == NoiseMode::per_rollout) {
       exploration_.sample(rng_, r_fresh, w.eps);
       if (guidance_) guidance_->explore(u, exploration_, w.eps, log);
-      w.weights = theta_.replicate(1, r_fresh) + w.eps;
+      // The noise's projections g_iᵀε onto every step's basis are both its part of the
+      // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
+      // the one large product of an update serves both.
+      w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
+      const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
+      w.mixture.noalias() = w.projections + theta_mixture.replicate(r_fresh, 1);
       // Only the costs of the rollouts are needed: stream them, store no trajectory.
       Task::CostStream costs(task_, r_fresh, dofs_, grid_, dmp_.goal(), w.costs);
-      dmp_.stream_batch(grid_, w.weights, [&](int n, const double* p, const double* v, const double* a) {
+      dmp_.stream_mixture(grid_, w.mixture, [&](int n, const double* p, const double* v, const double* a) {
         costs.step(n, p, v, a);
       });
     } else {
@@ -148,7 +153,7 @@ class Run {
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);
     compute_coefficients(r_total);
-    add_control_cost();
+    add_control_cost(r_total);
     check_finite(w.costs.terms, u, "rollout");
     return r_fresh;
   }
@@ -177,17 +182,26 @@ class Run {
       w.costs.per_step.col(r) = elites_[e].state_per_step;
       w.costs.terms.row(r) = elites_[e].state_terms;
     }
+    const Eigen::Index fresh = static_cast<Eigen::Index>(r_fresh) * dofs_;
+    const Eigen::Index reused = static_cast<Eigen::Index>(r_total - r_fresh) * dofs_;
+    w.projections.conservativeResize(fresh + reused, steps);
+    w.projections.bottomRows(reused).noalias() = w.eps.rightCols(reused).transpose() * grid_.basis_t;
   }
 
-  // a_{i,k} per DOF (see projection_coefficients), for the control cost and the update.
+  // a_{i,k} per DOF (see projection_coefficients): with per-step noise for the control
+  // cost and the update; with per-rollout noise the update works on the projections, and
+  // only a control cost needs the coefficients.
   void compute_coefficients(int r_total) {
     Workspace& w = batch_;
     w.coefficients.resize(dofs_);
-    Eigen::MatrixXd eps_d(basis_, r_total);
+    const bool per_rollout = o_.noise == NoiseMode::per_rollout;
+    if (per_rollout && task_.weights().control == 0.0) return;
     for (int d = 0; d < dofs_; ++d) {
-      if (o_.noise == NoiseMode::per_rollout) {
-        for (int r = 0; r < r_total; ++r) eps_d.col(r) = w.eps.col(r * dofs_ + d);
-        w.coefficients[d] = projection_coefficients(grid_, eps_d);
+      if (per_rollout) {
+        Eigen::MatrixXd& a = w.coefficients[d];
+        a.resize(grid_.n_steps(), r_total);
+        for (int r = 0; r < r_total; ++r)
+          a.col(r) = w.projections.row(static_cast<Eigen::Index>(r) * dofs_ + d).transpose().cwiseQuotient(gg_);
       } else {
         Eigen::MatrixXd& a = w.coefficients[d];
         a.resize(grid_.n_steps(), r_total);
@@ -200,8 +214,13 @@ class Run {
 
   // eq. 4's control cost of every rollout (control_costs), kept in w.control so that
   // keep_elites can take it out again.
-  void add_control_cost() {
+  void add_control_cost(int r_total) {
     Workspace& w = batch_;
+    // Without a control cost the coefficients may be unset; the control term stays 0.
+    if (task_.weights().control == 0.0) {
+      w.control.setZero(grid_.n_steps(), r_total);
+      return;
+    }
     w.control = control_costs(grid_, theta_, w.coefficients, task_.weights().control);
     w.costs.per_step += w.control;
     w.costs.terms.col(control_term) = w.control.colwise().sum().transpose();
@@ -221,13 +240,19 @@ class Run {
     w.probabilities = p_rollout;
     keep_elites(totals, r_total);
 
+    const bool per_rollout = o_.noise == NoiseMode::per_rollout;
+    // PI²: eq. 6 with projection and time averaging, every DOF at once for per-rollout noise.
+    const Eigen::MatrixXd deltas = !episodic && per_rollout
+                                       ? pi2_parameter_updates(grid_, p, w.projections, dofs_)
+                                       : Eigen::MatrixXd();
     Eigen::MatrixXd eps_d(basis_, r_total);
     for (int d = 0; d < dofs_; ++d) {
-      if (o_.noise == NoiseMode::per_rollout)
+      if (per_rollout)
         for (int r = 0; r < r_total; ++r) eps_d.col(r) = w.eps.col(r * dofs_ + d);
-      // PI^BB: θ_new = Σ_k P_k θ_k; PI²: eq. 6 with projection and time averaging.
-      const Eigen::VectorXd delta = episodic ? Eigen::VectorXd(episodic_delta(d, eps_d, p_rollout))
-                                             : pi2_parameter_update(grid_, p, w.coefficients[d]);
+      // PI^BB: θ_new = Σ_k P_k θ_k.
+      const Eigen::VectorXd delta = episodic      ? Eigen::VectorXd(episodic_delta(d, eps_d, p_rollout))
+                                    : per_rollout ? Eigen::VectorXd(deltas.col(d))
+                                                  : pi2_parameter_update(grid_, p, w.coefficients[d]);
       if (adapts_covariance(o_)) adapt_covariance(d, eps_d, p, p_rollout);
       theta_.col(d) += delta;
     }

@@ -7,9 +7,13 @@ namespace pi2kcca {
 Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
   Eigen::MatrixXd s(per_step_costs.rows(), per_step_costs.cols());
   const Eigen::Index n = per_step_costs.rows();
-  if (n == 0) return s;
-  s.row(n - 1) = per_step_costs.row(n - 1);
-  for (Eigen::Index i = n - 2; i >= 0; --i) s.row(i) = s.row(i + 1) + per_step_costs.row(i);
+  // Column by column (each rollout's steps are contiguous): S_i = S_{i+1} + cost_i.
+  for (Eigen::Index k = 0; k < per_step_costs.cols(); ++k) {
+    const double* cost = per_step_costs.col(k).data();
+    double* to_go = s.col(k).data();
+    double sum = 0.0;
+    for (Eigen::Index i = n - 1; i >= 0; --i) to_go[i] = sum += cost[i];
+  }
   return s;
 }
 
@@ -18,15 +22,25 @@ Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) 
   if (cost_to_go.rows() == 0 || cost_to_go.cols() == 0)
     throw InvalidArgument("probabilities need at least one step and one rollout");
   require_finite(cost_to_go, "costs");
-  // Column by column (contiguous, vectorised exp): P = exp(−h (S − min)/(max − min)).
-  const Eigen::ArrayXd lo = cost_to_go.rowwise().minCoeff().array();
-  const Eigen::ArrayXd range = cost_to_go.rowwise().maxCoeff().array() - lo;
+  // Column by column (contiguous, vectorised): the row minimum and range, then
+  // P = exp(−h (S − min)/(max − min)) and the row sums.
+  const Eigen::Index steps = cost_to_go.rows(), rollouts = cost_to_go.cols();
+  Eigen::ArrayXd lo = cost_to_go.col(0).array(), hi = lo;
+  for (Eigen::Index k = 1; k < rollouts; ++k) {
+    lo = lo.min(cost_to_go.col(k).array());
+    hi = hi.max(cost_to_go.col(k).array());
+  }
   // Rows where every rollout costs the same get equal weights: exp(0) everywhere.
+  const Eigen::ArrayXd range = hi - lo;
   const Eigen::ArrayXd scale = (range > 0.0).select(-h / range, 0.0);
-  Eigen::MatrixXd p(cost_to_go.rows(), cost_to_go.cols());
-  for (Eigen::Index k = 0; k < cost_to_go.cols(); ++k)
+  Eigen::MatrixXd p(steps, rollouts);
+  Eigen::ArrayXd total = Eigen::ArrayXd::Zero(steps);
+  for (Eigen::Index k = 0; k < rollouts; ++k) {
     p.col(k) = ((cost_to_go.col(k).array() - lo) * scale).exp().matrix();
-  p.array().colwise() /= p.rowwise().sum().array();
+    total += p.col(k).array();
+  }
+  const Eigen::ArrayXd inverse = total.inverse();
+  for (Eigen::Index k = 0; k < rollouts; ++k) p.col(k).array() *= inverse;
   return p;
 }
 
@@ -75,6 +89,30 @@ Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixX
   // these is the grid's precomputed linear map.
   const Eigen::VectorXd c = (probabilities.array() * coefficients.array()).rowwise().sum();
   return grid.averaging * c;
+}
+
+Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
+                                      const Eigen::MatrixXd& projections, int dofs) {
+  const Eigen::Index steps = grid.n_steps(), rollouts = probabilities.cols();
+  require_shape(probabilities, steps, rollouts, "probabilities");
+  require_shape(projections, rollouts * dofs, steps, "projections");
+  // c_{i,d} = Σ_k P_{i,k} a_{i,k,d} = (Σ_k P_{i,k} g_iᵀε_{k,d}) / (g_iᵀg_i): one division
+  // per step instead of one per rollout. A step's projections are one contiguous column.
+  const Eigen::MatrixXd p_by_step = probabilities.transpose();  // R × steps
+  Eigen::MatrixXd c(dofs, steps);
+  for (Eigen::Index i = 0; i < steps; ++i) {
+    const double* projection = projections.col(i).data();
+    const double* p = p_by_step.col(i).data();
+    double* c_i = c.col(i).data();
+    const double gg = grid.basis_t.col(i).squaredNorm();
+    for (int d = 0; d < dofs; ++d) c_i[d] = 0.0;
+    for (Eigen::Index k = 0; k < rollouts; ++k)
+      for (int d = 0; d < dofs; ++d) c_i[d] += p[k] * projection[k * dofs + d];
+    for (int d = 0; d < dofs; ++d) c_i[d] /= gg;
+  }
+  Eigen::MatrixXd delta;
+  delta.noalias() = grid.averaging * c.transpose();
+  return delta;
 }
 
 Eigen::VectorXd time_averaged_probabilities(const Eigen::MatrixXd& probabilities) {

@@ -107,6 +107,11 @@ class Dmp {
   /// with per-step noise); rollout_batch is the case of constant weights.
   void rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
                        TrajectoryBatch& out) const;
+  /// rollout_mixture streamed to `visit` step by step, as stream_batch does: for a caller
+  /// that has formed the mixture itself (the learner forms θ's and the noise's parts apart,
+  /// since PI²'s update needs the noise's part too).
+  void stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                      const StepVisitor& visit) const;
 
   /// Forcing scale per DOF: (g − y0) or 1, depending on options().forcing_scaling.
   Eigen::VectorXd forcing_scale() const;
@@ -115,9 +120,15 @@ class Dmp {
   void check_grid(const PhaseGrid& grid) const;
   // Checks a K × (R·D) weight batch; returns R.
   int check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights) const;
+  // Checks an (R·D) × steps mixture on `grid`; returns R.
+  int check_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture) const;
   // Integrates `channels` = R·D channels: mixture_at(n, m) writes step n's mixture into m;
   // columns(n) gives where step n's position, velocity and acceleration go; after(n) is
   // called once they are written.
+  // Integrates, handing each step to `visit` (stream_batch, stream_mixture).
+  template <typename MixtureAt>
+  void stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
+                    const StepVisitor& visit) const;
   template <typename MixtureAt, typename Columns, typename After>
   void integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, Columns&& columns,
                  After&& after) const;

@@ -19,7 +19,8 @@ struct EigenvalueBounds {
   void validate() const;
 };
 
-/// Σ rebuilt as VΛVᵀ with its eigenvalues clamped to `bounds` (input symmetrised first).
+/// Σ rebuilt as VΛVᵀ with its eigenvalues clamped to `bounds` (input symmetrised first);
+/// Σ itself when a Cholesky test proves that no eigenvalue is out of bounds.
 Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
 
 /// The exploration distribution of every DOF: one K × K covariance each.

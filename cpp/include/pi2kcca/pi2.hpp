@@ -42,6 +42,14 @@ Eigen::MatrixXd control_costs(const PhaseGrid& grid, const Eigen::MatrixXd& thet
 Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
                                      const Eigen::MatrixXd& coefficients);
 
+/// δθ of every DOF at once (K × D) from the noise's projections onto each step's basis:
+/// `projections` is (R·D) × steps with entry (r·D + d, i) = g_iᵀε_{r,d}, the channel layout of
+/// rollout batches (the noise's part of the rollouts' forcing mixture, so the learner forms
+/// the product once for both). Equals pi2_parameter_update of each DOF with a_{i,k} =
+/// projection/(g_iᵀg_i); the sum over rollouts is taken before the division by g_iᵀg_i.
+Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
+                                      const Eigen::MatrixXd& projections, int dofs);
+
 /// Per-rollout weight P̄_k = Σ_i (N−i) P_{i,k} / Σ_i (N−i): the time-averaged probability
 /// PI²-CMA uses for its covariance (R).
 Eigen::VectorXd time_averaged_probabilities(const Eigen::MatrixXd& probabilities);
