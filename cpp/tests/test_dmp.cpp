@@ -174,15 +174,11 @@ TEST(BadInput, EachRaisesInvalidArgument) {
                InvalidArgument);
 }
 
-TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
-  const double dt = 0.002;
-  const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, dt), dt);
-  const PhaseGrid grid = dmp.grid(dt);
-  const Eigen::MatrixXd batch = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2) * 30.0;
-  TrajectoryBatch stored;
-  dmp.rollout_batch(grid, batch, stored);
+// A streamed rollout hands over exactly the stored trajectory's steps, in order.
+template <typename Stream>
+void expect_streamed_steps_equal(const TrajectoryBatch& stored, Stream&& stream) {
   int visited = 0;
-  dmp.stream_batch(grid, batch, [&](int n, const double* p, const double* v, const double* a) {
+  stream([&](int n, const double* p, const double* v, const double* a) {
     ASSERT_EQ(n, visited++);
     for (Eigen::Index c = 0; c < stored.position.rows(); ++c) {
       EXPECT_EQ(p[c], stored.position(c, n));
@@ -190,5 +186,35 @@ TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
       EXPECT_EQ(a[c], stored.acceleration(c, n));
     }
   });
-  EXPECT_EQ(visited, grid.n_steps());
+  EXPECT_EQ(visited, stored.n_steps());
+}
+
+TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
+  const double dt = 0.002;
+  const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, dt), dt);
+  const PhaseGrid grid = dmp.grid(dt);
+  const Eigen::MatrixXd batch = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2) * 30.0;
+  TrajectoryBatch stored;
+  dmp.rollout_batch(grid, batch, stored);
+  expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_batch(grid, batch, visit); });
+}
+
+// The learner's path: the mixture formed as θ's part plus the noise's projections, streamed.
+TEST(Rollout, StreamedMixtureOfMeanAndNoiseMatchesTheWeightsRollout) {
+  const double dt = 0.002;
+  const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, dt), dt);
+  const PhaseGrid grid = dmp.grid(dt);
+  const Eigen::MatrixXd theta = dmp.weights().transpose();  // K × D
+  const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2) * 30.0;
+  const Eigen::MatrixXd mixture =
+      eps.transpose() * grid.basis_t + (theta.transpose() * grid.basis_t).replicate(3, 1);
+  TrajectoryBatch stored, by_weights;
+  dmp.rollout_mixture(grid, mixture, stored);
+  dmp.rollout_batch(grid, theta.replicate(1, 3) + eps, by_weights);
+  // Rounding apart, the split mixture is the weights' mixture g_iᵀ(θ + ε).
+  EXPECT_LT((stored.position - by_weights.position).norm(), 1e-12 * by_weights.position.norm());
+  EXPECT_LT((stored.acceleration - by_weights.acceleration).norm(), 1e-12 * by_weights.acceleration.norm());
+  expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, mixture, visit); });
+  EXPECT_THROW(dmp.stream_mixture(grid, mixture.leftCols(3), [](int, const double*, const double*, const double*) {}),
+               InvalidArgument);
 }

@@ -1,0 +1,98 @@
+// PI²'s update of every DOF at once from the noise's basis projections (the learner's path
+// for per-rollout noise) against eq. 6 and the time average written out with explicit
+// K × K projection matrices, and the eigenvalue clamp's shortcut against the
+// eigendecomposition.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <algorithm>
+#include <vector>
+#include <random>
+
+#include "pi2kcca/errors.hpp"
+#include "pi2kcca/exploration.hpp"
+#include "pi2kcca/pi2.hpp"
+#include "toy_problem.hpp"
+
+using namespace pi2kcca;
+using namespace pi2kcca::testing;
+
+namespace {
+
+constexpr int dofs = 3, rollouts = 4;
+
+// δθ_j = Σ_i (N−i)ψ_j(t_i)[Σ_k P_{i,k} M_{t_i} ε_k]_j / Σ_i (N−i)ψ_j(t_i) for one DOF.
+Eigen::VectorXd explicit_update(const PhaseGrid& grid, const Eigen::MatrixXd& p, const Eigen::MatrixXd& eps_d) {
+  const int steps = grid.n_steps(), k = grid.n_basis();
+  Eigen::VectorXd numerator = Eigen::VectorXd::Zero(k), denominator = Eigen::VectorXd::Zero(k);
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::MatrixXd m = projection_matrix(grid, i);
+    Eigen::VectorXd at_step = Eigen::VectorXd::Zero(k);
+    for (int r = 0; r < eps_d.cols(); ++r) at_step += p(i, r) * (m * eps_d.col(r));
+    const Eigen::ArrayXd weight = (steps - i) * grid.activations.row(i).transpose().array();
+    numerator.array() += weight * at_step.array();
+    denominator.array() += weight;
+  }
+  return numerator.cwiseQuotient(denominator);
+}
+
+// V clamp(Λ) Vᵀ from the eigendecomposition, the clamp's definition.
+Eigen::MatrixXd clamped_by_eigendecomposition(const Eigen::MatrixXd& sigma, const EigenvalueBounds& b) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sigma);
+  const double floor = std::max(b.relative_min * eig.eigenvalues().maxCoeff(), b.absolute_min);
+  const Eigen::VectorXd lambda = eig.eigenvalues().cwiseMax(floor).cwiseMin(b.absolute_max);
+  return eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+}  // namespace
+
+TEST(Pi2Updates, EveryDofFromProjectionsMatchesExplicitProjectionMatrices) {
+  const Dmp dmp = toy_dmp();
+  const PhaseGrid grid = dmp.grid(0.01);
+  std::mt19937_64 rng(5);
+  Eigen::MatrixXd eps(grid.n_basis(), rollouts * dofs);  // column r·D + d
+  standard_normal(rng, eps);
+  eps *= 20.0;
+  Eigen::MatrixXd costs(grid.n_steps(), rollouts);
+  standard_normal(rng, costs);
+  const Eigen::MatrixXd p = path_probabilities(cost_to_go(costs.cwiseAbs()), 10.0);
+  const Eigen::MatrixXd projections = eps.transpose() * grid.basis_t;
+  const Eigen::MatrixXd deltas = pi2_parameter_updates(grid, p, projections, dofs);
+  ASSERT_EQ(deltas.rows(), grid.n_basis());
+  ASSERT_EQ(deltas.cols(), dofs);
+  for (int d = 0; d < dofs; ++d) {
+    Eigen::MatrixXd eps_d(grid.n_basis(), rollouts);
+    for (int r = 0; r < rollouts; ++r) eps_d.col(r) = eps.col(r * dofs + d);
+    const Eigen::VectorXd expected = explicit_update(grid, p, eps_d);
+    EXPECT_LT((deltas.col(d) - expected).norm(), 1e-12 * expected.norm()) << "DOF " << d;
+  }
+  EXPECT_THROW(pi2_parameter_updates(grid, p, projections, dofs + 1), InvalidArgument);
+  EXPECT_THROW(pi2_parameter_updates(grid, p.topRows(3), projections, dofs), InvalidArgument);
+}
+
+TEST(EigenvalueClamp, ShortcutAndEigendecompositionAgreeInAndOutOfBounds) {
+  std::mt19937_64 rng(2);
+  Eigen::MatrixXd q(6, 6);
+  standard_normal(rng, q);
+  const Eigen::MatrixXd basis = Eigen::HouseholderQR<Eigen::MatrixXd>(q).householderQ();
+  EigenvalueBounds b;
+  b.relative_min = 0.01;
+  // In bounds with room (the shortcut); in bounds but below relative_min·trace (the
+  // eigendecomposition, nothing to clamp); and out of bounds at both ends.
+  const std::vector<Eigen::VectorXd> spectra = {
+      (Eigen::VectorXd(6) << 1.0, 2.0, 3.0, 4.0, 5.0, 6.0).finished(),
+      (Eigen::VectorXd(6) << 0.07, 1.0, 2.0, 3.0, 5.0, 6.0).finished(),
+      (Eigen::VectorXd(6) << 1e-6, 1e-3, 2.0, 3.0, 5.0, 6.0).finished()};
+  for (size_t s = 0; s < spectra.size(); ++s) {
+    const Eigen::MatrixXd sigma = basis * spectra[s].asDiagonal() * basis.transpose();
+    const Eigen::MatrixXd ours = clamp_eigenvalues(sigma, b);
+    const Eigen::MatrixXd expected = clamped_by_eigendecomposition(sigma, b);
+    EXPECT_LT((ours - expected).norm(), 1e-13 * expected.norm()) << "spectrum " << s;
+    EXPECT_EQ(ours, ours.transpose()) << "spectrum " << s;
+  }
+  b.absolute_max = 5.5;
+  const Eigen::MatrixXd sigma = basis * spectra[0].asDiagonal() * basis.transpose();
+  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(clamp_eigenvalues(sigma, b)).eigenvalues();
+  EXPECT_NEAR(lambda.maxCoeff(), 5.5, 1e-12);
+}
