@@ -152,7 +152,10 @@ class Run {
       // the one large product of an update serves both.
       w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
       const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
-      w.mixture.noalias() = w.projections + theta_mixture.replicate(r_fresh, 1);
+      w.mixture.resize(w.projections.rows(), w.projections.cols());
+      for (int r = 0; r < r_fresh; ++r)
+        w.mixture.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) =
+            w.projections.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) + theta_mixture;
       // Only the costs of the rollouts are needed: stream them, store no trajectory.
       Task::CostStream costs(task_, r_fresh, dofs_, grid_, dmp_.goal(), w.costs);
       dmp_.stream_mixture(grid_, w.mixture, [&](int n, const double* p, const double* v, const double* a) {

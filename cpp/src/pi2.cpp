@@ -97,18 +97,18 @@ Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::Matrix
   require_shape(probabilities, steps, rollouts, "probabilities");
   require_shape(projections, rollouts * dofs, steps, "projections");
   // c_{i,d} = Σ_k P_{i,k} a_{i,k,d} = (Σ_k P_{i,k} g_iᵀε_{k,d}) / (g_iᵀg_i): one division
-  // per step instead of one per rollout. A step's projections are one contiguous column.
+  // per step and DOF instead of one per rollout. A step's projections are one contiguous
+  // column, read once.
   const Eigen::MatrixXd p_by_step = probabilities.transpose();  // R × steps
-  Eigen::MatrixXd c(dofs, steps);
+  const Eigen::VectorXd gg = grid.basis_t.colwise().squaredNorm().transpose();
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(dofs, steps);
   for (Eigen::Index i = 0; i < steps; ++i) {
-    const double* projection = projections.col(i).data();
-    const double* p = p_by_step.col(i).data();
-    double* c_i = c.col(i).data();
-    const double gg = grid.basis_t.col(i).squaredNorm();
-    for (int d = 0; d < dofs; ++d) c_i[d] = 0.0;
+    const double* __restrict projection = projections.col(i).data();
+    const double* __restrict p = p_by_step.col(i).data();
+    double* __restrict c_i = c.col(i).data();
     for (Eigen::Index k = 0; k < rollouts; ++k)
       for (int d = 0; d < dofs; ++d) c_i[d] += p[k] * projection[k * dofs + d];
-    for (int d = 0; d < dofs; ++d) c_i[d] /= gg;
+    for (int d = 0; d < dofs; ++d) c_i[d] /= gg[i];
   }
   Eigen::MatrixXd delta;
   delta.noalias() = grid.averaging * c.transpose();
