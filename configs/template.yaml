@@ -31,6 +31,10 @@ demonstration:                # the movement the DMP is fitted to
     ik_seed: [0.7, 1.2, 0.0, 0.0]
   csv: null                   # kind csv only: file with one row per dt step over duration
                               # (duration/dt + 1 rows), one column per joint, optional header
+# Several demonstrations of the skill: a list of such mappings (each with its own kind,
+# start, goal or csv; keys then read demonstration[i]...). One DMP is fitted to all of
+# them (start and goal their means, LWR on their stacked forcing targets); the report
+# adds plots/demonstrations.png with their spread beside the fitted movement.
 
 task:                         # costs of a rollout (paper eq. 4)
   via_points:                 # zero or more; each passes `target` at `time`
@@ -78,5 +82,9 @@ learner:                      # PI² and its variants
                               # the joint's noise permuted within each update (0: none)
 
 seeds: 30                     # runs per method, seeds 0 .. seeds−1 (≥ 1)
+report:                       # optional: settings of the report only (no run depends on them)
+  via_tolerance_mm: 1.0       # a Cartesian via-point missed by more than this (mm, > 0) after
+                              # the last update gets a convergence note in the verdict
+  via_tolerance_joint: 0.01   # the same for joint-space via-points (rad, or m for prismatic)
 output: ../results/template   # optional: results folder; default results/<name> in the
                               # current folder; `run --out` overrides it
