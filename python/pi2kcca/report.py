@@ -55,9 +55,11 @@ def joint_units(config: dict[str, Any], dofs: int) -> list[str]:
 def heading(summary: dict[str, Any]) -> tuple[str, str]:
     """(title, one line saying what was run)."""
     title = summary["name"] or "experiment"
-    line = (f"{count(summary['seeds'], 'seed')} × {count(len(summary['methods']), 'method')}, "
-            f"{count(summary['updates'], 'update')} of {count(summary['rollouts_per_update'], 'rollout')} each, "
-            f"{count(len(summary['via_points']), 'via-point')}. Costs are the noise-free cost of eq. 4.")
+    first, seeds = summary["first_seed"], summary["seeds"]
+    line = (f"{count(seeds, 'seed')} ({first}–{first + seeds - 1}) × {count(len(summary['methods']), 'method')}, "
+            f"{count(summary['updates'], 'update')} of {count(summary['rollouts_per_update'], 'rollout')} each "
+            f"(noise {summary['noise']}), {count(len(summary['via_points']), 'via-point')}. Costs are the "
+            "noise-free cost of eq. 4; every method of one seed uses the same random stream.")
     return title, line
 
 
@@ -71,10 +73,11 @@ def guidance_sentence(summary: dict[str, Any]) -> str:
     numbers = summary["per_method"].get("pi2-kcca")
     if numbers is None:
         return ""
-    modes = numbers["modes"]
-    total = sum(modes.values())
-    return (f"PI²-KCCA recorded in {count(modes['record'], 'update')} and guided {count(modes['guided'], 'update')} "
-            f"of {total} ({count(numbers['runs'], 'run')} × {count(summary['updates'], 'update')}).")
+    g = numbers["guidance"]
+    return (f"PI²-KCCA recorded in {count(g['recorded_updates'], 'update')} and guided "
+            f"{count(g['guided_updates'], 'update')} of {numbers['runs'] * summary['updates']} "
+            f"({count(numbers['runs'], 'run')} × {count(summary['updates'], 'update')}); a PCM was fitted in "
+            f"{g['runs_with_pcm']} of the runs.")
 
 
 def console_lines(summary: dict[str, Any], out: Path) -> list[str]:
