@@ -4,13 +4,14 @@ VENV ?= .venv
 BUILD ?= build/cpp
 JOBS ?= $(shell nproc)
 OUT ?= results/demo
-# The demo is the paper's Experiment 3 (UR5), where PI²-KCCA's recording and guidance act
-# with the paper's thresholds (in the SCARA experiments they hardly ever do), at a size that
-# runs in seconds. The full tables are `make paper`: 30 seeds of each experiment with every
+# The demo is the paper's Experiment 1 (SCARA, one via-point), then its Experiment 3 (UR5),
+# where PI²-KCCA's recording and guidance act with the paper's thresholds (in the SCARA
+# experiments they hardly ever do), each at a size that runs in seconds, each into
+# $(OUT)/<experiment>. The full tables are `make paper`: 30 seeds of each experiment with every
 # method of its config (PI²-KCCA's shuffled control included), in the default regime
 # (configs/*.yaml, results/) and in the paper's (configs/paper/*.yaml: per-step noise, via
 # weight 1e12/m²; results/paper/).
-DEMO_CONFIG ?= configs/ur5_via_one.yaml
+DEMO_CONFIGS ?= configs/scara_via_one.yaml configs/ur5_via_one.yaml
 DEMO_SEEDS ?= 10
 METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
@@ -22,8 +23,10 @@ setup:
 	bash scripts/setup.sh
 
 demo: setup
-	$(VENV)/bin/pi2kcca-cli run $(DEMO_CONFIG) --seeds $(DEMO_SEEDS) --methods $(METHODS) \
-		--workers $(JOBS) --out $(OUT)
+	for config in $(DEMO_CONFIGS); do \
+		$(VENV)/bin/pi2kcca-cli run $$config --seeds $(DEMO_SEEDS) --methods $(METHODS) \
+			--workers $(JOBS) --out $(OUT)/$$(basename $$config .yaml) || exit $$?; \
+	done
 
 paper: setup
 	for config in $(PAPER_CONFIGS); do \

@@ -117,11 +117,15 @@ def test_console_says_how_often_the_guidance_acted(report, capsys):
     assert f"guided {modes.count('guided')} update" in out and f"of {len(modes)} (3 runs × 10 updates)" in out
 
 
-def test_the_demo_runs_a_config_in_which_the_guidance_acts(tmp_path):
+def test_the_demo_runs_the_scara_experiment_and_one_in_which_the_guidance_acts(tmp_path):
     makefile = (CONFIGS.parent / "Makefile").read_text()
-    demo_config = re.search(r"^DEMO_CONFIG \?= (\S+)$", makefile, flags=re.MULTILINE).group(1)
-    out = tmp_path / "demo"
-    assert main(["run", str(CONFIGS.parent / demo_config), "--out", str(out), "--quiet", "--workers", "1",
-                 "--seeds", "3", "--methods", "pi2-kcca"]) == 0
-    guidance = json.loads((out / "summary.json").read_text())["per_method"]["pi2-kcca"]["guidance"]
-    assert guidance["recorded_updates"] > 0 and guidance["guided_updates"] > 0, guidance
+    demo_configs = re.search(r"^DEMO_CONFIGS \?= (.+)$", makefile, flags=re.MULTILINE).group(1).split()
+    assert demo_configs[0] == "configs/scara_via_one.yaml"
+    acted = {}
+    for config in demo_configs:
+        out = tmp_path / Path(config).stem
+        assert main(["run", str(CONFIGS.parent / config), "--out", str(out), "--quiet", "--workers", "1",
+                     "--seeds", "3", "--methods", "pi2-kcca"]) == 0
+        guidance = json.loads((out / "summary.json").read_text())["per_method"]["pi2-kcca"]["guidance"]
+        acted[config] = guidance["recorded_updates"] > 0 and guidance["guided_updates"] > 0
+    assert any(acted.values()), acted
