@@ -178,11 +178,25 @@ void describe_joints(const std::vector<urdf::JointConstSharedPtr>& joints, const
   }
 }
 
+// urdfdom's links own their children by shared_ptr, so the links of a model that form a
+// cycle keep each other alive and are never freed. Clearing every link's child lists when
+// the conversion is done (or has thrown) breaks such cycles; for a tree it changes nothing.
+struct ReleasesLinkCycles {
+  urdf::ModelInterfaceSharedPtr model;
+  ~ReleasesLinkCycles() {
+    for (const auto& entry : model->links_) {
+      entry.second->child_links.clear();
+      entry.second->child_joints.clear();
+    }
+  }
+};
+
 }  // namespace
 
 UrdfChain chain_from_urdf(const std::string& xml, const std::string& base, const std::string& tip,
                           const std::string& source) {
   const urdf::ModelInterfaceSharedPtr model = parse(xml, source);
+  const ReleasesLinkCycles release{model};
   const urdf::LinkConstSharedPtr base_link = base.empty() ? model->getRoot() : model->getLink(base);
   if (!base_link) throw UrdfError(source + ": unknown base link '" + printable(base) + "'");
 
