@@ -57,7 +57,6 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   if (!model)
     throw UrdfError(source + ": not a valid URDF" +
                     (errors.first_error.empty() ? "" : ": " + printable(errors.first_error)));
-  check_model(*model, source);
   return model;
 }
 
@@ -197,6 +196,7 @@ UrdfChain chain_from_urdf(const std::string& xml, const std::string& base, const
                           const std::string& source) {
   const urdf::ModelInterfaceSharedPtr model = parse(xml, source);
   const ReleasesLinkCycles release{model};
+  check_model(*model, source);
   const urdf::LinkConstSharedPtr base_link = base.empty() ? model->getRoot() : model->getLink(base);
   if (!base_link) throw UrdfError(source + ": unknown base link '" + printable(base) + "'");
 
