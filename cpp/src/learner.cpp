@@ -50,16 +50,16 @@ bool adapts_covariance(const LearnerOptions& o) {
 
 class Run {
  public:
-  Run(const Dmp& dmp, const Task& task, const LearnerOptions& options, std::uint64_t seed)
-      : dmp_(dmp),
-        task_(task),
+  Run(const Movement& movement, const LearnerOptions& options, std::uint64_t seed)
+      : movement_(movement),
+        task_(movement.task()),
         o_(options),
         rng_(seed),
-        grid_(dmp.grid(options.dt, options.n_steps)),
-        dofs_(dmp.n_dofs()),
-        basis_(dmp.n_basis()),
-        exploration_(per_dof(options.sigma, dmp.n_dofs()), dmp.n_basis()),
-        theta_(dmp.weights().transpose()),
+        grid_(movement.grid(options.dt, options.n_steps)),
+        dofs_(movement.n_dofs()),
+        basis_(movement.n_basis()),
+        exploration_(per_dof(options.sigma, movement.n_dofs()), movement.n_basis()),
+        theta_(movement.weights().transpose()),
         gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
     if (const Guidance g = o_.effective_guidance(); g != Guidance::none) {
       KccaGuidanceOptions k = o_.kcca;
@@ -73,7 +73,7 @@ class Run {
     } else {
       paths_.assign(dofs_, Eigen::VectorXd::Zero(basis_));
     }
-    task_.check(dofs_, grid_);
+    movement_.check(grid_);
   }
 
   History execute() {
@@ -99,15 +99,15 @@ class Run {
     }
     if (guidance_) h.dependence = guidance_->dependence();
     h.grid = grid_;
-    dmp_.rollout_batch(grid_, theta_, h.final_trajectory);
+    movement_.joint_rollout(grid_, theta_, h.final_trajectory);
     return h;
   }
 
  private:
   // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
   void record_mean(History& h, int u) {
-    dmp_.rollout_batch(grid_, theta_, mean_.trajectories);
-    task_.evaluate(mean_.trajectories, grid_, dmp_.goal(), mean_.costs);
+    movement_.joint_rollout(grid_, theta_, mean_.trajectories);
+    movement_.trajectory_costs(grid_, mean_.trajectories, mean_.costs);
     // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
     const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
     mean_.costs.terms(0, control_term) =
@@ -166,16 +166,13 @@ class Run {
       for (int r = 0; r < r_fresh; ++r)
         w.mixture.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) =
             w.projections.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) + theta_mixture;
-      // Only the costs of the rollouts are needed: stream them, store no trajectory.
-      Task::CostStream costs(task_, r_fresh, dofs_, grid_, dmp_.goal(), w.costs);
-      dmp_.stream_mixture(grid_, w.mixture, [&](int n, const double* p, const double* v, const double* a) {
-        costs.step(n, p, v, a);
-      });
     } else {
       sample_per_step(u, r_fresh, log);
-      dmp_.rollout_mixture(grid_, w.mixture, w.trajectories);
-      task_.evaluate(w.trajectories, grid_, dmp_.goal(), w.costs);
     }
+    // The one dispatch of an update: the movement turns the batch's mixtures into costs.
+    notes_.clear();
+    movement_.evaluate(grid_, w.mixture, w.costs, notes_);
+    for (const std::string& note : notes_) log.push_back("update " + std::to_string(u) + ": " + note);
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);
     compute_coefficients(r_total);
@@ -381,7 +378,7 @@ class Run {
 
   Exploration& explorer() { return coupled_ ? static_cast<Exploration&>(*coupled_) : exploration_; }
 
-  const Dmp& dmp_;
+  const Movement& movement_;
   const Task& task_;
   const LearnerOptions& o_;
   std::mt19937_64 rng_;
@@ -395,18 +392,23 @@ class Run {
   Eigen::VectorXd gg_;     // gᵀg per step
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
+  std::vector<std::string> notes_;  // the movement's notes on one batch
   std::optional<KccaGuidance> guidance_;  // with guidance (pi2-kcca*, or the guidance option)
 };
 
 }  // namespace
 
 Learner::Learner(Dmp dmp, Task task, LearnerOptions options)
-    : dmp_(std::move(dmp)), task_(std::move(task)), options_(std::move(options)) {
-  options_.validate(dmp_.n_dofs());
+    : Learner(std::make_shared<const JointMovement>(std::move(dmp), std::move(task)), std::move(options)) {}
+
+Learner::Learner(std::shared_ptr<const Movement> movement, LearnerOptions options)
+    : movement_(std::move(movement)), options_(std::move(options)) {
+  if (!movement_) throw InvalidArgument("the learner needs a movement");
+  options_.validate(movement_->n_dofs());
 }
 
 History Learner::run(std::uint64_t seed) const {
-  History h = Run(dmp_, task_, options_, seed).execute();
+  History h = Run(*movement_, options_, seed).execute();
   h.seed = seed;
   return h;
 }

@@ -3,6 +3,7 @@
 // a whole learning run in C++; the History holds everything a report needs.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "pi2kcca/evolution_path.hpp"
 #include "pi2kcca/exploration.hpp"
 #include "pi2kcca/guidance.hpp"
+#include "pi2kcca/movement.hpp"
 #include "pi2kcca/task.hpp"
 
 namespace pi2kcca {
@@ -92,24 +94,25 @@ struct History {
   std::vector<DependenceCheck> dependence;  ///< PI²-KCCA: the dependence diagnostic of every PCM fit
   std::vector<std::string> log;       ///< notable events (e.g. a guidance fallback and why)
   PhaseGrid grid;                     ///< the time grid of every rollout
-  TrajectoryBatch final_trajectory;   ///< noise-free rollout of the final weights
+  TrajectoryBatch final_trajectory;   ///< noise-free rollout of the final weights (joints)
 };
 
-/// Learns the weights of `dmp` for `task`. Immutable: run() may be called from several
-/// threads; each run owns its random generator, seeded by `seed` alone.
+/// Learns the weights of a movement (movement.hpp) for its task. Immutable: run() may be
+/// called from several threads; each run owns its random generator, seeded by `seed` alone.
 class Learner {
  public:
+  /// Learns a joint-space DMP's weights for a task on its joints (a JointMovement).
   Learner(Dmp dmp, Task task, LearnerOptions options);
-  const Dmp& dmp() const { return dmp_; }
-  const Task& task() const { return task_; }
+  /// Learns any movement's weights, e.g. a task-space pose DMP followed by IK.
+  Learner(std::shared_ptr<const Movement> movement, LearnerOptions options);
+  const Movement& movement() const { return *movement_; }
   const LearnerOptions& options() const { return options_; }
 
   /// A whole run; the same seed gives a bit-identical History.
   History run(std::uint64_t seed) const;
 
  private:
-  Dmp dmp_;
-  Task task_;
+  std::shared_ptr<const Movement> movement_;
   LearnerOptions options_;
 };
 

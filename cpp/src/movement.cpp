@@ -1,0 +1,24 @@
+// The joint-space movement: a DMP's rollouts scored by the task on their joints.
+#include "pi2kcca/movement.hpp"
+
+namespace pi2kcca {
+
+void JointMovement::evaluate(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                             CostBatch& out, std::vector<std::string>&) const {
+  // Only the costs are needed: stream the rollouts into the costs, store no trajectory.
+  const int rollouts = static_cast<int>(mixture.rows() / dmp_.n_dofs());
+  Task::CostStream costs(task_, rollouts, dmp_.n_dofs(), grid, dmp_.goal(), out);
+  dmp_.stream_mixture(grid, mixture, [&](int n, const double* p, const double* v, const double* a) {
+    costs.step(n, p, v, a);
+  });
+}
+
+void JointMovement::joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out) const {
+  dmp_.rollout_batch(grid, theta, out);
+}
+
+void JointMovement::trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const {
+  task_.evaluate(joints, grid, dmp_.goal(), out);
+}
+
+}  // namespace pi2kcca
