@@ -8,6 +8,7 @@
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/learner.hpp"
 #include "pi2kcca/robot.hpp"
+#include "pi2kcca/task_space_movement.hpp"
 
 namespace py = pybind11;
 
@@ -156,6 +157,17 @@ py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& mats, Eigen::Index
   return out;
 }
 
+// The learner's movement: a joint-space Dmp with its Task, or a TaskSpaceMovement alone.
+std::shared_ptr<const Movement> to_movement(const py::object& dmp, const py::object& task) {
+  if (py::isinstance<TaskSpaceMovement>(dmp)) {
+    if (!task.is_none()) throw InvalidArgument("task must be None for a TaskSpaceMovement (it holds its task)");
+    return std::make_shared<const TaskSpaceMovement>(dmp.cast<const TaskSpaceMovement&>());
+  }
+  if (!py::isinstance<Dmp>(dmp)) throw InvalidArgument("dmp must be a Dmp or a TaskSpaceMovement");
+  if (!py::isinstance<Task>(task)) throw InvalidArgument("task must be a Task for a joint-space Dmp");
+  return std::make_shared<const JointMovement>(dmp.cast<const Dmp&>(), task.cast<const Task&>());
+}
+
 }  // namespace
 
 void bind_learner(py::module_& m) {
@@ -244,7 +256,7 @@ void bind_learner(py::module_& m) {
                       "PI2 / PI2-CMA / PI^BB / PI2-KCCA / pi2-coupled / pi2-block learner of a DMP's weights\n"
                       "for a task. run(seed)\n"
                       "executes a whole run in C++ with the GIL released.")
-      .def(py::init([](const Dmp& dmp, const Task& task, const std::string& method, int rollouts,
+      .def(py::init([](const py::object& dmp, const py::object& task, const std::string& method, int rollouts,
                        int updates, double dt, std::optional<int> n_steps, const py::object& sigma,
                        const std::string& noise, double h, const std::string& covariance,
                        double decay, int reuse, const py::object& cma, const py::object& kcca,
@@ -265,14 +277,15 @@ void bind_learner(py::module_& m) {
              o.guidance = parse_guidance(guidance);
              o.kcca = to_kcca(kcca, o);
              o.coupling = to_coupling(coupling, o.method);
-             return Learner(dmp, task, o);
+             return Learner(to_movement(dmp, task), o);
            }),
-           py::arg("dmp"), py::arg("task"), py::arg("method") = "pi2-cma", py::arg("rollouts") = 10,
+           py::arg("dmp"), py::arg("task") = py::none(), py::arg("method") = "pi2-cma", py::arg("rollouts") = 10,
            py::arg("updates") = 100, py::arg("dt") = 0.001, py::arg("n_steps") = py::none(),
            py::arg("sigma") = 10.0, py::arg("noise") = "per_rollout", py::arg("h") = 10.0,
            py::arg("covariance") = "default", py::arg("decay") = 0.99, py::arg("reuse") = 0,
            py::arg("cma") = py::none(), py::arg("kcca") = py::none(), py::arg("coupling") = py::none(),
            py::arg("guidance") = "none",
+           "dmp: a Dmp with its Task, or a TaskSpaceMovement (task None: it has its own);\n"
            "method: pi2 | pi2-cma | pi2bb | pi2-kcca | pi2-kcca-shuffled | pi2-coupled | pi2-block;\n"
            "sigma: initial exploration std (scalar or per DOF); noise: per_rollout | per_step;\n"
            "covariance: default | decay | adapt; cma: dict with learning_rate, min_relative_eigenvalue,\n"

@@ -6,6 +6,7 @@ namespace pi2kcca::bindings {
 void bind_errors(pybind11::module_& m);
 void bind_dmp(pybind11::module_& m);
 void bind_pose_dmp(pybind11::module_& m);
+void bind_task_space(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
 void bind_learner(pybind11::module_& m);
 void bind_pi2(pybind11::module_& m);

@@ -7,6 +7,7 @@ PYBIND11_MODULE(_core, m) {
   pi2kcca::bindings::bind_dmp(m);
   pi2kcca::bindings::bind_pose_dmp(m);
   pi2kcca::bindings::bind_robot(m);
+  pi2kcca::bindings::bind_task_space(m);
   pi2kcca::bindings::bind_learner(m);
   pi2kcca::bindings::bind_pi2(m);
   pi2kcca::bindings::bind_kcca(m);

@@ -99,14 +99,17 @@ class Run {
     }
     if (guidance_) h.dependence = guidance_->dependence();
     h.grid = grid_;
-    movement_.joint_rollout(grid_, theta_, h.final_trajectory);
+    notes_.clear();  // the notes of this rollout were logged with the last update
+    movement_.joint_rollout(grid_, theta_, h.final_trajectory, notes_);
     return h;
   }
 
  private:
   // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
   void record_mean(History& h, int u) {
-    movement_.joint_rollout(grid_, theta_, mean_.trajectories);
+    notes_.clear();
+    movement_.joint_rollout(grid_, theta_, mean_.trajectories, notes_);
+    log_notes(u, h.log);
     movement_.trajectory_costs(grid_, mean_.trajectories, mean_.costs);
     // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
     const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
@@ -137,6 +140,11 @@ class Run {
     const std::optional<PseudoCovariance>& pcm = guidance_->pcm();
     h.pcm.push_back(pcm ? pcm->matrix : Eigen::MatrixXd());
     if (pcm) h.correlations.row(u - 1) = pcm->heldout_correlations().transpose();
+  }
+
+  // The movement's notes on update u's rollouts.
+  void log_notes(int u, std::vector<std::string>& log) const {
+    for (const std::string& note : notes_) log.push_back("update " + std::to_string(u) + ": " + note);
   }
 
   void check_finite(const Eigen::MatrixXd& terms, int u, const std::string& what) const {
@@ -172,7 +180,7 @@ class Run {
     // The one dispatch of an update: the movement turns the batch's mixtures into costs.
     notes_.clear();
     movement_.evaluate(grid_, w.mixture, w.costs, notes_);
-    for (const std::string& note : notes_) log.push_back("update " + std::to_string(u) + ": " + note);
+    log_notes(u, log);
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);
     compute_coefficients(r_total);

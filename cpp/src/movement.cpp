@@ -13,7 +13,8 @@ void JointMovement::evaluate(const PhaseGrid& grid, const Eigen::Ref<const Eigen
   });
 }
 
-void JointMovement::joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out) const {
+void JointMovement::joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
+                                  std::vector<std::string>&) const {
   dmp_.rollout_batch(grid, theta, out);
 }
 

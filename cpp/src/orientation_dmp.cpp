@@ -68,22 +68,36 @@ OrientationBatch OrientationDmp::rollout(const PhaseGrid& grid) const {
   return out;
 }
 
-void OrientationDmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
-                                   OrientationBatch& out) const {
+void OrientationDmp::check_grid(const PhaseGrid& grid) const {
   if (grid.n_basis() != n_basis() || grid.tau != tau_)
     throw InvalidArgument("grid was made for tau = " + std::to_string(grid.tau) + " and " +
                           std::to_string(grid.n_basis()) + " basis functions, the DMP has tau = " +
                           std::to_string(tau_) + " and " + std::to_string(n_basis()));
+}
+
+void OrientationDmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
+                                   OrientationBatch& out) const {
+  check_grid(grid);
   if (weights.rows() != n_basis() || weights.cols() == 0 || weights.cols() % 3 != 0)
     throw InvalidArgument("weights have shape (" + std::to_string(weights.rows()) + ", " +
                           std::to_string(weights.cols()) + "), expected (" +
                           std::to_string(n_basis()) + ", R·3)");
   require_finite(weights, "weights");
-  const int rollouts = static_cast<int>(weights.cols() / 3);
+  // Σψw/Σψ of every axis and step, one product for the whole grid.
+  rollout_mixture(grid, weights.transpose() * grid.basis_t, out);
+}
+
+void OrientationDmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                                     OrientationBatch& out) const {
+  check_grid(grid);
+  if (mixture.cols() != grid.n_steps() || mixture.rows() == 0 || mixture.rows() % 3 != 0)
+    throw InvalidArgument("mixture has shape (" + std::to_string(mixture.rows()) + ", " +
+                          std::to_string(mixture.cols()) + "), expected (R·3, " + std::to_string(grid.n_steps()) +
+                          ")");
+  require_finite(mixture, "mixture");
+  const int rollouts = static_cast<int>(mixture.rows() / 3);
   const int steps = grid.n_steps();
   out.resize(rollouts, steps);
-  // Σψw/Σψ of every axis and step, one product for the whole grid.
-  const Eigen::MatrixXd mixture = weights.transpose() * grid.basis_t;  // 3R × steps
   const Eigen::Vector3d scale = forcing_scale();
   const double az = options_.alpha_z, bz = options_.beta_z, inv_tau = 1.0 / tau_;
   for (int r = 0; r < rollouts; ++r) {

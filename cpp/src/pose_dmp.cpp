@@ -69,4 +69,19 @@ void PoseDmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen:
   orientation_.rollout_batch(grid, orientation, out.orientation);
 }
 
+void PoseDmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                              PoseBatch& out) const {
+  if (mixture.rows() == 0 || mixture.rows() % n_dofs != 0)
+    throw InvalidArgument("mixture has " + std::to_string(mixture.rows()) + " rows, expected R·6");
+  const Eigen::Index rollouts = mixture.rows() / n_dofs;
+  // Split each rollout's six rows into the two parts' (3R) × steps layouts.
+  Eigen::MatrixXd position(3 * rollouts, mixture.cols()), orientation(3 * rollouts, mixture.cols());
+  for (Eigen::Index r = 0; r < rollouts; ++r) {
+    position.middleRows(3 * r, 3) = mixture.middleRows(n_dofs * r, 3);
+    orientation.middleRows(3 * r, 3) = mixture.middleRows(n_dofs * r + 3, 3);
+  }
+  position_.rollout_mixture(grid, position, out.position);
+  orientation_.rollout_mixture(grid, orientation, out.orientation);
+}
+
 }  // namespace pi2kcca

@@ -9,9 +9,9 @@
 
 namespace pi2kcca {
 
-TrajectoryBatch joints_along_poses(const Robot& robot, const Eigen::MatrixXd& positions,
-                                   const Eigen::MatrixXd& quaternions, double dt,
-                                   const Eigen::VectorXd& seed, const IkOptions& options) {
+PoseFollowing follow_poses(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                           const Eigen::Ref<const Eigen::MatrixXd>& quaternions, double dt,
+                           const Eigen::VectorXd& seed, const IkOptions& options) {
   require_shape(positions, 3, -1, "positions");
   require_finite(positions, "positions");
   require_shape(quaternions, 4, positions.cols(), "quaternions");
@@ -19,8 +19,8 @@ TrajectoryBatch joints_along_poses(const Robot& robot, const Eigen::MatrixXd& po
   if (positions.cols() < 2) throw InvalidArgument("a pose trajectory needs at least 2 steps");
   const Eigen::MatrixXd q = continuous_quaternions(quaternions, "quaternions");
   const Eigen::Index steps = positions.cols();
-  TrajectoryBatch out;
-  out.resize(1, robot.n_joints(), static_cast<int>(steps));
+  PoseFollowing out;
+  out.joints.resize(1, robot.n_joints(), static_cast<int>(steps));
   Eigen::VectorXd previous = seed;
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
   for (Eigen::Index n = 0; n < steps; ++n) {
@@ -29,17 +29,27 @@ TrajectoryBatch joints_along_poses(const Robot& robot, const Eigen::MatrixXd& po
     try {
       previous = robot.ik_pose(pose, previous, options);
     } catch (const IkError& e) {
-      std::ostringstream where;
-      where << "pose step " << n << " of " << steps << " (t = " << static_cast<double>(n) * dt
-            << " s, position " << positions.col(n).transpose() << ", quaternion xyzw "
-            << q.col(n).transpose() << ") is unreachable: " << e.what();
-      throw IkError(where.str());
+      if (out.unreachable_steps++ == 0) {
+        std::ostringstream where;
+        where << "pose step " << n << " of " << steps << " (t = " << static_cast<double>(n) * dt
+              << " s, position " << positions.col(n).transpose() << ", quaternion xyzw "
+              << q.col(n).transpose() << ") is unreachable: " << e.what();
+        out.first_unreachable = where.str();
+      }
     }
-    out.position.col(n) = previous;
+    out.joints.position.col(n) = previous;
   }
-  out.velocity = finite_difference(out.position, dt);
-  out.acceleration = finite_difference(out.velocity, dt);
+  out.joints.velocity = finite_difference(out.joints.position, dt);
+  out.joints.acceleration = finite_difference(out.joints.velocity, dt);
   return out;
+}
+
+TrajectoryBatch joints_along_poses(const Robot& robot, const Eigen::MatrixXd& positions,
+                                   const Eigen::MatrixXd& quaternions, double dt,
+                                   const Eigen::VectorXd& seed, const IkOptions& options) {
+  PoseFollowing followed = follow_poses(robot, positions, quaternions, dt, seed, options);
+  if (followed.unreachable_steps > 0) throw IkError(followed.first_unreachable);
+  return std::move(followed.joints);
 }
 
 }  // namespace pi2kcca

@@ -25,7 +25,7 @@ from pydantic import field_validator
 from .config_errors import ConfigError, format_pydantic_error
 from .config_limits import (MAX_BASIS, MAX_CONFIG_BYTES, MAX_KCCA_SAMPLES, MAX_SEEDS, MAX_STEPS, MAX_YAML_DEPTH,
                             CostWeight, Eigenvalue, Gain, Joints, PositiveCostWeight,
-                            PositiveFloat, Sigma, Vector3)
+                            PositiveFloat, Quaternion, Sigma, Vector3)
 
 METHODS = ("pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block")
 Method = Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block"]
@@ -67,6 +67,9 @@ class DmpConfig(Strict):
     phase_end: float = Field(0.01, gt=0, lt=1)
     forcing_scaling: Literal["goal_minus_start", "none"] = "goal_minus_start"
     fit_method: Literal["lwr", "least_squares"] = "lwr"
+    # joint: a DMP of the joints; task: a pose DMP of the tool (position + orientation),
+    # followed by IK per step (docs/design.md §2, "learning in task space").
+    space: Literal["joint", "task"] = "joint"
 
 
 class PointConfig(Strict):
@@ -105,6 +108,10 @@ class ViaPointConfig(Strict):
     space: Literal["joint", "cartesian"] = "cartesian"
     target: Joints
     weight: PositiveCostWeight
+    # A via pose (dmp.space task, space cartesian): the tool's orientation (x, y, z, w) at
+    # `time`, with its weight per rad² of the relative rotation's angle.
+    orientation: Optional[Quaternion] = None
+    orientation_weight: Optional[PositiveCostWeight] = None
 
 
 class TaskConfig(Strict):
@@ -332,7 +339,12 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
     elif not euler_is_stable(dmp.alpha_z, dmp.beta_z or dmp.alpha_z / 4, dmp.dt / dmp.duration):
         problems.append(("dmp.alpha_z", f"{dmp.alpha_z:g} is too stiff for dt/duration = "
                                         f"{dmp.dt / dmp.duration:.3g}: the integration would diverge"))
+    if dmp.space == "task" and config.robot is None:
+        problems.append(("dmp.space", "task needs a robot (key robot) for its IK"))
+    if dmp.space == "task" and isinstance(config.demonstration, list):
+        problems.append(("demonstration", "dmp.space task takes one demonstration, not a list"))
     for i, via in enumerate(task.via_points):
+        problems += _orientation_problems(via, dmp.space, f"task.via_points[{i}]")
         if not 0 < via.time <= dmp.duration:
             problems.append((f"task.via_points[{i}].time",
                              f"must be within (0, duration] = (0, {dmp.duration:g}] s, got {via.time:g}"))
@@ -357,6 +369,21 @@ def check_relations(config: ExperimentConfig) -> list[tuple[str, str]]:
         problems.append(("learner.cma.evolution_path.learning_rate",
                          "plus learner.cma.learning_rate must not exceed 1"))
     return problems
+
+
+def _orientation_problems(via: ViaPointConfig, space: str, where: str) -> list[tuple[str, str]]:
+    """A via pose's orientation: task space and a Cartesian via-point only, with its weight."""
+    if via.orientation is None:
+        return [(f"{where}.orientation_weight", "only allowed with orientation")] if via.orientation_weight else []
+    if space != "task":
+        return [(f"{where}.orientation", "needs dmp.space: task (a via pose is learned in task space)")]
+    if via.space != "cartesian":
+        return [(f"{where}.orientation", "needs space: cartesian")]
+    if not any(via.orientation):
+        return [(f"{where}.orientation", "must not be the zero quaternion")]
+    if via.orientation_weight is None:
+        return [(f"{where}.orientation_weight", "required with orientation")]
+    return []
 
 
 def euler_is_stable(alpha_z: float, beta_z: float, dt_over_tau: float) -> bool:

@@ -38,6 +38,9 @@ class Experiment:
     # Every demonstration when the config gives several (N, steps, dofs); `demonstration`
     # is then their mean.
     demonstrations: Optional[np.ndarray] = None
+    # dmp.space task: the TaskSpaceMovement the learners learn (`dmp` is then its PoseDmp,
+    # `task` its joint-space costs).
+    movement: Optional[Any] = None
 
     @property
     def time(self) -> np.ndarray:
@@ -46,6 +49,16 @@ class Experiment:
     def tool_path(self, positions: np.ndarray) -> Optional[np.ndarray]:
         """Tool point (steps, 3) along joint positions (steps, dofs); None without robot."""
         return None if self.robot is None else np.asarray(self.robot.fk_batch(positions))
+
+    def fitted_joints(self) -> np.ndarray:
+        """The fitted DMP's movement in joints (steps, dofs): its rollout, or in task space
+        the joints that follow the pose DMP's rollout by IK."""
+        dt = self.config.dmp.dt
+        if self.movement is None:
+            return self.dmp.rollout(dt)["position"]
+        poses = self.dmp.rollout(dt)
+        return _core.joints_along_poses(self.robot, poses["position"], poses["quaternion"], dt,
+                                        self.demonstration[0], _core.IkOptions(random_restarts=0))["position"]
 
     def learner(self, method: str) -> Any:
         settings = self.config.learner
@@ -57,8 +70,9 @@ class Experiment:
             extra["kcca"] = settings.kcca.model_dump()
         if method == "pi2-coupled":
             extra["coupling"] = settings.coupling.model_dump()
+        learned = (self.dmp, self.task) if self.movement is None else (self.movement, None)
         return _core.Learner(
-            self.dmp, self.task, method=method, rollouts=settings.rollouts,
+            *learned, method=method, rollouts=settings.rollouts,
             updates=settings.updates, dt=self.config.dmp.dt, sigma=sigma, noise=settings.noise,
             h=settings.h, covariance=settings.covariance, decay=settings.decay,
             reuse=settings.reuse, cma=settings.cma.model_dump(), **extra)
@@ -70,11 +84,14 @@ def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Ex
     source = Path(source)
     robot = _build_robot(config, source)
     demos = build_demonstrations(config, robot, source)
-    _check_sizes(config, *demos[0].shape, robot, source)
+    _check_sizes(config, demos[0].shape[0], _POSE_DOFS if config.dmp.space == "task" else demos[0].shape[1],
+                 demos[0].shape[1], robot, source)
     options = _core.DmpOptions(
         n_basis=config.dmp.n_basis, alpha_z=config.dmp.alpha_z, beta_z=config.dmp.beta_z,
         phase_end=config.dmp.phase_end, forcing_scaling=config.dmp.forcing_scaling,
         fit_method=config.dmp.fit_method)
+    if config.dmp.space == "task":
+        return _build_task_space(config, source, robot, demos[0], options)
     if len(demos) == 1:
         demonstration, several = demos[0], None
         dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit(demonstration, config.dmp.dt, options=options))
@@ -84,10 +101,39 @@ def build(config: ExperimentConfig, source: Union[Path, str] = "<config>") -> Ex
         demonstration = several.mean(axis=0)
         dmp = _core_call(source, "dmp", lambda: _core.Dmp.fit_demonstrations(demos, config.dmp.dt, options=options))
     task = _core_call(source, "task", lambda: _build_task(config, robot))
-    experiment = Experiment(config, source, robot, demonstration, dmp, task, several)
-    for method in config.learner.methods:
-        _core_call(source, "learner", lambda: experiment.learner(method))
+    return _checked(Experiment(config, source, robot, demonstration, dmp, task, several))
+
+
+def _checked(experiment: Experiment) -> Experiment:
+    """The experiment, once every method's learner accepts it."""
+    for method in experiment.config.learner.methods:
+        _core_call(experiment.source, "learner", lambda: experiment.learner(method))
     return experiment
+
+
+# Rows of a pose DMP's weights: 3 position axes, 3 rotation axes.
+_POSE_DOFS = 6
+
+
+def _build_task_space(config: ExperimentConfig, source: Path, robot: Any, demonstration: np.ndarray,
+                      options: Any) -> Experiment:
+    """dmp.space task: the pose DMP is fitted to the demonstration's tool poses (FK of its
+    joints); the learners learn it through IK per step from the demonstration's first
+    joints, with the terminal cost against its last joints and the via-points that give an
+    orientation as via poses (docs/design.md §2)."""
+    from scipy.spatial.transform import Rotation
+
+    dt = config.dmp.dt
+    frames = np.asarray(robot.fk_frame_batch(demonstration))
+    quaternions = Rotation.from_matrix(frames[:, :3, :3]).as_quat()  # x, y, z, w
+    dmp = _core_call(source, "dmp", lambda: _core.PoseDmp.fit(frames[:, :3, 3], quaternions, dt, options=options))
+    task = _core_call(source, "task", lambda: _build_task(config, robot))
+    via_poses = [_core.ViaPose(time=v.time, position=v.target, orientation=v.orientation, weight=v.weight,
+                               orientation_weight=v.orientation_weight)
+                 for v in config.task.via_points if v.orientation is not None]
+    movement = _core_call(source, "task", lambda: _core.TaskSpaceMovement(
+        dmp, robot, task, via_poses, demonstration[0], demonstration[-1]))
+    return _checked(Experiment(config, source, robot, demonstration, dmp, task, movement=movement))
 
 
 def _build_robot(config: ExperimentConfig, source: Path) -> Optional[Any]:
@@ -99,8 +145,9 @@ def _build_robot(config: ExperimentConfig, source: Path) -> Optional[Any]:
 
 def _build_task(config: ExperimentConfig, robot: Optional[Any]) -> Any:
     task = config.task
+    # Via poses (with an orientation) belong to the TaskSpaceMovement, not to the joint-space task.
     via_points = [_core.ViaPoint(time=v.time, target=v.target, space=v.space, weight=v.weight)
-                  for v in task.via_points]
+                  for v in task.via_points if v.orientation is None]
     return _core.Task(
         via_points=via_points, robot=robot, acceleration_weight=task.acceleration_weight,
         goal_weight=task.goal_weight, goal_velocity_weight=task.goal_velocity_weight,
@@ -116,13 +163,14 @@ def _core_call(source: Path, key: str, make: Any) -> Any:
         raise ConfigError(source, key, str(exc)) from None
 
 
-def _check_sizes(config: ExperimentConfig, demonstration_steps: int, dofs: int, robot: Optional[Any],
-                 source: Path) -> None:
-    """Sizes that depend on the number of DOFs of the demonstration."""
-    if robot is not None and robot.n_joints != dofs:
-        raise ConfigError(source, "demonstration", f"has {dofs} joints, the robot {robot.n_joints}")
+def _check_sizes(config: ExperimentConfig, demonstration_steps: int, dofs: int, joints: int,
+                 robot: Optional[Any], source: Path) -> None:
+    """Sizes that depend on the number of DOFs learned (the joints, or a pose DMP's 6) and
+    of the demonstration's joints."""
+    if robot is not None and robot.n_joints != joints:
+        raise ConfigError(source, "demonstration", f"has {joints} joints, the robot {robot.n_joints}")
     for i, via in enumerate(config.task.via_points):
-        expected = 3 if via.space == "cartesian" else dofs
+        expected = 3 if via.space == "cartesian" else joints
         if len(via.target) != expected:
             raise ConfigError(source, f"task.via_points[{i}].target",
                               f"needs {expected} values for space {via.space}, has {len(via.target)}")
@@ -207,7 +255,7 @@ def open_results(experiment: Experiment, out: Path) -> list[tuple[str, int]]:
     if not (out / run_store.DEMONSTRATION_FILE).is_file():
         run_store.save_demonstration(out, experiment.time, experiment.demonstration,
                                      experiment.tool_path(experiment.demonstration), experiment.demonstrations,
-                                     experiment.dmp.rollout(config.dmp.dt)["position"])
+                                     experiment.fitted_joints())
     return pending_runs(config, out)
 
 

@@ -36,8 +36,10 @@ class Movement {
   /// `notes`, one line each.
   virtual void evaluate(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture, CostBatch& out,
                         std::vector<std::string>& notes) const = 0;
-  /// The joint trajectory of one rollout of weights θ (K × D, constant along the movement).
-  virtual void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out) const = 0;
+  /// The joint trajectory of one rollout of weights θ (K × D, constant along the movement);
+  /// notes as for evaluate.
+  virtual void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
+                             std::vector<std::string>& notes) const = 0;
   /// State costs of a joint_rollout's trajectory, as evaluate gives them.
   virtual void trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const = 0;
 };
@@ -56,7 +58,8 @@ class JointMovement final : public Movement {
   void check(const PhaseGrid& grid) const override { task_.check(dmp_.n_dofs(), grid); }
   void evaluate(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture, CostBatch& out,
                 std::vector<std::string>& notes) const override;
-  void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out) const override;
+  void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
+                     std::vector<std::string>& notes) const override;
   void trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const override;
 
  private:

@@ -62,8 +62,15 @@ class OrientationDmp {
   /// layout of Dmp::rollout_batch), into `out` (its storage reused).
   void rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                      OrientationBatch& out) const;
+  /// Rolls out R rollouts whose forcing mixture Σψw/Σψ is given per step, (3R) × steps
+  /// (row 3r + a: axis a of rollout r), as Dmp::rollout_mixture; rollout_batch is the
+  /// case of constant weights.
+  void rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                       OrientationBatch& out) const;
 
  private:
+  void check_grid(const PhaseGrid& grid) const;
+
   DmpOptions options_;
   BasisFunctions basis_;
   Eigen::Quaterniond start_, goal_;

@@ -48,6 +48,10 @@ class PoseDmp {
   /// weights, the layout of Dmp::rollout_batch for 6 DOFs).
   void rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                      PoseBatch& out) const;
+  /// Rolls out R rollouts whose forcing mixture is given per step, (6R) × steps (row 6r + d:
+  /// row d of rollout r's weights), as Dmp::rollout_mixture: what a learner forms.
+  void rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
+                       PoseBatch& out) const;
 
  private:
   Dmp position_;

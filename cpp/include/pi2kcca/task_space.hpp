@@ -3,6 +3,7 @@
 // joint trajectory through the robot's inverse kinematics, solved step by step from the
 // previous step's joints, so the arm follows one IK branch.
 #include <Eigen/Core>
+#include <string>
 
 #include "pi2kcca/dmp.hpp"
 #include "pi2kcca/robot.hpp"
@@ -19,5 +20,19 @@ namespace pi2kcca {
 TrajectoryBatch joints_along_poses(const Robot& robot, const Eigen::MatrixXd& positions,
                                    const Eigen::MatrixXd& quaternions, double dt,
                                    const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+/// What the arm does along poses it may not all reach: the joints of every step, where an
+/// unreachable step holds the previous step's joints (step 0: the seed) and the next step
+/// is solved from them again.
+struct PoseFollowing {
+  TrajectoryBatch joints;        ///< one rollout; velocities, accelerations by finite differences
+  int unreachable_steps = 0;     ///< steps held
+  std::string first_unreachable; ///< the first held step (index, time, pose, IK's reason); empty if none
+};
+
+/// joints_along_poses that holds the joints at unreachable steps instead of throwing.
+PoseFollowing follow_poses(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                           const Eigen::Ref<const Eigen::MatrixXd>& quaternions, double dt,
+                           const Eigen::VectorXd& seed, const IkOptions& options = {});
 
 }  // namespace pi2kcca
