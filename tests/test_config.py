@@ -33,7 +33,7 @@ def test_validate_command_accepts_shipped_configs(name, capsys):
 
 def test_ur5_start_and_goal_joints_reach_the_paper_points():
     experiment = build(load_config(CONFIGS / "ur5_via_one.yaml").with_overrides(methods=["pi2"]))
-    tool = experiment.tool_path(experiment.demonstration[[0, -1]])
+    tool = experiment.tool_path(experiment.demonstration[[0, -1]])["tool"]
     np.testing.assert_allclose(tool, [[0.08388, -0.17509, 0.60131], [0.09123, -0.63098, -0.29622]], atol=1e-6)
 
 

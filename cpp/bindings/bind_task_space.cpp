@@ -41,10 +41,10 @@ void bind_task_space(py::module_& m) {
       "A pose DMP learned in task space: each rollout's tool poses become joints by IK per step\n"
       "(warm-started from the previous step), scored by `task`'s joint-space costs on those\n"
       "joints (terminal cost against joint_goal) plus the via poses on the tool frame by FK.\n"
-      "Where a rollout leaves the robot's reach, the arm holds its last reachable joints (and\n"
-      "resumes when the poses come back into reach); the costs are those of that joint\n"
-      "trajectory, and a line in History.log names the rollout and its first unreachable\n"
-      "step. Pass it to Learner in place of a Dmp (task=None).")
+      "Where a rollout leaves the robot's reach, the arm stops there and holds its last\n"
+      "reachable joints to the end; the costs are those of that joint trajectory, and a line\n"
+      "in History.log names the rollout and its first unreachable step. Pass it to Learner in\n"
+      "place of a Dmp (task=None).")
       .def(py::init([](const PoseDmp& dmp, const Robot& robot, const Task& task, std::vector<ViaPose> via_poses,
                        const py::object& ik_seed, const py::object& joint_goal, std::optional<IkOptions> ik) {
              return TaskSpaceMovement(dmp, robot, task, std::move(via_poses),

@@ -29,13 +29,15 @@ PoseFollowing follow_poses(const Robot& robot, const Eigen::Ref<const Eigen::Mat
     try {
       previous = robot.ik_pose(pose, previous, options);
     } catch (const IkError& e) {
-      if (out.unreachable_steps++ == 0) {
-        std::ostringstream where;
-        where << "pose step " << n << " of " << steps << " (t = " << static_cast<double>(n) * dt
-              << " s, position " << positions.col(n).transpose() << ", quaternion xyzw "
-              << q.col(n).transpose() << ") is unreachable: " << e.what();
-        out.first_unreachable = where.str();
-      }
+      std::ostringstream where;
+      where << "pose step " << n << " of " << steps << " (t = " << static_cast<double>(n) * dt
+            << " s, position " << positions.col(n).transpose() << ", quaternion xyzw "
+            << q.col(n).transpose() << ") is unreachable: " << e.what();
+      out.first_unreachable = where.str();
+      out.unreachable_steps = static_cast<int>(steps - n);
+      // The arm stops: the last reachable joints (step 0: the seed) to the end.
+      out.joints.position.rightCols(steps - n).colwise() = previous;
+      break;
     }
     out.joints.position.col(n) = previous;
   }

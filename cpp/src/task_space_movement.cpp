@@ -60,7 +60,7 @@ void TaskSpaceMovement::follow(const PhaseGrid& grid, const PoseBatch& poses, in
   joints.acceleration.middleRows(first, rows) = one.joints.acceleration;
   if (one.unreachable_steps > 0)
     notes.push_back(label + ": " + std::to_string(one.unreachable_steps) + " of " +
-                    std::to_string(grid.n_steps()) + " steps unreachable, joints held; the first: " +
+                    std::to_string(grid.n_steps()) + " steps held (the arm stops at the first unreachable one): " +
                     one.first_unreachable);
 }
 

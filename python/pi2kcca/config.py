@@ -174,6 +174,7 @@ class ReportConfig(Strict):
     # A via-point the final movement misses by more than this gets a convergence note.
     via_tolerance_mm: PositiveFloat = 1.0      # Cartesian via-points, in mm
     via_tolerance_joint: PositiveFloat = 0.01  # joint-space via-points, in rad (m for prismatic)
+    via_tolerance_deg: PositiveFloat = 1.0     # the orientation of via poses, in degrees
     early_update: int = Field(20, ge=1)  # the early horizon of the reduction rate (capped at updates)
     paper_experiment: Optional[Literal[1, 2, 3]] = None  # the paper's experiment shown beside
 

@@ -8,11 +8,14 @@ from typing import Any
 from .formatting import count, number
 
 # The unit word of each via-point space, as summary.json writes it.
-UNITS = {"cartesian": "mm", "joint": "joint units"}
+UNITS = {"cartesian": "mm", "joint": "joint units", "orientation": "deg"}
 
 
 def tolerance_of(via: dict[str, Any], report: dict[str, Any]) -> float:
-    """The tolerance for one via-point: mm for Cartesian ones, joint units otherwise."""
+    """The tolerance for one via measure: mm for Cartesian via-points, deg for a via pose's
+    orientation, joint units otherwise."""
+    if via["space"] == "orientation":
+        return report["via_tolerance_deg"]
     return report["via_tolerance_mm"] if via["space"] == "cartesian" else report["via_tolerance_joint"]
 
 
@@ -33,7 +36,8 @@ def convergence_notes(per_run: list[dict[str, Any]], via_points: list[dict[str, 
                 spread = number(missed[0]) if len(missed) == 1 else f"{number(missed[0])}–{number(missed[-1])}"
                 parts.append(f"{len(missed)} of {len(errors)} {labels.get(method, method)} runs ({spread} {unit})")
         if parts:
-            notes.append(f"Not converged after {count(updates, 'update')}: via-point {i + 1} ({via['time']:g} s) "
+            what = f"via-point {via.get('via', i) + 1}" + (" orientation" if via["space"] == "orientation" else "")
+            notes.append(f"Not converged after {count(updates, 'update')}: {what} ({via['time']:g} s) "
                          f"is missed by more than {tolerance:g} {unit} in " + _and(parts) + ".")
     return notes
 

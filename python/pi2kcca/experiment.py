@@ -46,9 +46,17 @@ class Experiment:
     def time(self) -> np.ndarray:
         return np.arange(self.demonstration.shape[0]) * self.config.dmp.dt
 
-    def tool_path(self, positions: np.ndarray) -> Optional[np.ndarray]:
-        """Tool point (steps, 3) along joint positions (steps, dofs); None without robot."""
-        return None if self.robot is None else np.asarray(self.robot.fk_batch(positions))
+    def tool_path(self, positions: np.ndarray) -> dict[str, np.ndarray]:
+        """Along joint positions (steps, dofs): the tool point "tool" (steps, 3) and, in task
+        space, its orientation "tool_orientation" (steps, 4; x, y, z, w). Empty without robot."""
+        if self.robot is None:
+            return {}
+        if self.movement is None:
+            return {"tool": np.asarray(self.robot.fk_batch(positions))}
+        from scipy.spatial.transform import Rotation
+
+        frames = np.asarray(self.robot.fk_frame_batch(positions))
+        return {"tool": frames[:, :3, 3], "tool_orientation": Rotation.from_matrix(frames[:, :3, :3]).as_quat()}
 
     def fitted_joints(self) -> np.ndarray:
         """The fitted DMP's movement in joints (steps, dofs): its rollout, or in task space

@@ -8,7 +8,8 @@ joints left out, which run a panel shows):
   method's median run (Figs. 4, 7, 10); joints that stay put are named in the caption;
 - ``tool_path.png``: the tool point's path with start, goal, via-points, and where the
   demonstration and each method's median run are at each via time, with a zoom on each
-  via-point (Figs. 5, 8, 11);
+  via-point (Figs. 5, 8, 11); in task space also the tool's orientation as small axis
+  triads along the paths and the via poses' target frames;
 - ``pcm.png``: a pseudo covariance matrix of PI²-KCCA, from a run that recorded one;
 - ``exploration_modes.png``: how many PI²-KCCA runs recorded or were guided at each update;
 - ``demonstrations.png``: with several demonstrations, each of them, their spread and the
@@ -33,7 +34,7 @@ from .formatting import count, number  # noqa: E402
 from .demonstration_plots import demonstration_spread  # noqa: E402
 from .run_store import RunRecord  # noqa: E402
 from .statistics import curve_band  # noqa: E402
-from .summary import METHOD_LABELS, via_step  # noqa: E402
+from .summary import METHOD_LABELS, rotation_angle, via_step  # noqa: E402
 
 # Colour, line style and marker per method, so that curves and markers stay apart in
 # print, in grey scale and where they overlap.
@@ -45,6 +46,9 @@ _FLAT_PATH = 1e-4     # m: a tool path whose height varies less than this is dra
 _STATIC_JOINT = 1e-9  # rad or m: a joint that varies less than this in every curve is static
 _COINCIDE = 1e-3      # relative: median curves closer than this are said to coincide
 _ZOOM_MIN_MM = 0.5    # smallest half-width of a via-point zoom panel
+_TRIADS = 6           # orientation triads along each path (task space), evenly spaced in time
+_TRIAD_LENGTH = 0.06  # their axis length, as a fraction of the largest extent of the paths
+_AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
 _DPI = 120
 
 
@@ -210,6 +214,9 @@ def _tool_path(typical: dict[str, RunRecord], demonstration: dict[str, np.ndarra
         ax.plot(*coords(np.array([via["target"]])), "+", color="red", markersize=16, markeredgewidth=2.2,
                 zorder=4, label="via-point" if k == 0 else None)
         _mark_at_via(ax, coords, typical, demo_tool, via, dt, legend=k == 0)
+    oriented = "tool_orientation" in demonstration
+    if oriented:
+        _orientation_triads(ax, coords, typical, demonstration, config, paths)
     _axis_labels(ax, flat)
     ax.legend(loc="best", fontsize="small", ncol=2)
     misses = []
@@ -219,12 +226,59 @@ def _tool_path(typical: dict[str, RunRecord], demonstration: dict[str, np.ndarra
     caption = ("Tool path of the demonstration and of each method's median run, with the start (dot), the goal "
                "(star) and the via-points (red +); at each via time the demonstration (open black circle) and "
                "each method (open marker in its colour) are marked where they are.")
+    if oriented:
+        caption += (f" Small axis triads (x red, y green, z blue) show the tool's orientation at {_TRIADS} evenly "
+                    "spaced times and at each via pose's time along the demonstration (faint) and each median run, "
+                    "and thick ones the target orientation of each via pose." + _orientation_misses(typical, demonstration, config))
     if cartesian:
         caption += (" Lower panels: the neighbourhood of each via-point in mm, offsets from the target"
                     + (" (top view: x and y only)" if not flat else "") + ". " + " ".join(misses))
     caption += _coincidence_sentence(coinciding_pairs({m: r.final["tool"] for m, r in typical.items()}),
                                      "tool paths")
     return fig, "Tool path", caption
+
+
+def _triad(ax: Any, coords: Any, position: np.ndarray, quaternion: np.ndarray, length: float,
+           width: float, alpha: float) -> None:
+    from scipy.spatial.transform import Rotation
+
+    axes = Rotation.from_quat(quaternion).as_matrix()
+    for k, colour in enumerate(_AXIS_COLOURS):
+        ax.plot(*coords(np.array([position, position + length * axes[:, k]])), color=colour, linewidth=width,
+                alpha=alpha, zorder=5)
+
+
+def _orientation_triads(ax: Any, coords: Any, typical: dict[str, RunRecord], demonstration: dict[str, np.ndarray],
+                        config: dict[str, Any], paths: list[np.ndarray]) -> None:
+    """Triads along the demonstration and each median run, and at each via pose's target."""
+    stacked = np.concatenate(paths)
+    length = _TRIAD_LENGTH * float(np.max(np.ptp(stacked, axis=0)))
+    via_steps = [via_step(v["time"], config["dmp"]["dt"]) for v in config["task"]["via_points"]
+                 if v.get("orientation") is not None]
+    steps = np.linspace(0, len(demonstration["tool"]) - 1, _TRIADS).round().astype(int).tolist() + via_steps
+    for n in steps:
+        _triad(ax, coords, demonstration["tool"][n], demonstration["tool_orientation"][n], length, 1.0, 0.45)
+        for run in typical.values():
+            _triad(ax, coords, run.final["tool"][n], run.final["tool_orientation"][n], length, 1.2, 0.9)
+    for via in config["task"]["via_points"]:
+        if via.get("orientation") is not None:
+            _triad(ax, coords, np.asarray(via["target"]), np.asarray(via["orientation"]), 1.6 * length, 2.6, 1.0)
+
+
+def _orientation_misses(typical: dict[str, RunRecord], demonstration: dict[str, np.ndarray],
+                        config: dict[str, Any]) -> str:
+    """A sentence per via pose: how far each median run's orientation is from its target."""
+    sentences = []
+    for i, via in enumerate(config["task"]["via_points"]):
+        if via.get("orientation") is None:
+            continue
+        step = via_step(via["time"], config["dmp"]["dt"])
+        misses = [("the demonstration", demonstration["tool_orientation"][step])]
+        misses += [(label(m), run.final["tool_orientation"][step]) for m, run in typical.items()]
+        text = ", ".join(f"{name} {number(float(np.degrees(rotation_angle(q, via['orientation']))), 3)}°"
+                         for name, q in misses)
+        sentences.append(f" Orientation misses at via-point {i + 1}: {text}.")
+    return "".join(sentences)
 
 
 def _mark_at_via(ax: Any, coords: Any, typical: dict[str, RunRecord], demo_tool: np.ndarray,

@@ -58,7 +58,7 @@ def heading(summary: dict[str, Any]) -> tuple[str, str]:
     first, seeds = summary["first_seed"], summary["seeds"]
     line = (f"{count(seeds, 'seed')} ({first}–{first + seeds - 1}) × {count(len(summary['methods']), 'method')}, "
             f"{count(summary['updates'], 'update')} of {count(summary['rollouts_per_update'], 'rollout')} each "
-            f"(noise {summary['noise']}), {count(len(summary['via_points']), 'via-point')}. Costs are the "
+            f"(noise {summary['noise']}), {count(len({v.get('via', i) for i, v in enumerate(summary['via_points'])}), 'via-point')}. Costs are the "
             "noise-free cost of eq. 4; every method of one seed uses the same random stream.")
     return title, line
 

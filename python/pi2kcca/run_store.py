@@ -1,7 +1,8 @@
 """The results folder of an experiment, on disk::
 
     DIR/config.yaml                    resolved config (defaults filled in, paths absolute)
-    DIR/demonstration.npz              time, position (steps × dofs), tool (steps × 3);
+    DIR/demonstration.npz              time, position (steps × dofs), tool (steps × 3),
+                                       in task space tool_orientation (steps × 4, x y z w);
                                        with several demonstrations also each of them
                                        (demonstrations: N × steps × dofs, position their
                                        mean), their spread (std per step and joint)
@@ -12,7 +13,8 @@
                                        dependence_* (the guided methods' dependence diagnostic:
                                        one row per PCM fit and joint)
         final.npz                      learned movement: time, position, velocity,
-                                       acceleration (steps × dofs), tool (steps × 3)
+                                       acceleration (steps × dofs), tool (steps × 3), in
+                                       task space tool_orientation (steps × 4, x y z w)
 
 A run's folder is written under a temporary name and renamed when complete, so an
 interrupted experiment leaves only finished runs (and temporary folders, removed by the
@@ -148,8 +150,9 @@ class RunFiles:
         return self.columns["cost"][-1]
 
 
-def run_files(history: Any, tool: Optional[np.ndarray]) -> RunFiles:
-    """The files of a core History (and the tool path of its final movement)."""
+def run_files(history: Any, tool: dict[str, np.ndarray]) -> RunFiles:
+    """The files of a core History (and the tool path of its final movement: "tool", and
+    "tool_orientation" in task space; empty without a robot)."""
     arrays = {"weights": np.asarray(history.weights), "pcm": np.asarray(history.pcm)}
     arrays.update({f"dependence_{key}": np.asarray(value) for key, value in history.dependence.items()})
     return RunFiles(history_columns(history), arrays, _final_arrays(history.final, tool))
@@ -169,10 +172,9 @@ def write_run(out: Path, method: str, seed: int, files: RunFiles) -> Path:
     return final_dir
 
 
-def _final_arrays(final: dict[str, np.ndarray], tool: Optional[np.ndarray]) -> dict[str, np.ndarray]:
+def _final_arrays(final: dict[str, np.ndarray], tool: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     arrays = {key: np.asarray(final[key]) for key in ("time", "position", "velocity", "acceleration")}
-    if tool is not None:
-        arrays["tool"] = np.asarray(tool)
+    arrays.update({key: np.asarray(value) for key, value in tool.items()})
     return arrays
 
 
@@ -208,11 +210,10 @@ def load_run(out: Path, method: str, seed: int) -> RunRecord:
         return RunRecord(method, seed, table, modes, dict(final), dict(arrays))
 
 
-def save_demonstration(out: Path, time: np.ndarray, position: np.ndarray, tool: Optional[np.ndarray],
+def save_demonstration(out: Path, time: np.ndarray, position: np.ndarray, tool: dict[str, np.ndarray],
                        demonstrations: Optional[np.ndarray] = None, fitted: Optional[np.ndarray] = None) -> None:
-    arrays = {"time": time, "position": position}
-    if tool is not None:
-        arrays["tool"] = tool
+    """``tool`` as for run_files."""
+    arrays = {"time": time, "position": position, **tool}
     if demonstrations is not None:
         arrays["demonstrations"] = demonstrations
         arrays["spread"] = demonstrations.std(axis=0)

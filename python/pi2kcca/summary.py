@@ -75,16 +75,39 @@ def via_step(time: float, dt: float) -> int:
     return int(np.floor(time / dt + 0.5))
 
 
+def via_measures(config: dict[str, Any]) -> list[dict[str, Any]]:
+    """What the report measures at the via-points, in order: each via-point's distance, and
+    right after it a via pose's orientation error. ``via`` is the via-point's index."""
+    measures = []
+    for i, via in enumerate(config["task"]["via_points"]):
+        measures.append({"via": i, "time": via["time"], "space": via["space"], "unit": _via_unit(via)})
+        if via.get("orientation") is not None:
+            measures.append({"via": i, "time": via["time"], "space": "orientation", "unit": "deg"})
+    return measures
+
+
 def via_errors(run: run_store.RunRecord, config: dict[str, Any]) -> list[float]:
-    """Distance to each via-point at its time: mm for Cartesian, joint units for joint."""
+    """Each via measure at its time (via_measures): mm for Cartesian, joint units for
+    joint, and for a via pose the angle (deg) of the rotation from the tool's orientation
+    to the target's."""
     errors = []
-    for via in config["task"]["via_points"]:
+    for measure in via_measures(config):
+        via = config["task"]["via_points"][measure["via"]]
         step = via_step(via["time"], config["dmp"]["dt"])
-        if via["space"] == "cartesian":
+        if measure["space"] == "orientation":
+            errors.append(float(np.degrees(rotation_angle(run.final["tool_orientation"][step], via["orientation"]))))
+        elif via["space"] == "cartesian":
             errors.append(1000.0 * float(np.linalg.norm(run.final["tool"][step] - via["target"])))
         else:
             errors.append(float(np.linalg.norm(run.final["position"][step] - via["target"])))
     return errors
+
+
+def rotation_angle(a: Any, b: Any) -> float:
+    """Angle (rad) of the relative rotation between two quaternions (x, y, z, w; any norm)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    cosine = abs(float(np.dot(a, b))) / (np.linalg.norm(a) * np.linalg.norm(b))
+    return 2.0 * float(np.arccos(min(1.0, cosine)))
 
 
 def summarize_results(out: Path) -> dict[str, Any]:
@@ -105,14 +128,13 @@ def summarize_results(out: Path) -> dict[str, Any]:
         "early_update": early,
         "rollouts_per_update": config["learner"]["rollouts"],
         "noise": config["learner"]["noise"],
-        "via_points": [{"time": v["time"], "space": v["space"], "unit": _via_unit(v)}
-                       for v in config["task"]["via_points"]],
+        "via_points": via_measures(config),
         "paper": paper_figures(_report_settings(config)["paper_experiment"]),
         "runs": per_run,
         "per_method": methods,
         "comparisons": comparisons,
         "verdict": verdict(methods, comparisons),
-        "convergence": convergence_notes(per_run, config["task"]["via_points"], _report_settings(config),
+        "convergence": convergence_notes(per_run, via_measures(config), _report_settings(config),
                                          config["learner"]["updates"], METHOD_LABELS),
     }
 

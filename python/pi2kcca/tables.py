@@ -174,11 +174,13 @@ def _via(summary: dict[str, Any]) -> Optional[Table]:
     vias = summary["via_points"]
     if not vias:
         return None
-    header = ["method"] + [f"via {i + 1} at {v['time']:g} s: median (max) [{v['unit']}]" for i, v in enumerate(vias)]
+    header = ["method"] + [f"via {v.get('via', i) + 1}{' orientation' if v['space'] == 'orientation' else ''} at "
+                           f"{v['time']:g} s: median (max) [{v['unit']}]" for i, v in enumerate(vias)]
     rows = [[_label(m)] + [f"{_g(e['median'])} ({_g(e['max'])})" for e in s["via_errors"]]
             for m, s in summary["per_method"].items()]
     return Table("Via-point error of the learned movement", header, rows,
-                 "Distance of the final movement from each via-point at its via time.")
+                 "Distance of the final movement from each via-point at its via time (for a via pose "
+                 "also the angle of the rotation from the tool's orientation to the target's).")
 
 
 def experiments_tables(summaries: list[dict[str, Any]]) -> list[Table]:

@@ -21,16 +21,16 @@ TrajectoryBatch joints_along_poses(const Robot& robot, const Eigen::MatrixXd& po
                                    const Eigen::MatrixXd& quaternions, double dt,
                                    const Eigen::VectorXd& seed, const IkOptions& options = {});
 
-/// What the arm does along poses it may not all reach: the joints of every step, where an
-/// unreachable step holds the previous step's joints (step 0: the seed) and the next step
-/// is solved from them again.
+/// What the arm does along poses it may not all reach: it follows them by IK as
+/// joints_along_poses does until the first unreachable step, and from there stops, holding
+/// the last reachable joints (step 0 unreachable: the seed) to the end.
 struct PoseFollowing {
   TrajectoryBatch joints;        ///< one rollout; velocities, accelerations by finite differences
-  int unreachable_steps = 0;     ///< steps held
-  std::string first_unreachable; ///< the first held step (index, time, pose, IK's reason); empty if none
+  int unreachable_steps = 0;     ///< steps held: from the first unreachable step to the end
+  std::string first_unreachable; ///< that step (index, time, pose, IK's reason); empty if none
 };
 
-/// joints_along_poses that holds the joints at unreachable steps instead of throwing.
+/// joints_along_poses that stops the arm at the first unreachable step instead of throwing.
 PoseFollowing follow_poses(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& positions,
                            const Eigen::Ref<const Eigen::MatrixXd>& quaternions, double dt,
                            const Eigen::VectorXd& seed, const IkOptions& options = {});

@@ -23,11 +23,11 @@ struct ViaPose {
 };
 
 /// A pose DMP whose rollouts the robot follows by IK. Where a rollout leaves the robot's
-/// reach (IK fails at a step from the previous step's joints), the arm holds its last
-/// reachable joints and resumes when the poses come back into reach (follow_poses): the
-/// costs are the task's on that executable joint trajectory, so leaving the reach costs
-/// what it makes the arm miss (via poses, goal, the stop's accelerations), and a note
-/// names the rollout and its first unreachable step. Nothing throws for unreachable poses.
+/// reach (IK fails at a step from the previous step's joints), the arm stops there and
+/// holds its last reachable joints to the end (follow_poses): the costs are the task's on
+/// that executable joint trajectory, so leaving the reach costs what it makes the arm miss
+/// (via poses, goal, the stop's accelerations), and a note names the rollout and its first
+/// unreachable step. Nothing throws for unreachable poses.
 class TaskSpaceMovement final : public Movement {
  public:
   /// `task` holds the joint-space costs on the IK'd joints (acceleration, terminal against
