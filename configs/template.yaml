@@ -25,6 +25,16 @@ dmp:                          # Dynamical Movement Primitive (paper eq. 1)
   phase_end: 0.01             # phase s at t = τ, in (0, 1)
   forcing_scaling: goal_minus_start   # goal_minus_start (f scaled by g − y0) | none
   fit_method: lwr             # lwr (paper eqs. 2–3) | least_squares
+  space: joint                # joint: a DMP of the joints | task: a pose DMP of the tool
+                              # (3 position + 3 orientation DOFs, unit quaternion), fitted to
+                              # the demonstration's tool poses (FK of its joints; one
+                              # demonstration, needs robot); each rollout becomes joints by IK
+                              # per step from the previous step's joints (step 0: the
+                              # demonstration's first joints), costed on those joints, the goal
+                              # cost against the demonstration's last joints. A rollout leaving
+                              # the robot's reach stops the arm at its first unreachable step
+                              # (joints held to the end, costed as that; the run's log names it).
+                              # learner.sigma then has 1 or 6 values
 
 demonstration:                # the movement the DMP is fitted to
   kind: minimum_jerk          # minimum_jerk (start → goal) | csv
@@ -49,6 +59,10 @@ task:                         # costs of a rollout (paper eq. 4)
                               # joint: target has one value per joint
       target: [0.164, 0.112, 0.0]
       weight: 1e8             # w_via (> 0, ≤ 1e20): cost w_via·‖x(t) − target‖²
+      orientation: null       # dmp.space task, space cartesian only: a via POSE, the tool's
+                              # orientation [x, y, z, w] at `time` (normalised; not all zero)
+      orientation_weight: null  # with orientation (> 0, ≤ 1e20): cost w_rot·θ², θ the angle
+                              # (rad) of the rotation from the tool's orientation to it
   acceleration_weight: 1.0    # w_acc (0 … 1e20, as every cost weight): w_acc·Σ_dof ÿ²·dt per step
   goal_weight: 1e6            # w_goal (≥ 0): w_goal·‖y_N − g‖² at the end
   goal_velocity_weight: 0.0   # (≥ 0): weight of ‖ẏ_N‖² at the end
@@ -112,6 +126,7 @@ report:                       # optional: settings of the report only (no run de
   via_tolerance_mm: 1.0       # a Cartesian via-point missed by more than this (mm, > 0) after
                               # the last update gets a convergence note in the verdict
   via_tolerance_joint: 0.01   # the same for joint-space via-points (rad, or m for prismatic)
+  via_tolerance_deg: 1.0      # the same for the orientation of via poses (degrees, > 0)
   early_update: 20            # also the reduction rate after this many updates (≥ 1; capped
                               # at learner.updates), as the paper's curves flatten early
   paper_experiment: null      # null | 1 | 2 | 3: the paper's experiment whose Table 4 rates and

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import os
-from typing import Literal, Optional, Sequence, TypedDict, Union
+from typing import Any, Literal, Optional, Sequence, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -280,11 +280,37 @@ class CouplingOptions(TypedDict, total=False):
 
     reference_joint: int  # the joint coupled to every other (0)
 
+class ViaPose:
+    """Pass the tool pose at `time`: weight*|p - position|^2 + orientation_weight*angle^2."""
+    def __init__(
+        self, time: float, position: _ArrayLike, orientation: _ArrayLike, weight: float = 1.0,
+        orientation_weight: float = 1.0,
+    ) -> None: ...
+    time: float
+    weight: float
+    orientation_weight: float
+    @property
+    def position(self) -> _Array: ...
+    @property
+    def orientation(self) -> _Array: ...
+
+class TaskSpaceMovement:
+    """A pose DMP learned in task space: IK per step, joint-space costs, via poses."""
+    def __init__(
+        self, dmp: PoseDmp, robot: Robot, task: Task, via_poses: list[ViaPose], ik_seed: _ArrayLike,
+        joint_goal: _ArrayLike, ik_options: Optional[IkOptions] = None,
+    ) -> None: ...
+    @property
+    def dmp(self) -> PoseDmp: ...
+    @property
+    def via_poses(self) -> list[ViaPose]: ...
+    def costs(self, weights: _ArrayLike, dt: float, n_steps: Optional[int] = None) -> dict[str, Any]: ...
+
 class Learner:
     def __init__(
         self,
-        dmp: Dmp,
-        task: Task,
+        dmp: Union[Dmp, TaskSpaceMovement],
+        task: Optional[Task] = None,
         method: Literal["pi2", "pi2-cma", "pi2bb", "pi2-kcca", "pi2-kcca-shuffled", "pi2-coupled", "pi2-block"] = "pi2-cma",
         rollouts: int = 10,
         updates: int = 100,

@@ -41,8 +41,9 @@ Gain = Annotated[float, Field(gt=0, le=MAX_GAIN)]
 Eigenvalue = Annotated[float, Field(gt=0, le=MAX_EIGENVALUE)]
 Vector3 = Annotated[list[Magnitude], Field(min_length=3, max_length=3)]
 Joints = Annotated[list[Magnitude], Field(min_length=1, max_length=1000)]
-# A unit quaternion (x, y, z, w); normalised by the core, so only its zero is refused (config.py).
-Quaternion = Annotated[list[Annotated[float, Field(ge=-1e6, le=1e6)]], Field(min_length=4, max_length=4)]
+# An orientation as a quaternion (x, y, z, w); the core normalises it, so only the zero
+# quaternion is refused (config.py).
+Quaternion = Annotated[list[Magnitude], Field(min_length=4, max_length=4)]
 
 
 def run_doubles(rollouts: int, steps: int, dofs: int, basis: int, updates: int, per_step_noise: bool) -> int:
