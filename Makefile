@@ -17,7 +17,7 @@ METHODS ?= pi2,pi2-cma,pi2-kcca
 PAPER_SEEDS ?= 30
 PAPER_CONFIGS ?= $(foreach name,scara_via_one scara_via_two ur5_via_one,configs/$(name).yaml configs/paper/$(name).yaml)
 
-.PHONY: setup demo paper test cpp-test cpp-sanitize py-test bench clean
+.PHONY: setup demo paper test cpp-test cpp-sanitize py-test bench bench-readme clean
 
 setup:
 	bash scripts/setup.sh
@@ -63,8 +63,14 @@ py-test:
 
 test: setup cpp-test py-test
 
+# The benchmark table (bench/README.md): every case interleaved over rounds, pi2kcca beside
+# its peers from PyPI; e.g. `make bench BENCH_ARGS="--rounds 3"`. bench-readme puts the last
+# table (build/bench/table.md) into README.md's Performance section.
 bench: setup
-	bash bench/run.sh
+	bash bench/run.sh $(BENCH_ARGS)
+
+bench-readme:
+	python3 bench/readme_table.py build/bench/table.md README.md
 
 clean:
 	rm -rf build $(VENV)

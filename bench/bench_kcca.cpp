@@ -1,31 +1,40 @@
-// Times one KCCA fit (fast path, default options) on paired views like joint
-// perturbations: y = x² + noise per column. Run single-threaded; prints the best of
-// several repeats per fit. Usage: bench_kcca [repeats]
+// One KCCA fit (fast path, default options) on paired views like joint perturbations:
+// y = x² + noise per column, single-threaded. Cases of the bench protocol (cases.hpp):
+// kcca.<p>d.n<n>.cpp for p = q = 1, 10 and n = 100, 500, seconds per fit.
 #include <Eigen/Core>
 #include <cstdio>
-#include <cstdlib>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "cases.hpp"
 #include "pi2kcca/kcca.hpp"
 #include "timing.hpp"
 
-int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::atoi(argv[1]) : 7;
-  std::mt19937 rng(1);
+namespace {
+
+double fit_seconds(int dims, int n) {
+  std::mt19937 rng(static_cast<unsigned>(1000 * dims + n));
   std::normal_distribution<double> normal;
-  std::printf("%6s %4s %12s %12s %8s\n", "n", "p=q", "fast_ms", "rank_x", "rho_1");
-  for (const int dims : {1, 10}) {
-    for (const int n : {50, 100, 200, 500}) {
-      const Eigen::MatrixXd x = Eigen::MatrixXd::NullaryExpr(n, dims, [&] { return normal(rng); });
-      const Eigen::MatrixXd y =
-          x.array().square().matrix() + 0.1 * Eigen::MatrixXd::NullaryExpr(n, dims, [&] { return normal(rng); });
-      const pi2kcca::KccaOptions options;
-      const pi2kcca::KccaModel model = pi2kcca::fit_kcca(x, y, options);
-      const int calls = n < 500 || dims == 1 ? 10 : 1;
-      const double seconds =
-          pi2kcca::bench::best_seconds_per_call([&] { pi2kcca::fit_kcca(x, y, options); }, calls, repeats);
-      std::printf("%6d %4d %12.3f %12d %8.4f\n", n, dims, 1e3 * seconds, model.rank_x, model.correlations(0));
-    }
-  }
-  return 0;
+  const Eigen::MatrixXd x = Eigen::MatrixXd::NullaryExpr(n, dims, [&] { return normal(rng); });
+  const Eigen::MatrixXd y =
+      x.array().square().matrix() + 0.1 * Eigen::MatrixXd::NullaryExpr(n, dims, [&] { return normal(rng); });
+  const pi2kcca::KccaOptions options;
+  const pi2kcca::KccaModel model = pi2kcca::fit_kcca(x, y, options);
+  std::printf("INFO kcca.%dd.n%d.cpp rank_x %d rho_1 %.4f\n", dims, n, model.rank_x, model.correlations(0));
+  const int calls = n < 500 || dims == 1 ? 10 : 1;
+  return pi2kcca::bench::best_seconds_per_call([&] { pi2kcca::fit_kcca(x, y, options); }, calls, 5);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<pi2kcca::bench::Case> cases;
+  for (const int dims : {1, 10})
+    for (const int n : {100, 500})
+      cases.push_back({"kcca." + std::to_string(dims) + "d.n" + std::to_string(n) + ".cpp",
+                       "KCCA fit, fast path, " + std::to_string(dims) + "-D views, n = " + std::to_string(n) +
+                           ", s per fit",
+                       [dims, n] { return fit_seconds(dims, n); }});
+  return pi2kcca::bench::run_cases(argc, argv, cases);
 }

@@ -1,54 +1,75 @@
-// Per-call times of UR5 forward kinematics and Jacobian (KDL behind pi2kcca::Robot).
-// Reference: docs/design.md §6 quotes KDL FK at about 0.5 us per UR5 call.
-// Run through bench/run.sh, or alone:
-//   cmake -S . -B build/bench -DPI2KCCA_BUILD_BENCH=ON && cmake --build build/bench -j2
-//   build/bench/bench/bench_robot
+// Per-call times of UR5 forward kinematics, Jacobian and IK (pi2kcca::Robot), on 1024
+// random joint vectors taken in turn. Reference: docs/design.md §6 quotes KDL FK at about
+// 0.5 us per UR5 call. Cases of the bench protocol (cases.hpp); `--list` names them.
 #include <Eigen/Core>
-#include <cstdio>
 #include <vector>
 
+#include "cases.hpp"
 #include "pi2kcca/robot.hpp"
 #include "timing.hpp"
 
 namespace {
 
-constexpr double kDesignFkMicroseconds = 0.45;
+using pi2kcca::Robot;
 
-// Microseconds per call of `call(i)`, i counting the calls (so each call can take the
-// next joint vector).
+struct Ur5Joints {
+  Ur5Joints() : robot(Robot::from_urdf_file(PI2KCCA_ROBOTS_DIR "/ur5.urdf")), workspace(robot) {
+    for (int i = 0; i < kCount; ++i) joints.push_back(Eigen::VectorXd::Random(6) * 3.0);
+  }
+  const Eigen::VectorXd& q(int i) const { return joints[static_cast<std::size_t>(i % kCount)]; }
+  Eigen::MatrixXd rows(int count) const {
+    Eigen::MatrixXd batch(count, 6);
+    for (int i = 0; i < count; ++i) batch.row(i) = q(i).transpose();
+    return batch;
+  }
+
+  static constexpr int kCount = 1024;
+  const Robot robot;
+  pi2kcca::RobotWorkspace workspace;
+  std::vector<Eigen::VectorXd> joints;
+};
+
+// Seconds per call of `call(u, i)`, i counting the calls (so each call takes the next
+// joint vector); the call returns a number that is kept.
 template <typename Call>
-double microseconds_per_call(int calls, Call&& call) {
+double seconds_per_call(Ur5Joints& u, int calls, Call&& call) {
   int i = 0;
-  return 1e6 * pi2kcca::bench::best_seconds_per_call([&] { call(i++); }, calls);
+  double sum = 0.0;
+  const double seconds = pi2kcca::bench::best_seconds_per_call([&] { sum += call(u, i++); }, calls, 5);
+  pi2kcca::bench::keep(sum);
+  return seconds;
+}
+
+template <typename Call>
+double seconds_per_call(int calls, Call&& call) {
+  Ur5Joints u;
+  return seconds_per_call(u, calls, call);
 }
 
 }  // namespace
 
-int main() {
-  const pi2kcca::Robot robot = pi2kcca::Robot::from_urdf_file(PI2KCCA_ROBOTS_DIR "/ur5.urdf");
-  pi2kcca::RobotWorkspace workspace(robot);
-  std::vector<Eigen::VectorXd> joints;
-  for (int i = 0; i < 1024; ++i) joints.push_back(Eigen::VectorXd::Random(6) * 3.0);
-  const auto q = [&](int i) -> const Eigen::VectorXd& { return joints[static_cast<std::size_t>(i % 1024)]; };
-  double sink = 0;  // keeps the compiler from dropping the calls
-
-  const double fk_ws = microseconds_per_call(1000000, [&](int i) { sink += robot.fk_position(q(i), workspace).x(); });
-  const double frame_ws = microseconds_per_call(1000000, [&](int i) { sink += robot.fk_frame(q(i), workspace)(0, 3); });
-  const double fk_temp = microseconds_per_call(200000, [&](int i) { sink += robot.fk_position(q(i)).x(); });
-  const double jac_ws = microseconds_per_call(300000, [&](int i) { sink += robot.jacobian(q(i), workspace)(0, 0); });
-  Eigen::MatrixXd batch(1000, 6);
-  for (int i = 0; i < 1000; ++i) batch.row(i) = q(i).transpose();
-  const double fk_batch = microseconds_per_call(500, [&](int) { sink += robot.fk_positions(batch)(0, 0); }) / 1000.0;
-  const Eigen::Vector3d target = robot.fk_position(q(1));
-  const double ik = microseconds_per_call(200, [&](int i) { sink += robot.ik_position(target, q(i + 7))[0]; });
-
-  std::printf("UR5, pi2kcca::Robot over KDL, per call (best of 7 repeats):\n");
-  std::printf("  fk_position, own workspace   %8.3f us   (%.2fx the 0.45 us KDL anchor)\n", fk_ws, fk_ws / kDesignFkMicroseconds);
-  std::printf("  fk_frame, own workspace      %8.3f us\n", frame_ws);
-  std::printf("  fk_position, no workspace    %8.3f us   (the thread's cached workspace)\n", fk_temp);
-  std::printf("  fk_positions, 1000-row batch %8.3f us per row\n", fk_batch);
-  std::printf("  jacobian, own workspace      %8.3f us\n", jac_ws);
-  std::printf("  ik_position, random seeds    %8.1f us\n", ik);
-  std::printf("(checksum %g)\n", sink);
-  return 0;
+int main(int argc, char** argv) {
+  constexpr int kBatchRows = 1000;
+  return pi2kcca::bench::run_cases(
+      argc, argv,
+      {{"fk.cpp", "UR5 fk_position with its own workspace, s per call",
+        [] { return seconds_per_call(200000, [](Ur5Joints& u, int i) { return u.robot.fk_position(u.q(i), u.workspace).x(); }); }},
+       {"fk_frame.cpp", "UR5 fk_frame with its own workspace, s per call",
+        [] { return seconds_per_call(200000, [](Ur5Joints& u, int i) { return u.robot.fk_frame(u.q(i), u.workspace)(0, 3); }); }},
+       {"fk_no_workspace.cpp", "UR5 fk_position with the thread's cached workspace, s per call",
+        [] { return seconds_per_call(200000, [](Ur5Joints& u, int i) { return u.robot.fk_position(u.q(i)).x(); }); }},
+       {"fk_batch.cpp", "UR5 fk_positions of a 1000-row batch, s per row",
+        [] {
+          Ur5Joints u;
+          const Eigen::MatrixXd batch = u.rows(kBatchRows);
+          return seconds_per_call(u, 100, [&](Ur5Joints&, int) { return u.robot.fk_positions(batch)(0, 0); }) / kBatchRows;
+        }},
+       {"jacobian.cpp", "UR5 jacobian with its own workspace, s per call",
+        [] { return seconds_per_call(100000, [](Ur5Joints& u, int i) { return u.robot.jacobian(u.q(i), u.workspace)(0, 0); }); }},
+       {"ik.cpp", "UR5 ik_position from random seeds, s per call",
+        [] {
+          return seconds_per_call(100, [](Ur5Joints& u, int i) {
+            return u.robot.ik_position(u.robot.fk_position(u.q(1)), u.q(i + 7))[0];
+          });
+        }}});
 }

@@ -1,20 +1,16 @@
 #!/usr/bin/env bash
-# Benchmarks (never part of the test verdict): the C++ benches, then the Python ones beside
-# their peers from PyPI, in a separate venv so the peers' pins cannot touch the test venv.
+# `make bench` (never part of the test verdict): builds the C++ benches, then measures every
+# case of bench/ interleaved and prints one table (bench/interleave.py; bench/README.md).
+# Arguments go to bench/interleave.py, e.g. `bash bench/run.sh --rounds 3 --only 'kcca.*'`.
+# Expects `make setup`'s venv (.venv, with pi2kcca); the peers' venvs are made from PyPI
+# under build/bench/venvs on first use; the table goes to build/bench/table.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build/bench -DPI2KCCA_BUILD_TESTS=OFF -DPI2KCCA_BUILD_BENCH=ON >/dev/null
-cmake --build build/bench -j "$(nproc)" >/dev/null
-for exe in build/bench/bench/bench_*; do
-  [[ -x $exe ]] && "$exe"
-done
-VENV=build/bench-venv
-[[ -x $VENV/bin/python ]] || python3 -m venv "$VENV"
-"$VENV/bin/python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" numpy
-"$VENV/bin/python" -m pip install -q -r bench/requirements.txt
-"$VENV/bin/python" -m pip install -q --no-build-isolation ".[ray]"
-# One thread each: the targets are single-core numbers.
-export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
-for script in bench/bench_*.py; do
-  "$VENV/bin/python" "$script"
-done
+VENV=${VENV:-.venv}
+# The same generator and compiler as the extension's build, so that ccache serves the
+# core's objects (as in the Makefile's cpp-test).
+cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:FILEPATH=//p' build/python/CMakeCache.txt 2>/dev/null || true)
+"$VENV/bin/cmake" -G Ninja -S . -B build/bench/cpp -DCMAKE_BUILD_TYPE=Release -DPI2KCCA_BUILD_TESTS=OFF \
+  -DPI2KCCA_BUILD_BENCH=ON -DCMAKE_MAKE_PROGRAM="$(pwd)/$VENV/bin/ninja" ${cxx:+-DCMAKE_CXX_COMPILER=$cxx} >/dev/null
+"$VENV/bin/cmake" --build build/bench/cpp -j "$(nproc)" >/dev/null
+exec "$VENV/bin/python" bench/interleave.py "$@"

@@ -19,4 +19,8 @@ double best_seconds_per_call(F&& f, int calls, int repeats = 7) {
   return best;
 }
 
+/// Keeps the compiler from dropping a computation whose result is otherwise unused.
+inline volatile double kept;
+inline void keep(double value) { kept = value; }
+
 }  // namespace pi2kcca::bench

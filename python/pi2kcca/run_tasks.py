@@ -4,7 +4,7 @@ driver writes them into the results folder. A task that is executed twice (a ret
 a worker died) therefore returns the same files and leaves nothing behind.
 
 How many runs a task holds is chosen so that the cost of shipping a task (for Ray about a
-millisecond, see bench/bench_sweep.py) stays below a percent of its time, while there are
+millisecond, see bench/sweep_benchmark.py) stays below a percent of its time, while there are
 still several tasks per worker to balance the load.
 """
 from __future__ import annotations

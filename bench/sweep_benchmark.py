@@ -102,7 +102,7 @@ def main() -> None:
     try:
         import ray
     except ImportError:
-        sys.exit("bench_sweep: needs Ray (pip install \".[ray]\")")
+        sys.exit("sweep_benchmark: needs Ray (pip install \".[ray]\")")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         sweep = make_sweep(folder)
