@@ -1,6 +1,7 @@
 // Task space to joints and the pose DMP: IK per step reproduces the tool poses of a pose
 // trajectory (checked with the independent DH model of the UR5), an unreachable pose
-// names its step, and a pose DMP fitted to a tool path reproduces it.
+// names its step (follow_poses: the arm stops there), and a pose DMP fitted to a tool path
+// reproduces it.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -66,6 +67,22 @@ TEST(JointsAlongPoses, AnUnreachablePoseNamesItsStep) {
   } catch (const IkError& e) {
     EXPECT_NE(std::string(e.what()).find("pose step 137 of 251 (t = 0.274 s"), std::string::npos) << e.what();
   }
+}
+
+TEST(FollowPoses, StopsTheArmAtTheFirstUnreachableStep) {
+  const Robot robot = test::ur5();
+  Poses p = ur5_poses();
+  p.positions.col(137) << 2.0, 0.0, 0.3;  // beyond the UR5's reach; the later poses are reachable again
+  const PoseFollowing followed = follow_poses(robot, p.positions, p.quaternions, dt, p.joints.col(0));
+  EXPECT_EQ(followed.unreachable_steps, 251 - 137);
+  EXPECT_NE(followed.first_unreachable.find("pose step 137 of 251"), std::string::npos) << followed.first_unreachable;
+  // Before the step: the movement IK reproduces; from it on: step 136's joints, held.
+  const Eigen::MatrixXd& q = followed.joints.position;
+  EXPECT_LT((q.leftCols(137) - p.joints.leftCols(137)).cwiseAbs().maxCoeff(), 1e-6);
+  for (Eigen::Index n = 137; n < q.cols(); ++n) EXPECT_EQ(q.col(n), q.col(136)) << n;
+  EXPECT_EQ(followed.joints.velocity.rightCols(q.cols() - 138), Eigen::MatrixXd::Zero(6, q.cols() - 138));
+  // A reachable path holds nothing.
+  EXPECT_EQ(follow_poses(robot, ur5_poses().positions, p.quaternions, dt, p.joints.col(0)).unreachable_steps, 0);
 }
 
 TEST(PoseDmp, FitReproducesAToolPathAndRollsOutInBatches) {
