@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "kdl_eigen.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/errors.hpp"
 #include "robot_workspace.hpp"
@@ -91,7 +90,7 @@ bool Robot::within_limits(const Eigen::VectorXd& q, double tolerance) const {
       .all();
 }
 
-void Robot::check_joint_vector(const Eigen::VectorXd& q, const char* what) const {
+void Robot::check_joint_vector(const JointVectorView& q, const char* what) const {
   if (q.size() != n_joints())
     throw InvalidArgument(std::string(what) + " has " + std::to_string(q.size()) +
                           " entries, the chain " + model_->base + " -> " + model_->tip + " has " +
@@ -113,80 +112,123 @@ namespace {
 // Finite joint values can still overflow forward kinematics (prismatic joints at 1e308):
 // a result leaves the core finite or not at all.
 template <typename Matrix>
-Matrix finite_kinematics(Matrix result, const char* what) {
+const Matrix& finite_kinematics(const Matrix& result) {
   if (!result.allFinite())
-    throw InvalidArgument(std::string(what) + " is too large: the kinematics overflowed");
+    throw InvalidArgument("joint vector is too large: the kinematics overflowed");
   return result;
+}
+
+Eigen::Matrix4d homogeneous(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position) {
+  Eigen::Matrix4d frame;
+  frame << rotation, position, Eigen::RowVector4d(0, 0, 0, 1);
+  return frame;
 }
 
 }  // namespace
 
-Eigen::Matrix4d Robot::fk_frame(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
-  check_joint_vector(q, "joint vector");
-  return finite_kinematics(detail::to_eigen(checked(workspace).tip_frame(q)), "joint vector");
+void Robot::check_joint_batch(const ConstMatrixView& joints) const {
+  require_shape(joints, -1, n_joints(), "joint batch");
+  require_finite(joints, "joint batch");
 }
 
-Eigen::Vector3d Robot::fk_position(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
+Eigen::Vector3d Robot::fk_position(const JointVectorView& q) const {
   check_joint_vector(q, "joint vector");
-  const KDL::Vector& p = checked(workspace).tip_frame(q).p;
-  return finite_kinematics(Eigen::Vector3d(p.x(), p.y(), p.z()), "joint vector");
+  return finite_kinematics(model_->kinematics.tip_position(q));
 }
 
-Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q, RobotWorkspace& workspace) const {
+Eigen::Matrix4d Robot::fk_frame(const JointVectorView& q) const {
   check_joint_vector(q, "joint vector");
-  RobotWorkspace::Impl& ws = checked(workspace);
-  if (ws.jacobian_solver.JntToJac(ws.joints(q), ws.jacobian) < 0)
-    throw Error("KDL Jacobian failed");
-  return finite_kinematics(Eigen::MatrixXd(ws.jacobian.data), "joint vector");
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d position;
+  model_->kinematics.tip_frame(q, rotation, position);
+  return finite_kinematics(homogeneous(rotation, position));
+}
+
+void Robot::jacobian(const JointVectorView& q, MatrixView out) const {
+  check_joint_vector(q, "joint vector");
+  require_shape(out, 6, n_joints(), "Jacobian output");
+  // A Jacobian refers to the tool point: where that overflows, so does the question.
+  finite_kinematics(model_->kinematics.jacobian(q, out));
+  finite_kinematics(out);
+}
+
+Eigen::MatrixXd Robot::jacobian(const JointVectorView& q) const {
+  Eigen::MatrixXd out(6, n_joints());
+  jacobian(q, out);
+  return out;
+}
+
+Eigen::Vector3d Robot::fk_position(const JointVectorView& q, RobotWorkspace& workspace) const {
+  checked(workspace);
+  return fk_position(q);
+}
+
+Eigen::Matrix4d Robot::fk_frame(const JointVectorView& q, RobotWorkspace& workspace) const {
+  checked(workspace);
+  return fk_frame(q);
+}
+
+Eigen::MatrixXd Robot::jacobian(const JointVectorView& q, RobotWorkspace& workspace) const {
+  checked(workspace);
+  return jacobian(q);
 }
 
 RobotWorkspace& Robot::thread_workspace() const {
-  // Calls without a workspace reuse one per thread, made for the robot this thread used
-  // last, instead of copying the chain and building KDL's solvers on every call. The
-  // cached workspace holds that robot's model alive until the thread uses another robot
-  // or ends; none of the calls that use it call each other, so it is never re-entered.
+  // IK reuses one workspace per thread, made for the robot this thread used last,
+  // instead of copying the chain on every call. The cached workspace holds that robot's
+  // model alive until the thread uses another robot or ends; IK never re-enters it.
   thread_local std::unique_ptr<RobotWorkspace> cached;
   if (!cached || cached->impl_->model != model_) cached = std::make_unique<RobotWorkspace>(*this);
   return *cached;
 }
 
-Eigen::Matrix4d Robot::fk_frame(const Eigen::VectorXd& q) const {
-  RobotWorkspace& workspace = thread_workspace();
-  return fk_frame(q, workspace);
+void Robot::fk_positions(const ConstMatrixView& joints, MatrixView positions) const {
+  check_joint_batch(joints);
+  require_shape(positions, joints.rows(), 3, "positions output");
+  for (Eigen::Index i = 0; i < joints.rows(); ++i)
+    positions.row(i) = model_->kinematics.tip_position(joints.row(i).transpose()).transpose();
+  finite_kinematics(positions);
 }
 
-Eigen::Vector3d Robot::fk_position(const Eigen::VectorXd& q) const {
-  RobotWorkspace& workspace = thread_workspace();
-  return fk_position(q, workspace);
-}
-
-Eigen::MatrixXd Robot::jacobian(const Eigen::VectorXd& q) const {
-  RobotWorkspace& workspace = thread_workspace();
-  return jacobian(q, workspace);
-}
-
-Eigen::MatrixXd Robot::fk_positions(const Eigen::MatrixXd& joints) const {
-  require_shape(joints, -1, n_joints(), "joint batch");
-  RobotWorkspace& workspace = thread_workspace();
+Eigen::MatrixXd Robot::fk_positions(const ConstMatrixView& joints) const {
   Eigen::MatrixXd positions(joints.rows(), 3);
-  Eigen::VectorXd q(n_joints());
-  for (Eigen::Index i = 0; i < joints.rows(); ++i) {
-    q = joints.row(i).transpose();
-    positions.row(i) = fk_position(q, workspace).transpose();
-  }
+  fk_positions(joints, positions);
   return positions;
 }
 
-std::vector<Eigen::Matrix4d> Robot::fk_frames(const Eigen::MatrixXd& joints) const {
-  require_shape(joints, -1, n_joints(), "joint batch");
-  RobotWorkspace& workspace = thread_workspace();
-  std::vector<Eigen::Matrix4d> frames(static_cast<std::size_t>(joints.rows()));
-  Eigen::VectorXd q(n_joints());
+void Robot::fk_frames(const ConstMatrixView& joints, MatrixView frames) const {
+  check_joint_batch(joints);
+  require_shape(frames, 4 * joints.rows(), 4, "frames output");
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d position;
   for (Eigen::Index i = 0; i < joints.rows(); ++i) {
-    q = joints.row(i).transpose();
-    frames[static_cast<std::size_t>(i)] = fk_frame(q, workspace);
+    model_->kinematics.tip_frame(joints.row(i).transpose(), rotation, position);
+    frames.middleRows<4>(4 * i) = homogeneous(rotation, position);
   }
+  finite_kinematics(frames);
+}
+
+std::vector<Eigen::Matrix4d> Robot::fk_frames(const ConstMatrixView& joints) const {
+  Eigen::MatrixXd stacked(4 * joints.rows(), 4);
+  fk_frames(joints, stacked);
+  std::vector<Eigen::Matrix4d> frames(static_cast<std::size_t>(joints.rows()));
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    frames[i] = stacked.middleRows<4>(4 * static_cast<Eigen::Index>(i));
   return frames;
+}
+
+void Robot::jacobians(const ConstMatrixView& joints, MatrixView out) const {
+  check_joint_batch(joints);
+  require_shape(out, 6 * joints.rows(), n_joints(), "Jacobians output");
+  for (Eigen::Index i = 0; i < joints.rows(); ++i)
+    finite_kinematics(model_->kinematics.jacobian(joints.row(i).transpose(), out.middleRows(6 * i, 6)));
+  finite_kinematics(out);
+}
+
+Eigen::MatrixXd Robot::jacobians(const ConstMatrixView& joints) const {
+  Eigen::MatrixXd out(6 * joints.rows(), n_joints());
+  jacobians(joints, out);
+  return out;
 }
 
 }  // namespace pi2kcca

@@ -63,14 +63,17 @@ Eigen::VectorXd random_within_limits(const JointLimits& limits, std::mt19937_64&
   return q;
 }
 
-// Error of a reached tip frame against the target, in the base frame: position
+// Error of the tip frame reached at q against the target, in the base frame: position
 // difference (3) then the rotation vector of R_target R_reached^T (3), so that a step
-// J dq = error moves towards the target.
-Eigen::Matrix<double, 6, 1> pose_error(const KDL::Frame& reached, const Eigen::Matrix4d& target) {
-  const Eigen::Matrix4d r = detail::to_eigen(reached);
-  const Eigen::AngleAxisd rotation(target.topLeftCorner<3, 3>() * r.topLeftCorner<3, 3>().transpose());
+// J dq = error moves towards the target. Unchecked: a diverged q gives a NaN error.
+Eigen::Matrix<double, 6, 1> pose_error(const detail::ChainKinematics& kinematics,
+                                       const Eigen::VectorXd& q, const Eigen::Matrix4d& target) {
+  Eigen::Matrix3d reached_rotation;
+  Eigen::Vector3d reached_position;
+  kinematics.tip_frame(q, reached_rotation, reached_position);
+  const Eigen::AngleAxisd rotation(target.topLeftCorner<3, 3>() * reached_rotation.transpose());
   Eigen::Matrix<double, 6, 1> error;
-  error << target.topRightCorner<3, 1>() - r.topRightCorner<3, 1>(), rotation.angle() * rotation.axis();
+  error << target.topRightCorner<3, 1>() - reached_position, rotation.angle() * rotation.axis();
   return error;
 }
 
@@ -86,10 +89,11 @@ void refine(const Eigen::Matrix4d& target, bool position_only, const IkOptions& 
             RobotWorkspace::Impl& ws, Eigen::VectorXd& q) {
   const Eigen::Index rows = position_only ? 3 : 6;
   for (int step = 0; step < 5; ++step) {
-    const Eigen::Matrix<double, 6, 1> error = pose_error(ws.tip_frame(q), target);
+    const detail::ChainKinematics& kinematics = ws.model->kinematics;
+    const Eigen::Matrix<double, 6, 1> error = pose_error(kinematics, q, target);
     if (reached(error, position_only, options)) return;
-    if (ws.jacobian_solver.JntToJac(ws.joints(q), ws.jacobian) < 0) throw Error("KDL Jacobian failed");
-    q += ws.jacobian.data.topRows(rows).completeOrthogonalDecomposition().solve(error.head(rows));
+    kinematics.jacobian(q, ws.jacobian);
+    q += ws.jacobian.topRows(rows).completeOrthogonalDecomposition().solve(error.head(rows));
   }
 }
 
@@ -113,22 +117,22 @@ Eigen::VectorXd Robot::solve_ik(const Eigen::Matrix4d& target, bool position_onl
                                 const Eigen::VectorXd& seed, const IkOptions& options) const {
   check_joint_vector(seed, "IK seed");
   check_options(options);
-  // This thread's workspace, as for FK: a solve per step of a trajectory must not copy
-  // the chain each time.
+  // This thread's workspace: a solve per step of a trajectory must not copy the chain
+  // each time.
   RobotWorkspace::Impl& ws = checked(thread_workspace());
 
   // A seed whose tool is already within kNearSeed of the target (a warm start from the
   // previous step of a trajectory) needs only the Gauss-Newton steps: try them before
   // LMA, which costs hundreds of iterations at tight tolerances. Farther seeds go to LMA
   // alone, as before, so configs' IK answers do not change.
-  const Eigen::Matrix<double, 6, 1> seed_error = pose_error(ws.tip_frame(seed), target);
+  const Eigen::Matrix<double, 6, 1> seed_error = pose_error(model_->kinematics, seed, target);
   if (seed_error.head<3>().norm() < kNearSeedPosition &&
       (position_only || seed_error.tail<3>().norm() < kNearSeedAngle)) {
     Eigen::VectorXd near = seed;
     refine(target, position_only, options, ws, near);
     if (near.allFinite()) {
       turn_into_limits(model_->joint_types, model_->limits, near);
-      if (reached(pose_error(ws.tip_frame(near), target), position_only, options) && within_limits(near))
+      if (reached(pose_error(model_->kinematics, near, target), position_only, options) && within_limits(near))
         return near;
     }
   }
@@ -153,7 +157,7 @@ Eigen::VectorXd Robot::solve_ik(const Eigen::Matrix4d& target, bool position_onl
     refine(target, position_only, options, ws, q);
     if (!q.allFinite()) continue;
     turn_into_limits(model_->joint_types, model_->limits, q);
-    const Eigen::Matrix<double, 6, 1> error = pose_error(ws.tip_frame(q), target);
+    const Eigen::Matrix<double, 6, 1> error = pose_error(model_->kinematics, q, target);
     closest = std::min(closest, error.head<3>().norm());
     if (reached(error, position_only, options) && within_limits(q)) return q;
   }

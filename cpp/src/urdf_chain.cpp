@@ -219,6 +219,7 @@ UrdfChain chain_from_urdf(const std::string& xml, const std::string& base, const
     if (segment.getJoint().getType() != KDL::Joint::Fixed)
       moving_joints.push_back(model->getJoint(segment.getJoint().getName()));
   describe_joints(moving_joints, source, out);
+  out.kinematics = ChainKinematics(out.chain);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "chain_kinematics.hpp"
 #include "pi2kcca/robot.hpp"
 
 namespace pi2kcca::detail {
@@ -18,6 +19,8 @@ struct UrdfChain {
   std::vector<std::string> joint_names;
   std::vector<JointType> joint_types;
   JointLimits limits;
+  /// The chain's own forward pass (FK and Jacobian); KDL's solvers serve IK only.
+  ChainKinematics kinematics;
 };
 
 /// Parses URDF text and extracts the chain; empty base/tip pick the defaults described

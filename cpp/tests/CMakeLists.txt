@@ -10,3 +10,7 @@ foreach(source ${PI2KCCA_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE PI2KCCA_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+# The kinematics test checks the core's forward pass against KDL's solvers on the core's
+# own KDL chain, so it sees the core's private headers and KDL.
+target_include_directories(test_robot_kinematics PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+target_link_libraries(test_robot_kinematics PRIVATE pi2kcca_orocos_kdl)

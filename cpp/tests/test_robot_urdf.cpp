@@ -213,7 +213,7 @@ TEST(UrdfKinematics, OverflowingJointValuesAreAnError) {
   const Eigen::Vector2d q(1e308, 1e308);
   EXPECT_THROW(robot.fk_position(q), InvalidArgument);
   EXPECT_THROW(robot.fk_frame(q), InvalidArgument);
-  EXPECT_THROW(robot.jacobian(q), InvalidArgument);  // KDL refers it to the tool point
+  EXPECT_THROW(robot.jacobian(q), InvalidArgument);  // it refers to the tool point
   EXPECT_TRUE(robot.fk_position(Eigen::Vector2d(1.0, 2.0)).isApprox(Eigen::Vector3d(3, 0, 0)));
 }
 

@@ -1,15 +1,18 @@
 #pragma once
-// A serial kinematic chain read from a URDF: forward kinematics, Jacobian and inverse
-// kinematics, computed by Orocos KDL. KDL and urdfdom stay behind a pimpl; the
-// interface speaks Eigen.
+// A serial kinematic chain read from a URDF: forward kinematics and the geometric
+// Jacobian in one pass over the chain's moving joints (the project's own, checked against
+// KDL's solvers), inverse kinematics by Orocos KDL. KDL and urdfdom stay behind a pimpl;
+// the interface speaks Eigen.
 //
 // Thread safety: a Robot is immutable after construction, and every const method may
-// be called from several threads at once. KDL's joints cache their last pose in
-// `mutable` members, so a KDL chain must never be shared between threads; each
-// computation therefore runs on a RobotWorkspace (its own copy of the chain and its
-// solvers). Methods without a workspace argument use one kept per thread for the robot
-// that thread used last (rebuilt when it switches robots); passing a workspace in
-// allocates nothing per call.
+// be called from several threads at once. FK and the Jacobian read only the immutable
+// model and allocate nothing beyond a returned matrix (the overloads that write into a
+// caller's matrix allocate nothing at all). IK runs KDL's solver, whose joints cache
+// their last pose in `mutable` members, so a KDL chain must never be shared between
+// threads: IK uses a RobotWorkspace (its own copy of the chain) kept per thread for the
+// robot that thread used last (rebuilt when it switches robots). The FK and Jacobian
+// overloads that take a workspace remain for callers written against them: they check
+// that it belongs to this robot and compute as the others do.
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
@@ -18,6 +21,13 @@
 #include <vector>
 
 namespace pi2kcca {
+
+/// Views that bind Eigen vectors and matrices of either storage order, their blocks, and
+/// maps of numpy buffers (any strides) without a copy.
+using JointVectorView = Eigen::Ref<const Eigen::VectorXd, 0, Eigen::InnerStride<>>;
+using ConstMatrixView =
+    Eigen::Ref<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
+using MatrixView = Eigen::Ref<Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
 
 /// Limits of what a URDF may hold, checked before (size) or right after parsing, so that
 /// no input can exhaust memory or the stack: a robot description is kilobytes with tens
@@ -114,21 +124,34 @@ class Robot {
   bool within_limits(const Eigen::VectorXd& q, double tolerance = 0.0) const;
 
   /// Tool point (3) for joint vector q (n). Throws InvalidArgument for a wrong size or
-  /// NaN/inf.
-  Eigen::Vector3d fk_position(const Eigen::VectorXd& q) const;
-  Eigen::Vector3d fk_position(const Eigen::VectorXd& q, RobotWorkspace& workspace) const;
+  /// NaN/inf, or when the kinematics overflow (prismatic joints at 1e308).
+  Eigen::Vector3d fk_position(const JointVectorView& q) const;
+  Eigen::Vector3d fk_position(const JointVectorView& q, RobotWorkspace& workspace) const;
   /// Tip frame (4x4 homogeneous transform) for joint vector q.
-  Eigen::Matrix4d fk_frame(const Eigen::VectorXd& q) const;
-  Eigen::Matrix4d fk_frame(const Eigen::VectorXd& q, RobotWorkspace& workspace) const;
+  Eigen::Matrix4d fk_frame(const JointVectorView& q) const;
+  Eigen::Matrix4d fk_frame(const JointVectorView& q, RobotWorkspace& workspace) const;
   /// Tool points for a batch of joint vectors: (steps x n) -> (steps x 3).
-  Eigen::MatrixXd fk_positions(const Eigen::MatrixXd& joints) const;
+  Eigen::MatrixXd fk_positions(const ConstMatrixView& joints) const;
+  /// The same into `positions` (steps x 3), allocating nothing. Every argument is checked
+  /// before anything is written; on an overflow (InvalidArgument) `positions` is partly
+  /// written.
+  void fk_positions(const ConstMatrixView& joints, MatrixView positions) const;
   /// Tip frames for a batch of joint vectors: (steps x n) -> steps 4x4 transforms.
-  std::vector<Eigen::Matrix4d> fk_frames(const Eigen::MatrixXd& joints) const;
+  std::vector<Eigen::Matrix4d> fk_frames(const ConstMatrixView& joints) const;
+  /// The same into `frames` ((4·steps) x 4: rows 4i … 4i+3 are row i's frame).
+  void fk_frames(const ConstMatrixView& joints, MatrixView frames) const;
 
   /// Geometric Jacobian (6 x n) at the tool point, in the base frame: rows 0-2 the
   /// linear velocity, rows 3-5 the angular velocity, per unit joint velocity.
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q, RobotWorkspace& workspace) const;
+  Eigen::MatrixXd jacobian(const JointVectorView& q) const;
+  Eigen::MatrixXd jacobian(const JointVectorView& q, RobotWorkspace& workspace) const;
+  /// The same into `out` (6 x n), allocating nothing.
+  void jacobian(const JointVectorView& q, MatrixView out) const;
+  /// Jacobians of a batch of joint vectors, stacked: (steps x n) -> (6·steps) x n, rows
+  /// 6i … 6i+5 being row i's Jacobian.
+  Eigen::MatrixXd jacobians(const ConstMatrixView& joints) const;
+  /// The same into `out` ((6·steps) x n), allocating nothing.
+  void jacobians(const ConstMatrixView& joints, MatrixView out) const;
 
   /// Joint vector within the limits whose tool point is `position` (3), searched from
   /// `seed` (n), then from random restarts (see IkOptions); each LMA solve is finished
@@ -150,7 +173,8 @@ class Robot {
  private:
   friend class RobotWorkspace;
   explicit Robot(std::shared_ptr<const detail::UrdfChain> model);
-  void check_joint_vector(const Eigen::VectorXd& q, const char* what) const;
+  void check_joint_vector(const JointVectorView& q, const char* what) const;
+  void check_joint_batch(const ConstMatrixView& joints) const;
   /// This thread's reusable workspace for the calls made without one.
   RobotWorkspace& thread_workspace() const;
   /// The workspace's insides, after checking that it was made for this robot.
