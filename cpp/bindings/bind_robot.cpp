@@ -20,18 +20,28 @@ std::string as_path(const py::object& path) {
   return py::module_::import("os").attr("fspath")(path).cast<std::string>();
 }
 
-py::array_t<double> frames_to_numpy(const Robot& robot, const Eigen::MatrixXd& joints) {
-  std::vector<Eigen::Matrix4d> frames;
+// The core's view of a checked vector argument's buffer.
+Eigen::Map<const Eigen::VectorXd> values_of(const RealArray& a) { return {a.data(), a.shape(0)}; }
+
+// A batch call: joints (steps, n) checked and read in place, the result written into `out`
+// (the caller's array, checked, or a new one) of shape (steps, *result_shape), with the GIL
+// released while the core computes.
+template <typename Compute>
+py::array_t<double> batch_into(const Robot& robot, const py::handle& joints, const py::handle& out,
+                               const Shape& result_shape, Compute&& compute) {
+  const RealArray q = checked_matrix(joints, "joints", -1, robot.n_joints());
+  const py::ssize_t steps = q.shape(0);
+  py::array_t<double> result = out_or_new(out, "out", result_shape.batch_of(steps), q, "joints");
+  // (steps, ..., width) C-ordered is a (size / width) × width row-major matrix: the core's
+  // stacked results.
+  const py::ssize_t width = result_shape.back();
+  const RowsView rows = rows_view(q.data(), steps, robot.n_joints());
+  MutableRowsView results = rows_view(result.mutable_data(), result.size() / width, width);
   {
     py::gil_scoped_release release;
-    frames = robot.fk_frames(joints);
+    compute(rows, results);
   }
-  py::array_t<double> out({static_cast<py::ssize_t>(frames.size()), py::ssize_t{4}, py::ssize_t{4}});
-  auto view = out.mutable_unchecked<3>();
-  for (py::ssize_t i = 0; i < view.shape(0); ++i)
-    for (py::ssize_t r = 0; r < 4; ++r)
-      for (py::ssize_t c = 0; c < 4; ++c) view(i, r, c) = frames[static_cast<std::size_t>(i)](r, c);
-  return out;
+  return result;
 }
 
 // IK takes milliseconds and touches no Python object: let other threads run meanwhile.
@@ -128,36 +138,58 @@ void bind_robot(py::module_& m) {
           "True when every joint lies within its limits (widened by tolerance).")
       .def(
           "fk",
-          [](const Robot& r, const py::object& q) { return from_vector(r.fk_position(to_vector(q, "q", r.n_joints()))); },
+          [](const Robot& r, const py::handle& q) {
+            const Eigen::Vector3d p = r.fk_position(values_of(checked_vector(q, "q", r.n_joints())));
+            py::array_t<double> out = new_array({3});
+            std::copy_n(p.data(), 3, out.mutable_data());
+            return out;
+          },
           py::arg("q"), "Tool point (3,) for joint vector q (n,).")
       .def(
           "fk_frame",
-          [](const Robot& r, const py::object& q) { return from_matrix(r.fk_frame(to_vector(q, "q", r.n_joints()))); },
+          [](const Robot& r, const py::handle& q) {
+            const Eigen::Matrix4d frame = r.fk_frame(values_of(checked_vector(q, "q", r.n_joints())));
+            py::array_t<double> out = new_array({4, 4});
+            rows_view(out.mutable_data(), 4, 4) = frame;
+            return out;
+          },
           py::arg("q"), "Tip frame (4, 4) for joint vector q (n,).")
       .def(
           "fk_batch",
-          [](const Robot& r, const py::object& joints) {
-            const Eigen::MatrixXd q = to_matrix(joints, "joints", -1, r.n_joints());
-            Eigen::MatrixXd positions;
-            {
-              py::gil_scoped_release release;
-              positions = r.fk_positions(q);
-            }
-            return from_matrix(positions);
+          [](const Robot& r, const py::handle& joints, const py::handle& out) {
+            return batch_into(r, joints, out, {3}, [&r](const RowsView& q, MutableRowsView p) { r.fk_positions(q, p); });
           },
-          py::arg("joints"), "Tool points (steps, 3) for joints (steps, n).")
+          py::arg("joints"), py::kw_only(), py::arg("out") = py::none(),
+          "Tool points (steps, 3) for joints (steps, n). out: an array to write them into\n"
+          "(float64, C-contiguous, writeable, shape (steps, 3)), which is returned.")
       .def(
           "fk_frame_batch",
-          [](const Robot& r, const py::object& joints) {
-            return frames_to_numpy(r, to_matrix(joints, "joints", -1, r.n_joints()));
+          [](const Robot& r, const py::handle& joints, const py::handle& out) {
+            return batch_into(r, joints, out, {4, 4}, [&r](const RowsView& q, MutableRowsView f) { r.fk_frames(q, f); });
           },
-          py::arg("joints"), "Tip frames (steps, 4, 4) for joints (steps, n).")
+          py::arg("joints"), py::kw_only(), py::arg("out") = py::none(),
+          "Tip frames (steps, 4, 4) for joints (steps, n); out as for fk_batch, of shape\n"
+          "(steps, 4, 4).")
       .def(
           "jacobian",
-          [](const Robot& r, const py::object& q) { return from_matrix(r.jacobian(to_vector(q, "q", r.n_joints()))); },
+          [](const Robot& r, const py::handle& q) {
+            const RealArray values = checked_vector(q, "q", r.n_joints());
+            py::array_t<double> out = new_array({6, r.n_joints()});
+            r.jacobian(values_of(values), rows_view(out.mutable_data(), 6, r.n_joints()));
+            return out;
+          },
           py::arg("q"),
           "Geometric Jacobian (6, n) at the tool point in the base frame: linear rows, then "
           "angular.")
+      .def(
+          "jacobian_batch",
+          [](const Robot& r, const py::handle& joints, const py::handle& out) {
+            return batch_into(r, joints, out, {6, r.n_joints()},
+                              [&r](const RowsView& q, MutableRowsView j) { r.jacobians(q, j); });
+          },
+          py::arg("joints"), py::kw_only(), py::arg("out") = py::none(),
+          "Jacobians (steps, 6, n) for joints (steps, n), each as jacobian gives it; out as\n"
+          "for fk_batch, of shape (steps, 6, n).")
       .def(
           "ik",
           [](const Robot& r, const py::object& position, const py::object& seed, const IkOptions& options) {
