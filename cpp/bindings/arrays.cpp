@@ -104,14 +104,16 @@ std::string shape_text(const Shape& shape) {
   return s + (shape.size() == 1 ? ",)" : ")");
 }
 
-// Both arrays are C-contiguous here, so each occupies [data, data + nbytes).
-bool overlap(const py::array& a, const py::array& b) {
+}  // namespace
+
+void require_disjoint(const py::array& a, const std::string& a_name, const py::array& b,
+                      const std::string& b_name) {
+  // Both are C-contiguous, so each occupies [data, data + nbytes).
   const auto* a0 = static_cast<const char*>(a.data());
   const auto* b0 = static_cast<const char*>(b.data());
-  return a.nbytes() > 0 && b.nbytes() > 0 && a0 < b0 + b.nbytes() && b0 < a0 + a.nbytes();
+  if (a.nbytes() > 0 && b.nbytes() > 0 && a0 < b0 + b.nbytes() && b0 < a0 + a.nbytes())
+    throw InvalidArgument(a_name + " shares memory with " + b_name);
 }
-
-}  // namespace
 
 py::array_t<double> checked_out(const py::handle& out, const std::string& name,
                                 const Shape& shape, const py::array& input,
@@ -129,7 +131,7 @@ py::array_t<double> checked_out(const py::handle& out, const std::string& name,
                           std::equal(shape.begin(), shape.end(), array.shape());
   if (!same_shape)
     throw InvalidArgument(name + " has shape " + shape_of(array) + ", expected " + shape_text(shape));
-  if (overlap(array, input)) throw InvalidArgument(name + " shares memory with " + input_name);
+  require_disjoint(array, name, input, input_name);
   return py::reinterpret_borrow<py::array_t<double>>(out);
 }
 

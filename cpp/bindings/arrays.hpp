@@ -74,6 +74,9 @@ pybind11::array_t<double> new_array(const Shape& shape);
 pybind11::array_t<double> checked_out(const pybind11::handle& out, const std::string& name,
                                       const Shape& shape,
                                       const pybind11::array& input, const std::string& input_name);
+/// Throws InvalidArgument unless the C-contiguous arrays `a` and `b` are disjoint in memory.
+void require_disjoint(const pybind11::array& a, const std::string& a_name, const pybind11::array& b,
+                      const std::string& b_name);
 /// `out` checked as above when it is given (not None), else a new array of `shape`.
 pybind11::array_t<double> out_or_new(const pybind11::handle& out, const std::string& name,
                                      const Shape& shape,

@@ -18,21 +18,74 @@ constexpr std::array<Choice<ForcingScaling>, 2> forcing_scalings{
 constexpr std::array<Choice<FitMethod>, 2> fit_methods{
     {{"lwr", FitMethod::lwr}, {"least_squares", FitMethod::least_squares}}};
 
-/// Weights of R rollouts given as an R × D × K array, in the core's K × (R·D) layout.
-Eigen::MatrixXd to_weight_batch(const py::handle& obj, const Dmp& dmp) {
-  const RealArray a = to_real_array(obj, "weights");
+/// Weights of R rollouts given as an R × D × K array (checked, finite).
+RealArray checked_weight_batch(const py::handle& obj, const Dmp& dmp) {
+  RealArray a = to_real_array(obj, "weights");
   if (a.ndim() != 3 || a.shape(1) != dmp.n_dofs() || a.shape(2) != dmp.n_basis())
     throw InvalidArgument("weights must be an array of shape (rollouts, " +
                           std::to_string(dmp.n_dofs()) + ", " + std::to_string(dmp.n_basis()) +
                           ")");
-  const Eigen::Index rollouts = a.shape(0);
-  // A C-ordered R × D × K array is, in memory, a column-major K × (R·D) matrix.
   require_finite(a, "weights");
-  return Eigen::Map<const Eigen::MatrixXd>(a.data(), dmp.n_basis(), rollouts * dmp.n_dofs());
+  return a;
 }
+
+/// A C-ordered R × D × K array is, in memory, the core's column-major K × (R·D) matrix.
+Eigen::Map<const Eigen::MatrixXd> weight_batch_of(const RealArray& a) {
+  return {a.data(), a.shape(2), a.shape(0) * a.shape(1)};
+}
+
+/// rollout_batch's three (R, steps, D) results: the arrays of a caller's `out` dict
+/// (checked: none may share memory with another or with the weights), or new ones.
+struct BatchArrays {
+  static constexpr std::array<const char*, 3> keys{"position", "velocity", "acceleration"};
+  std::array<py::array_t<double>, 3> arrays;
+
+  BatchArrays(const py::handle& out, const Shape& shape, const RealArray& weights) {
+    if (!out.is_none() && !py::isinstance<py::dict>(out))
+      throw InvalidArgument("out must be a dict of position, velocity and acceleration arrays "
+                            "(as rollout_batch returns it), got " +
+                            std::string(py::str(py::type::handle_of(out).attr("__name__"))));
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (out.is_none()) {
+        arrays[i] = new_array(shape);
+        continue;
+      }
+      const auto given = py::reinterpret_borrow<py::dict>(out);
+      const std::string name = std::string("out['") + keys[i] + "']";
+      if (!given.contains(keys[i])) throw InvalidArgument("out has no '" + std::string(keys[i]) + "' array");
+      arrays[i] = checked_out(given[keys[i]], name, shape, weights, "weights");
+      for (std::size_t j = 0; j < i; ++j)
+        require_disjoint(arrays[i], name, arrays[j], std::string("out['") + keys[j] + "']");
+    }
+  }
+};
 
 int steps_or_default(const Dmp& dmp, double dt, std::optional<int> n_steps) {
   return n_steps ? *n_steps : dmp.default_steps(dt);
+}
+
+/// The phase grid of this thread's last rollout_batch, reused while the DMP's basis, α_s
+/// and τ and the call's dt and steps stay the same: building a grid (the exponentials of
+/// every step and basis function, and PI²'s averaging map) costs about as much as the
+/// batch itself, and a caller rolling out batch after batch asks for the same one.
+const PhaseGrid& cached_grid(const Dmp& d, double dt, int steps) {
+  struct Cached {
+    Eigen::VectorXd centers, widths;
+    double alpha_s = 0.0;
+    PhaseGrid grid;
+  };
+  thread_local Cached cached;
+  const BasisFunctions& basis = d.basis();
+  const bool same = cached.grid.n_steps() == steps && cached.grid.dt == dt && cached.grid.tau == d.tau() &&
+                    cached.alpha_s == d.options().alpha_s() && cached.centers.size() == basis.centers.size() &&
+                    cached.centers == basis.centers && cached.widths == basis.widths;
+  if (!same) {
+    cached.grid = d.grid(dt, steps);
+    cached.centers = basis.centers;
+    cached.widths = basis.widths;
+    cached.alpha_s = d.options().alpha_s();
+  }
+  return cached.grid;
 }
 
 /// A Python sequence of (steps, dofs) arrays as the core's D × steps demonstrations.
@@ -176,24 +229,42 @@ void bind_dmp(py::module_& m) {
           "time (steps,), position, velocity, acceleration (steps, dofs).")
       .def(
           "rollout_batch",
-          [](const Dmp& d, const py::object& weights, double dt, std::optional<int> n_steps) {
-            const Eigen::MatrixXd w = to_weight_batch(weights, d);
-            const PhaseGrid grid = d.grid(dt, steps_or_default(d, dt, n_steps));
-            TrajectoryBatch t;
+          [](const Dmp& d, const py::handle& weights, double dt, std::optional<int> n_steps,
+             const py::handle& out) {
+            const RealArray w = checked_weight_batch(weights, d);
+            const PhaseGrid& grid = cached_grid(d, dt, steps_or_default(d, dt, n_steps));
+            const py::ssize_t rollouts = w.shape(0), steps = grid.n_steps(), dofs = d.n_dofs();
+            BatchArrays results(out, {rollouts, steps, dofs}, w);
+            std::array<double*, 3> data{};
+            for (std::size_t i = 0; i < data.size(); ++i) data[i] = results.arrays[i].mutable_data();
             {
               py::gil_scoped_release release;
-              d.rollout_batch(grid, w, t);
+              // Streamed straight into the results: step n's channel r·D + d is [r, n, d].
+              d.stream_batch(grid, weight_batch_of(w), [&](int n, const double* position,
+                                                           const double* velocity, const double* acceleration) {
+                // A plain loop: a call per rollout's few doubles (std::copy_n, an Eigen
+                // map) costs more than the copy itself.
+                const std::array<const double*, 3> step{position, velocity, acceleration};
+                for (std::size_t i = 0; i < step.size(); ++i)
+                  for (py::ssize_t r = 0; r < rollouts; ++r) {
+                    const double* from = step[i] + r * dofs;
+                    double* to = data[i] + (r * steps + n) * dofs;
+                    for (py::ssize_t k = 0; k < dofs; ++k) to[k] = from[k];
+                  }
+              });
             }
-            py::dict out;
-            out["time"] = from_vector(grid.time);
-            out["position"] = from_batch(t.position, t.n_rollouts, t.n_dofs);
-            out["velocity"] = from_batch(t.velocity, t.n_rollouts, t.n_dofs);
-            out["acceleration"] = from_batch(t.acceleration, t.n_rollouts, t.n_dofs);
-            return out;
+            py::dict result = out.is_none() ? py::dict() : py::reinterpret_borrow<py::dict>(out);
+            result["time"] = from_vector(grid.time);
+            for (std::size_t i = 0; i < results.arrays.size(); ++i) result[BatchArrays::keys[i]] = results.arrays[i];
+            return result;
           },
-          py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(),
+          py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(), py::kw_only(),
+          py::arg("out") = py::none(),
           "Rolls out R weight sets (rollouts, dofs, n_basis) in one call. Returns a dict with\n"
-          "time (steps,) and position, velocity, acceleration (rollouts, steps, dofs).");
+          "time (steps,) and position, velocity, acceleration (rollouts, steps, dofs). out: a\n"
+          "dict whose position, velocity and acceleration arrays (float64, C-contiguous,\n"
+          "writeable, of exactly that shape) are written into instead of new ones, such as\n"
+          "an earlier call's result; it is returned, with time set.");
 
   m.def(
       "time_normalised",

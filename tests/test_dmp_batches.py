@@ -1,0 +1,96 @@
+"""Dmp.rollout_batch into a caller's arrays (out=): the same numbers as new arrays, the
+caller's objects filled and returned, the phase grid that the binding reuses between
+calls following every change of the DMP or the grid, and one-line errors for bad out."""
+import numpy as np
+import pytest
+
+import pi2kcca
+
+DT = 0.002
+KEYS = ("position", "velocity", "acceleration")
+
+
+@pytest.fixture()
+def dmp():
+    demo = pi2kcca.minimum_jerk([0.0, 0.1, -0.2], [1.0, -0.5, 0.3], 0.4, DT)
+    return pi2kcca.Dmp.fit(demo, DT)
+
+
+def weights(dmp, rollouts=4, seed=0):
+    noise = np.random.default_rng(seed).normal(0, 30, size=(rollouts, dmp.n_dofs, dmp.n_basis))
+    return dmp.weights + noise
+
+
+def test_results_are_c_ordered_rollouts_by_steps_by_dofs(dmp):
+    w = weights(dmp)
+    batch = dmp.rollout_batch(w, DT)
+    for key in KEYS:
+        assert batch[key].shape == (4, batch["time"].size, 3)
+        assert batch[key].flags.c_contiguous
+    # Rollout r is the DMP with weight set r, rolled out alone (paper eq. 1).
+    for r in range(4):
+        dmp_r = pi2kcca.Dmp.fit(pi2kcca.minimum_jerk([0.0, 0.1, -0.2], [1.0, -0.5, 0.3], 0.4, DT), DT)
+        dmp_r.weights = w[r]
+        alone = dmp_r.rollout(DT)
+        for key in KEYS:
+            np.testing.assert_allclose(batch[key][r], alone[key], rtol=1e-12, atol=1e-12)
+
+
+def test_out_is_filled_in_place_and_returned(dmp):
+    w = weights(dmp)
+    fresh = dmp.rollout_batch(w, DT)
+    steps = fresh["time"].size
+    out = {key: np.full((4, steps, 3), np.nan) for key in KEYS}
+    arrays = dict(out)
+    result = dmp.rollout_batch(w, DT, out=out)
+    assert result is out
+    for key in KEYS:
+        assert result[key] is arrays[key]
+        np.testing.assert_array_equal(result[key], fresh[key])
+    np.testing.assert_array_equal(result["time"], fresh["time"])
+    # An earlier result serves as out for the next batch.
+    again = dmp.rollout_batch(weights(dmp, seed=1), DT, out=fresh)
+    assert again is fresh
+    np.testing.assert_array_equal(again["position"], dmp.rollout_batch(weights(dmp, seed=1), DT)["position"])
+
+
+def test_reused_grid_follows_the_dmp_and_the_call(dmp):
+    w = dmp.weights[None]
+    other = pi2kcca.Dmp([0.0, 0.0, 0.0], [1.0, 1.0, 1.0], 0.4, pi2kcca.DmpOptions(n_basis=10, phase_end=0.05))
+    for tau, dt, steps in ((0.4, DT, None), (0.4, DT, 150), (0.4, 0.001, None), (0.6, DT, None), (0.4, DT, None)):
+        dmp.tau = tau
+        expected = dmp.rollout(dt, n_steps=steps)
+        batch = dmp.rollout_batch(w, dt, n_steps=steps)
+        np.testing.assert_array_equal(batch["time"], expected["time"])
+        np.testing.assert_allclose(batch["position"][0], expected["position"], rtol=1e-12, atol=1e-12)
+        # Another DMP with another basis between two calls of the same grid.
+        other_batch = other.rollout_batch(other.weights[None], dt, n_steps=steps)
+        np.testing.assert_allclose(other_batch["position"][0], other.rollout(dt, n_steps=steps)["position"],
+                                   rtol=1e-12, atol=1e-12)
+
+
+def one_line_error(call, needle):
+    with pytest.raises(pi2kcca.InvalidArgument, match=needle) as error:
+        call()
+    assert "\n" not in str(error.value)
+
+
+def test_bad_out_is_a_one_line_invalid_argument(dmp):
+    w = weights(dmp)
+    steps = dmp.rollout_batch(w, DT)["time"].size
+    good = {key: np.zeros((4, steps, 3)) for key in KEYS}
+    call = lambda out: (lambda: dmp.rollout_batch(w, DT, out=out))
+    one_line_error(call([good["position"]]), "out must be a dict of position, velocity and acceleration arrays")
+    one_line_error(call({"position": good["position"], "velocity": good["velocity"]}),
+                   "out has no 'acceleration' array")
+    one_line_error(call({**good, "velocity": np.zeros((4, steps, 2))}),
+                   rf"out\['velocity'\] has shape \(4, {steps}, 2\), expected \(4, {steps}, 3\)")
+    one_line_error(call({**good, "position": np.zeros((4, steps, 3), dtype=np.float32)}),
+                   r"out\['position'\] has dtype float32, expected float64")
+    one_line_error(call({**good, "acceleration": np.zeros((4, 3, steps)).transpose(0, 2, 1)}),
+                   r"out\['acceleration'\] is not C-contiguous")
+    read_only = np.zeros((4, steps, 3))
+    read_only.flags.writeable = False
+    one_line_error(call({**good, "velocity": read_only}), r"out\['velocity'\] is read-only")
+    one_line_error(call({**good, "acceleration": good["position"]}),
+                   r"out\['acceleration'\] shares memory with out\['position'\]")
