@@ -7,3 +7,7 @@ foreach(source ${PI2KCCA_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE PI2KCCA_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
 endforeach()
+# KDL's solvers alone, the peer of the core's one-pass kinematics, on the core's own KDL
+# chain: this one sees the core's private headers and KDL.
+target_include_directories(bench_kdl PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+target_link_libraries(bench_kdl PRIVATE pi2kcca_orocos_kdl)

@@ -66,6 +66,18 @@ int main(int argc, char** argv) {
         }},
        {"jacobian.cpp", "UR5 jacobian with its own workspace, s per call",
         [] { return seconds_per_call(100000, [](Ur5Joints& u, int i) { return u.robot.jacobian(u.q(i), u.workspace)(0, 0); }); }},
+       {"jacobian_into.cpp", "UR5 jacobian into the caller's 6 x 6 matrix (no allocation), s per call",
+        [] {
+          Eigen::MatrixXd out(6, 6);
+          return seconds_per_call(100000, [&](Ur5Joints& u, int i) { u.robot.jacobian(u.q(i), out); return out(0, 0); });
+        }},
+       {"jacobian_batch.cpp", "UR5 jacobians of a 1000-row batch into the caller's matrix, s per row",
+        [] {
+          Ur5Joints u;
+          const Eigen::MatrixXd batch = u.rows(kBatchRows);
+          Eigen::MatrixXd out(6 * kBatchRows, 6);
+          return seconds_per_call(u, 100, [&](Ur5Joints&, int) { u.robot.jacobians(batch, out); return out(0, 0); }) / kBatchRows;
+        }},
        {"ik.cpp", "UR5 ik_position from random seeds, s per call",
         [] {
           return seconds_per_call(100, [](Ur5Joints& u, int i) {
