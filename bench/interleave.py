@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from rows import QUOTED_NOTE, ROWS
-from table import main_table, other_cases_table, parse_listing, parse_output, summarise
+from table import Quoted, cases_of, main_table, other_cases_table, parse_listing, parse_output, summarise
 from venvs import ensure_venv
 
 BENCH = Path(__file__).resolve().parent
@@ -150,6 +150,9 @@ def render(run: dict) -> str:
     versions = sorted({f"{name} {version}" for records in run["samples"].values() for record in records
                        for name, version in record.get("versions", {}).items()})
     loads = run["loads"]
+    # A run of selected cases (--only) shows the rows it measured; a full run shows every
+    # row, so that a row whose case went missing says so.
+    rows = [row for row in ROWS if not run["only"] or cases_of(row) & set(s)]
     lines = [
         f"Measured by `make bench` on {run['date']}, commit {run['commit']}: {run['rounds']} interleaved "
         f"round{'s' if run['rounds'] > 1 else ''}, "
@@ -157,10 +160,10 @@ def render(run: dict) -> str:
         f"{min(loads):.2f}–{max(loads):.2f} over the run. Each figure: median over the rounds (min) of a "
         "process's best inner repeat.",
         "",
-        main_table(ROWS, s),
-        "",
-        QUOTED_NOTE,
+        main_table(rows, s),
     ]
+    if any(isinstance(peer, Quoted) for row in rows for peer in row.peers):
+        lines += ["", QUOTED_NOTE]
     if versions:
         lines += ["", "Peers: " + ", ".join(versions) + "."]
     others = other_cases_table(ROWS, s, run["descriptions"])
@@ -190,7 +193,7 @@ def main(argv: list[str] | None = None) -> int:
         if not cases:
             parser.error(f"no case matches {args.only}")
     run = {"date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "commit": commit(), "machine": machine(),
-           "rounds": args.rounds, "descriptions": {case: descriptions[case] for case in cases},
+           "rounds": args.rounds, "only": args.only, "descriptions": {case: descriptions[case] for case in cases},
            **measure(cases, args.rounds)}
     (args.out / "samples.json").write_text(json.dumps(run, indent=1))
     text = render(run)

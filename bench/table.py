@@ -120,6 +120,7 @@ class Quoted:
 
 
 Medians = Mapping[str, float]
+NOT_RUN = "not in this run"  # no program lists the case, or --only left it out
 
 
 @dataclass(frozen=True)
@@ -163,14 +164,14 @@ class Row:
 
 def row_cells(row: Row, summaries: Mapping[str, Summary]) -> list[str]:
     """The row's cells: work, pi2kcca, peers, ratios (peer ÷ pi2kcca of medians), targets."""
-    ours = summaries.get(row.ours, summarise([], 0, "no such case"))
+    ours = summaries.get(row.ours, summarise([], 0, NOT_RUN))
     peer_cells, ratio_cells = [], []
     for peer in row.peers:
         if isinstance(peer, Quoted):
             peer_cells.append(f"{peer.label} {format_seconds(peer.seconds)}†")
             theirs = peer.seconds
         else:
-            summary = summaries.get(peer.case, summarise([], 0, "no such case"))
+            summary = summaries.get(peer.case, summarise([], 0, NOT_RUN))
             peer_cells.append(f"{peer.label} {format_summary(summary)}")
             theirs = summary.median
         if theirs is None or ours.median is None:
@@ -200,9 +201,13 @@ def main_table(rows: Sequence[Row], summaries: Mapping[str, Summary]) -> str:
     return markdown_table(TABLE_HEADER, [row_cells(row, summaries) for row in rows])
 
 
+def cases_of(row: Row) -> set[str]:
+    return {row.ours} | {p.case for p in row.peers if isinstance(p, Peer)}
+
+
 def other_cases_table(rows: Sequence[Row], summaries: Mapping[str, Summary], descriptions: Mapping[str, str]) -> str:
     """The cases no row of the main table shows, so that a new case is seen at once."""
-    shown = {row.ours for row in rows} | {p.case for row in rows for p in row.peers if isinstance(p, Peer)}
+    shown = set().union(*(cases_of(row) for row in rows))
     others = [[case, descriptions.get(case, ""), format_summary(summaries[case])]
               for case in sorted(summaries) if case not in shown]
     return markdown_table(("case", "what", "median (min)"), others) if others else ""

@@ -40,6 +40,8 @@ def ensure_venv(root: Path, name: str) -> tuple[Path | None, str | None]:
         return None, f"no venv named '{name}' in bench/venvs.py"
     spec = VENVS[name]
     requirements = BENCH / spec.requirements
+    if not requirements.exists():
+        return None, f"venv '{name}': no {requirements}"
     python = venv_python(root, name)
     stamp = root / f"{name}.stamp"
     digest = hashlib.sha256(requirements.read_bytes() + sys.version.encode()).hexdigest()

@@ -55,7 +55,7 @@ def test_row_cells_give_ratios_of_medians_and_target_verdicts():
     work, ours, peers, ratios, targets = row_cells(row, summaries)
     assert ours == "2.00 ms (min 1.00)"
     assert peers == ("peer 4.00 ms (min 4.00); slow 1.00 ms (min 1.00) (1 of 3 rounds); far 40.0 ms†; "
-                     "absent no such case")
+                     "absent not in this run")
     # 4 / 2, 1 / 2 (pi2kcca slower: bold), 40 / 2 quoted, no figure
     assert ratios == "2.00; **0.50**; 20.0†; —"
     assert targets == "≤ 1 ms: **missed**; ≥ 2 × faster than peer: met; ≤ 1.5 × slow: **missed**"
@@ -96,3 +96,20 @@ def test_splice_replaces_everything_between_the_markers():
 def test_splice_refuses_a_readme_without_one_ordered_pair_of_markers(readme):
     with pytest.raises(ValueError):
         readme_table.splice(readme, "| t |")
+
+
+def test_render_shows_the_rows_a_selected_run_measured_with_its_load_and_versions():
+    import interleave
+
+    samples = {"fk.python": [{"seconds": 1e-6, "versions": {}}, {"seconds": 3e-6, "versions": {}}],
+               "fk.pinocchio": [{"seconds": 2e-6, "versions": {"pin": "4.1.0"}},
+                                {"missing": "pinocchio does not import"}]}
+    run = {"date": "2026-01-01 00:00 UTC", "commit": "abc", "machine": "2 cores", "rounds": 2,
+           "only": ["fk.*"], "descriptions": {}, "samples": samples, "orders": [], "loads": [0.5, 1.5]}
+    text = interleave.render(run)
+    assert "2 interleaved rounds" in text and "load average (1 min) 0.50–1.50" in text
+    table_lines = [line for line in text.splitlines() if line.startswith("| UR5")]
+    assert len(table_lines) == 2  # the rows naming fk.python or fk.pinocchio, no other
+    assert "| 2.00 µs (min 1.00) | Pinocchio 2.00 µs (min 2.00) (1 of 2 rounds); ikpy not in this run |" \
+        in table_lines[0]
+    assert "Peers: pin 4.1.0." in text and "† Quoted" not in text
