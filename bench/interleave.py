@@ -92,7 +92,10 @@ def run_case(program: Program, case: str) -> dict:
                               timeout=CASE_TIMEOUT_SECONDS)
     except subprocess.TimeoutExpired:
         return {"failed": f"no result within {CASE_TIMEOUT_SECONDS} s"}
-    out = parse_output(done.stdout)
+    try:
+        out = parse_output(done.stdout)
+    except ValueError as error:
+        return {"failed": str(error)}
     record = {"versions": out.versions, "info": out.info}
     if case in out.rows and done.returncode == 0:
         record["seconds"] = out.rows[case]
