@@ -3,6 +3,7 @@
 // joint trajectory through the robot's inverse kinematics, solved step by step from the
 // previous step's joints, so the arm follows one IK branch.
 #include <Eigen/Core>
+#include <string>
 
 #include "pi2kcca/dmp.hpp"
 #include "pi2kcca/robot.hpp"
@@ -19,5 +20,19 @@ namespace pi2kcca {
 TrajectoryBatch joints_along_poses(const Robot& robot, const Eigen::MatrixXd& positions,
                                    const Eigen::MatrixXd& quaternions, double dt,
                                    const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+/// What the arm does along poses it may not all reach: it follows them by IK as
+/// joints_along_poses does until the first unreachable step, and from there stops, holding
+/// the last reachable joints (step 0 unreachable: the seed) to the end.
+struct PoseFollowing {
+  TrajectoryBatch joints;        ///< one rollout; velocities, accelerations by finite differences
+  int unreachable_steps = 0;     ///< steps held: from the first unreachable step to the end
+  std::string first_unreachable; ///< that step (index, time, pose, IK's reason); empty if none
+};
+
+/// joints_along_poses that stops the arm at the first unreachable step instead of throwing.
+PoseFollowing follow_poses(const Robot& robot, const Eigen::Ref<const Eigen::MatrixXd>& positions,
+                           const Eigen::Ref<const Eigen::MatrixXd>& quaternions, double dt,
+                           const Eigen::VectorXd& seed, const IkOptions& options = {});
 
 }  // namespace pi2kcca
