@@ -33,7 +33,7 @@ add_library(pi2kcca::pi2kcca ALIAS pi2kcca)
 target_include_directories(pi2kcca PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(pi2kcca PUBLIC Eigen3::Eigen PRIVATE pi2kcca_orocos_kdl urdfdom::urdfdom_model)
+target_link_libraries(pi2kcca PUBLIC Eigen3::Eigen PRIVATE pi2kcca_orocos_kdl urdfdom::urdfdom_model Spectra::Spectra)
 target_compile_options(pi2kcca PRIVATE -Wall -Wextra)
 if(PI2KCCA_NATIVE)
   include(CheckCXXCompilerFlag)

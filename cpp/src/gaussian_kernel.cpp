@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "pi2kcca/checks.hpp"
@@ -11,24 +14,105 @@ namespace pi2kcca {
 
 Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   // Column j of the result is vectorised over the rows of a (contiguous, column-major).
-  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(a.rows(), b.rows());
-  for (Eigen::Index j = 0; j < b.rows(); ++j)
-    for (Eigen::Index c = 0; c < a.cols(); ++c) d.col(j).array() += (a.col(c).array() - b(j, c)).square();
+  Eigen::MatrixXd d(a.rows(), b.rows());
+  for (Eigen::Index j = 0; j < b.rows(); ++j) {
+    d.col(j).array() = (a.col(0).array() - b(j, 0)).square();
+    for (Eigen::Index c = 1; c < a.cols(); ++c) d.col(j).array() += (a.col(c).array() - b(j, c)).square();
+  }
   return d;
 }
 
+namespace {
+
+// The order statistics of ranks (N − 1)/2 and N/2 (0-based) of the N = n(n − 1)/2 entries
+// above the diagonal: the two middle values, equal when N is odd.
+struct MiddleValues {
+  double lower = 0.0, upper = 0.0;
+};
+
+// Floyd–Rivest-style selection, instead of partially sorting a copy of all N entries: a
+// random sample of the triangle brackets the middle ranks, a vectorised pass counts the
+// entries below and inside the bracket, a second pass copies those inside (about 9 % of
+// them), and only these are partially sorted. Exact whatever the sample: when the bracket
+// misses a middle rank, the passes are repeated with an unbounded bracket.
+MiddleValues middle_of_upper_triangle(const Eigen::MatrixXd& m) {
+  const Eigen::Index n = m.rows();
+  const std::size_t count = static_cast<std::size_t>(n * (n - 1) / 2);
+  const std::size_t lower_rank = (count - 1) / 2, upper_rank = count / 2;
+  // Pairs drawn uniformly (with replacement, from a fixed seed): then a sample rank's
+  // population rank is binomial whatever the data. A strided sample is not: it holds the
+  // later samples' pairs more often, and in 10-D data a few samples far from the rest shift
+  // every one of their distances.
+  constexpr int kSample = 2048;
+  std::mt19937 rng(20240607);
+  std::uniform_int_distribution<Eigen::Index> pick(0, n - 1);
+  std::vector<double> sample;
+  sample.reserve(kSample);
+  while (static_cast<int>(sample.size()) < kSample) {
+    const Eigen::Index i = pick(rng), j = pick(rng);
+    if (i != j) sample.push_back(m(std::min(i, j), std::max(i, j)));
+  }
+  // A sample rank's population rank is binomial with sd ≤ √s/2: ±2√s sample ranks is ±4 sd.
+  const double s = static_cast<double>(sample.size());
+  const auto sample_rank = [&](std::size_t rank, double shift) {
+    const double at = static_cast<double>(rank) / static_cast<double>(count) * s + shift;
+    return static_cast<std::size_t>(std::clamp(at, 0.0, s - 1.0));
+  };
+  const double margin = 2.0 * std::sqrt(s);
+  const auto sample_value = [&](std::size_t rank) {
+    std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(rank), sample.end());
+    return sample[rank];
+  };
+  double low = sample_value(sample_rank(lower_rank, -margin));
+  double high = sample_value(sample_rank(upper_rank, margin));
+  std::vector<double> inside;
+  for (;;) {
+    // Count first (branch-free, so it vectorises), then copy only if the bracket holds
+    // both middle ranks; the copy is branch-free too, into a buffer of the counted size
+    // plus one slot that absorbs the writes of entries outside.
+    std::size_t below = 0, within = 0;
+    for (Eigen::Index j = 1; j < n; ++j) {
+      const double* column = m.col(j).data();
+      for (Eigen::Index i = 0; i < j; ++i) {
+        below += column[i] < low;
+        within += (column[i] >= low) & (column[i] <= high);
+      }
+    }
+    if (below > lower_rank || below + within <= upper_rank) {
+      low = -std::numeric_limits<double>::infinity();
+      high = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    inside.resize(within + 1);
+    double* out = inside.data();
+    std::size_t kept = 0;
+    for (Eigen::Index j = 1; j < n; ++j) {
+      const double* column = m.col(j).data();
+      for (Eigen::Index i = 0; i < j; ++i) {
+        out[kept] = column[i];
+        kept += (column[i] >= low) & (column[i] <= high);
+      }
+    }
+    inside.pop_back();
+    const auto upper = inside.begin() + static_cast<std::ptrdiff_t>(upper_rank - below);
+    std::nth_element(inside.begin(), upper, inside.end());
+    // Partitioned: the entries before `upper` are the smaller ones, so for an even count
+    // the lower middle value is their maximum.
+    return {lower_rank == upper_rank ? *upper : *std::max_element(inside.begin(), upper), *upper};
+  }
+}
+
+}  // namespace
+
 double median_distance(const Eigen::MatrixXd& squared_distances) {
-  const Eigen::Index n = squared_distances.rows();
-  std::vector<double> pairs;
-  pairs.reserve(static_cast<std::size_t>(n * (n - 1) / 2));
-  for (Eigen::Index j = 1; j < n; ++j)
-    pairs.insert(pairs.end(), squared_distances.col(j).data(), squared_distances.col(j).data() + j);
   // The median of squared distances is the square of the median distance (monotone map),
-  // so select on squared values and take square roots of the one or two middle ones.
-  const auto upper = pairs.begin() + static_cast<std::ptrdiff_t>(pairs.size() / 2);
-  std::nth_element(pairs.begin(), upper, pairs.end());
-  double median = std::sqrt(*upper);
-  if (pairs.size() % 2 == 0) median = 0.5 * (median + std::sqrt(*std::max_element(pairs.begin(), upper)));
+  // so select on squared values and take square roots of the one or two middle ones (for
+  // an even count their mean, as numpy.median).
+  if (squared_distances.rows() < 2)
+    throw InvalidArgument("the median heuristic needs at least 2 samples, got " +
+                          std::to_string(squared_distances.rows()));
+  const MiddleValues middle = middle_of_upper_triangle(squared_distances);
+  const double median = 0.5 * (std::sqrt(middle.lower) + std::sqrt(middle.upper));
   if (!(median > 0.0))
     throw InvalidArgument(
         "the median pairwise distance of the samples is 0 (most pairs coincide); give the "

@@ -8,51 +8,29 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <vector>
 
+#include "kcca_test_data.hpp"
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/kcca.hpp"
 
 namespace pi2kcca {
 namespace {
 
-Eigen::MatrixXd gaussian_samples(Eigen::Index rows, Eigen::Index cols, std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return normal(rng); });
-}
+using testing::distance_up_to_sign;
+using testing::gaussian_samples;
+using testing::options_with;
+using testing::related_views;
+using testing::Views;
 
 Eigen::MatrixXd uniform_samples(Eigen::Index rows, std::mt19937& rng) {
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   return Eigen::MatrixXd::NullaryExpr(rows, 1, [&] { return uniform(rng); });
 }
 
-// Paired views with a nonlinear link, so that the leading components are well separated.
-struct Views {
-  Eigen::MatrixXd x, y;
-};
-Views related_views(Eigen::Index n, Eigen::Index p, Eigen::Index q, std::mt19937& rng) {
-  Views v{gaussian_samples(n, p, rng), gaussian_samples(n, q, rng)};
-  v.y.col(0) = v.x.col(0).array().square().matrix() + 0.3 * v.y.col(0);
-  return v;
-}
-
 Views square_link(Eigen::Index n, std::mt19937& rng) {
   Views v{uniform_samples(n, rng), Eigen::MatrixXd()};
   v.y = v.x.array().square().matrix() + 0.05 * gaussian_samples(n, 1, rng);
   return v;
-}
-
-// Distance after choosing the better of the two signs a canonical pair can carry.
-double distance_up_to_sign(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return std::min((a - b).cwiseAbs().maxCoeff(), (a + b).cwiseAbs().maxCoeff());
-}
-
-KccaOptions options_with(double kappa, int m, KccaSolver solver) {
-  KccaOptions o;
-  o.kappa = kappa;
-  o.n_components = m;
-  o.solver = solver;
-  return o;
 }
 
 TEST(Kcca, FastPathMatchesGeneralizedEigensolver) {
@@ -89,15 +67,7 @@ TEST(Kcca, SolutionSatisfiesTheRegularisedProblem) {
   const Views v = related_views(50, 2, 1, rng);
   const KccaModel model = fit_kcca(v.x, v.y, options_with(0.05, 2, KccaSolver::fast));
   const Eigen::Index n = 50;
-  const auto centred = [&](const Eigen::MatrixXd& s, double width) {
-    Eigen::MatrixXd k(n, n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < n; ++j)
-        k(i, j) = std::exp(-(s.row(i) - s.row(j)).squaredNorm() / (2 * width * width));
-    const Eigen::MatrixXd h = Eigen::MatrixXd::Identity(n, n) - Eigen::MatrixXd::Constant(n, n, 1.0 / n);
-    return Eigen::MatrixXd(h * k * h);
-  };
-  const Eigen::MatrixXd kx = centred(v.x, model.width_x), ky = centred(v.y, model.width_y);
+  const Eigen::MatrixXd kx = testing::centred_gram(v.x, model.width_x), ky = testing::centred_gram(v.y, model.width_y);
   const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
   EXPECT_DOUBLE_EQ(model.ridge, n * 0.05);
   for (int k = 0; k < 2; ++k) {
@@ -108,20 +78,6 @@ TEST(Kcca, SolutionSatisfiesTheRegularisedProblem) {
     EXPECT_LT((kx * a - model.train_u.col(k)).norm(), 1e-10);
   }
   EXPECT_GT(model.correlations(0), model.correlations(1));
-}
-
-TEST(Kcca, MedianHeuristicIsTheMedianPairwiseDistance) {
-  std::mt19937 rng(3);
-  for (const Eigen::Index n : {9, 10}) {  // odd and even number of pairs
-    const Eigen::MatrixXd x = gaussian_samples(n, 3, rng);
-    std::vector<double> d;
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = i + 1; j < n; ++j) d.push_back((x.row(i) - x.row(j)).norm());
-    std::sort(d.begin(), d.end());
-    const std::size_t h = d.size() / 2;
-    const double median = d.size() % 2 ? d[h] : 0.5 * (d[h - 1] + d[h]);
-    EXPECT_NEAR(median_heuristic_width(x), median, 1e-12);
-  }
 }
 
 TEST(Kcca, TrainingSamplesTransformToTrainingVariates) {

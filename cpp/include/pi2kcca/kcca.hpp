@@ -23,11 +23,15 @@ namespace pi2kcca {
 
 /// How the regularised eigenproblem is solved. Both give the same ρ and variates.
 enum class KccaSolver {
-  /// Pivoted Cholesky of each centred kernel to a trace tolerance tied to the ridge, an
-  /// eigendecomposition of the small factor Gram matrix, then the top singular triplets
-  /// of Dx Uxᵀ Uy Dy (D = Λ(Λ + rI)⁻¹). ρ is within 4·10⁻¹² of the exact value. Cost
-  /// O(n² p + n r²) plus O(r³) for numerical kernel rank r (≈ 20 for one-dimensional
-  /// views; up to n for high-dimensional ones).
+  /// The leading components only (docs/design.md §6). Each centred kernel is tried as a
+  /// pivoted Cholesky factor of low rank k (trace tolerance tied to the ridge; kernels of
+  /// low-dimensional samples need k ≈ 20); a kernel needing more than about n/4 columns
+  /// is kept as the Cholesky factor of K̃ + rI instead. Both views of low rank: the top
+  /// singular triplets of the small matrix Dx Uxᵀ Uy Dy (D = Λ(Λ + rI)⁻¹), O(n² p + n k²
+  /// + k³). Otherwise: Lanczos (Spectra) for the m largest eigenvalues of A Aᵀ with
+  /// A = K̃x(K̃x + rI)⁻¹ K̃y(K̃y + rI)⁻¹, applied by triangular solves, O(n³/3) per
+  /// full-rank view for the factor plus O(n²) per Lanczos step. ρ agrees with
+  /// generalized_eigen to 10⁻⁸ (tested).
   fast,
   /// The paper's eq. 14 with D_κ by Eigen's GeneralizedSelfAdjointEigenSolver on the
   /// 2n × 2n problem: O(n³) with a large constant; the reference.
@@ -63,8 +67,8 @@ struct KccaModel {
   Eigen::VectorXd correlations;  ///< regularised canonical correlations ρ, descending, m
   Eigen::MatrixXd train_u, train_v;  ///< training canonical variates K̃x α, K̃y β (n × m)
   /// Numerical ranks of the centred kernels the solver worked with (fast path: the
-  /// kernel eigen-directions kept; generalized_eigen: n − 1). Components beyond
-  /// min(rank_x, rank_y) have ρ = 0 and zero coefficients.
+  /// kernel eigen-directions kept, or n − 1 for a kernel kept whole; generalized_eigen:
+  /// n − 1). Components beyond min(rank_x, rank_y) have ρ = 0 and zero coefficients.
   int rank_x = 0, rank_y = 0;
 
   int n_samples() const { return static_cast<int>(x_train.rows()); }
