@@ -39,32 +39,36 @@ MiddleValues middle_of_upper_triangle(const Eigen::MatrixXd& m) {
   const Eigen::Index n = m.rows();
   const std::size_t count = static_cast<std::size_t>(n * (n - 1) / 2);
   const std::size_t lower_rank = (count - 1) / 2, upper_rank = count / 2;
-  // Pairs drawn uniformly (with replacement, from a fixed seed): then a sample rank's
-  // population rank is binomial whatever the data. A strided sample is not: it holds the
-  // later samples' pairs more often, and in 10-D data a few samples far from the rest shift
-  // every one of their distances.
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  // Below a few sample sizes, bracketing costs more than it saves: copy every entry.
   constexpr int kSample = 2048;
-  std::mt19937 rng(20240607);
-  std::uniform_int_distribution<Eigen::Index> pick(0, n - 1);
-  std::vector<double> sample;
-  sample.reserve(kSample);
-  while (static_cast<int>(sample.size()) < kSample) {
-    const Eigen::Index i = pick(rng), j = pick(rng);
-    if (i != j) sample.push_back(m(std::min(i, j), std::max(i, j)));
+  if (count > 4 * static_cast<std::size_t>(kSample)) {
+    // Pairs drawn uniformly (with replacement, from a fixed seed): then a sample rank's
+    // population rank is binomial whatever the data. A strided sample is not: it holds
+    // the later samples' pairs more often, and in 10-D data a few samples far from the
+    // rest shift every one of their distances.
+    std::mt19937 rng(20240607);
+    std::uniform_int_distribution<Eigen::Index> pick(0, n - 1);
+    std::vector<double> sample;
+    sample.reserve(kSample);
+    while (static_cast<int>(sample.size()) < kSample) {
+      const Eigen::Index i = pick(rng), j = pick(rng);
+      if (i != j) sample.push_back(m(std::min(i, j), std::max(i, j)));
+    }
+    // A sample rank's population rank is binomial with sd ≤ √s/2: ±2√s sample ranks is
+    // ±4 sd.
+    const double s = kSample;
+    const double margin = 2.0 * std::sqrt(s);
+    const auto sample_value = [&](std::size_t rank, double shift) {
+      const double at = static_cast<double>(rank) / static_cast<double>(count) * s + shift;
+      const auto position = sample.begin() + static_cast<std::ptrdiff_t>(std::clamp(at, 0.0, s - 1.0));
+      std::nth_element(sample.begin(), position, sample.end());
+      return *position;
+    };
+    low = sample_value(lower_rank, -margin);
+    high = sample_value(upper_rank, margin);
   }
-  // A sample rank's population rank is binomial with sd ≤ √s/2: ±2√s sample ranks is ±4 sd.
-  const double s = static_cast<double>(sample.size());
-  const auto sample_rank = [&](std::size_t rank, double shift) {
-    const double at = static_cast<double>(rank) / static_cast<double>(count) * s + shift;
-    return static_cast<std::size_t>(std::clamp(at, 0.0, s - 1.0));
-  };
-  const double margin = 2.0 * std::sqrt(s);
-  const auto sample_value = [&](std::size_t rank) {
-    std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(rank), sample.end());
-    return sample[rank];
-  };
-  double low = sample_value(sample_rank(lower_rank, -margin));
-  double high = sample_value(sample_rank(upper_rank, margin));
   std::vector<double> inside;
   for (;;) {
     // Count first (branch-free, so it vectorises), then copy only if the bracket holds
