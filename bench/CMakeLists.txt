@@ -7,3 +7,8 @@ foreach(source ${PI2KCCA_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE PI2KCCA_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
 endforeach()
+# Not a case of the interleaved table (its sweep to n = 2000 takes minutes): built beside
+# the benches, run by hand (bench/README.md).
+add_executable(kcca_growth kcca_growth.cpp)
+target_link_libraries(kcca_growth PRIVATE pi2kcca::pi2kcca)
+target_compile_options(kcca_growth PRIVATE -Wall -Wextra)
