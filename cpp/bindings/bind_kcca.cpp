@@ -76,7 +76,8 @@ kappa : float, default 0.01
 width_x, width_y : float or None, default None (median heuristic); must be > 0 if given
     (0 also selects the median heuristic).
 n_components : int, default 1 (1 ≤ m ≤ n − 1 at fit time)
-solver : "fast" (default; pivoted Cholesky, ρ within 4e-12 of exact) or
+solver : "fast" (default; the leading components only: a low-rank core or Lanczos, ρ
+    within 1e-8 of the reference) or
     "generalized_eigen" (the 2n × 2n generalised eigenproblem; reference, O(n³)).
 )doc")
       .def(py::init<double, std::optional<double>, std::optional<double>, int, const std::string&>(),
