@@ -98,7 +98,8 @@ void bind_robot(py::module_& m) {
 
   using Path = std::optional<std::string>;
   py::class_<Robot>(m, "Robot",
-                    "The kinematic chain from a base link to a tip link of a URDF model (KDL). "
+                    "The kinematic chain from a base link to a tip link of a URDF model (FK and "
+                    "Jacobian in one pass over the chain, IK by KDL). "
                     "Positions and frames are in the base link's frame; the tool point is the "
                     "tip frame's origin. Immutable; safe to share between threads.")
       .def_static(

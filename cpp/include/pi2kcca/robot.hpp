@@ -73,8 +73,8 @@ namespace detail {
 struct UrdfChain;
 }
 
-/// Mutable scratch space for one thread: a private copy of the KDL chain, its solvers
-/// and buffers. Made for one Robot and usable only with it; not to be shared between
+/// Mutable scratch space for one thread's IK: a private copy of the KDL chain and a
+/// Jacobian buffer. Made for one Robot and usable only with it; not to be shared between
 /// threads. Movable, not copyable.
 class RobotWorkspace {
  public:
