@@ -144,13 +144,13 @@ def at_most(seconds: float) -> Target:
 
 def within(factor: float, case: str, name: str) -> Target:
     """pi2kcca's median at most `factor` × the median of another case."""
-    return Target(f"≤ {factor:g} × {name}",
+    return Target(f"no slower than {name}" if factor == 1 else f"≤ {factor:g} × {name}",
                   lambda ours, m: None if ours not in m or case not in m else m[ours] <= factor * m[case])
 
 
 def faster_than(factor: float, case: str, name: str) -> Target:
     """The peer case's median at least `factor` × pi2kcca's."""
-    return Target(f"≥ {factor:g} × faster than {name}",
+    return Target(f"no slower than {name}" if factor == 1 else f"≥ {factor:g} × faster than {name}",
                   lambda ours, m: None if ours not in m or case not in m else m[case] >= factor * m[ours])
 
 

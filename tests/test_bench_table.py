@@ -61,6 +61,16 @@ def test_row_cells_give_ratios_of_medians_and_target_verdicts():
     assert targets == "≤ 1 ms: **missed**; ≥ 2 × faster than peer: met; ≤ 1.5 × slow: **missed**"
 
 
+def test_a_factor_of_one_reads_as_no_slower_and_checks_both_ways():
+    summaries = {"w.cpp": summarise([1e-3], 1), "w.peer": summarise([2e-3], 1)}
+    for target in (within(1, "w.peer", "peer"), faster_than(1, "w.peer", "peer")):
+        assert target.text == "no slower than peer"
+        assert target.check("w.cpp", {"w.cpp": 1e-3, "w.peer": 2e-3}) is True
+        assert target.check("w.cpp", {"w.cpp": 3e-3, "w.peer": 2e-3}) is False
+    assert row_cells(Row("work", "w.cpp", targets=(within(1, "w.peer", "peer"),)), summaries)[4] == \
+        "no slower than peer: met"
+
+
 def test_a_missing_peer_shows_why_and_leaves_no_ratio():
     summaries = {"w.cpp": summarise([1e-3], 1), "w.peer": summarise([], 1, "missing (mvlearn does not import)")}
     cells = row_cells(Row("work", "w.cpp", (Peer("mvlearn", "w.peer"),), (faster_than(5, "w.peer", "mvlearn"),)),
