@@ -21,12 +21,20 @@ BENCH = Path(__file__).resolve().parent
 class VenvSpec:
     requirements: str
     no_deps: bool
+    # Each line a peer of its own: when the whole file does not install, each line is
+    # tried alone, so that one peer that fails leaves the others measured.
+    independent: bool
 
 
 VENVS = {
-    "peers": VenvSpec("requirements-peers.txt", no_deps=False),
-    "kcca": VenvSpec("requirements-kcca.txt", no_deps=True),
+    "peers": VenvSpec("requirements-peers.txt", no_deps=False, independent=True),
+    "kcca": VenvSpec("requirements-kcca.txt", no_deps=True, independent=False),
 }
+
+
+def _requirement_lines(requirements: Path) -> list[str]:
+    return [line.split("#")[0].strip() for line in requirements.read_text().splitlines()
+            if line.split("#")[0].strip()]
 
 
 def venv_python(root: Path, name: str) -> Path:
@@ -50,15 +58,25 @@ def ensure_venv(root: Path, name: str) -> tuple[Path | None, str | None]:
     stamp.unlink(missing_ok=True)
     root.mkdir(parents=True, exist_ok=True)
     log = root / f"{name}.log"
-    steps = [[sys.executable, "-m", "venv", "--clear", str(root / name)],
-             [str(python), "-m", "pip", "install", "-q", *(["--no-deps"] if spec.no_deps else []),
-              "-r", str(requirements)]]
+    pip = [str(python), "-m", "pip", "install", "-q", *(["--no-deps"] if spec.no_deps else [])]
     print(f"bench: setting up the '{name}' venv from {requirements.name} (log: {log})", flush=True)
     with log.open("w") as out:
-        for step in steps:
-            done = subprocess.run(step, stdout=out, stderr=subprocess.STDOUT)
-            if done.returncode != 0:
-                lines = [line for line in log.read_text().splitlines() if line.strip()]
-                return None, f"venv '{name}' did not install ({lines[-1] if lines else 'no output'})"
-    stamp.write_text(digest)
-    return python, None
+        def run(command: list[str]) -> bool:
+            return subprocess.run(command, stdout=out, stderr=subprocess.STDOUT).returncode == 0
+
+        def failure() -> tuple[None, str]:
+            out.flush()
+            lines = [line for line in log.read_text().splitlines() if line.strip()]
+            return None, f"venv '{name}' did not install ({lines[-1] if lines else 'no output'})"
+
+        if not run([sys.executable, "-m", "venv", "--clear", str(root / name)]):
+            return failure()
+        if run([*pip, "-r", str(requirements)]):
+            stamp.write_text(digest)
+            return python, None
+        if not spec.independent:
+            return failure()
+        # No stamp: the next run tries again. A peer that did not install is reported
+        # missing by its case (its import fails).
+        installed = [line for line in _requirement_lines(requirements) if run([*pip, line])]
+        return (python, None) if installed else failure()
