@@ -73,7 +73,8 @@ Eigen::Matrix<double, 6, 1> pose_error(const detail::ChainKinematics& kinematics
   kinematics.tip_frame(q, reached_rotation, reached_position);
   const Eigen::AngleAxisd rotation(target.topLeftCorner<3, 3>() * reached_rotation.transpose());
   Eigen::Matrix<double, 6, 1> error;
-  error << target.topRightCorner<3, 1>() - reached_position, rotation.angle() * rotation.axis();
+  error.head<3>() = target.topRightCorner<3, 1>() - reached_position;
+  error.tail<3>() = rotation.angle() * rotation.axis();
   return error;
 }
 
