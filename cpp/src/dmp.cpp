@@ -205,9 +205,35 @@ void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::M
   integrate(grid, rollouts, given_mixture(mixture), stored_columns(out), nothing_after);
 }
 
-void Dmp::stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
-                         const StepVisitor& visit) const {
-  stream_steps(grid, check_mixture(grid, mixture), given_mixture(mixture), visit);
+namespace {
+
+// Step n's mixture of the weights θ + ε_r: the noise's projections g_nᵀε of every channel
+// plus θ's part g_nᵀθ_d, added while the step is read (the sum is never stored).
+struct PerturbedMixture {
+  const Eigen::MatrixXd& projections;  // (R·D) × steps
+  Eigen::MatrixXd theta_part;          // D × steps
+  int dofs;
+
+  void operator()(int n, double* __restrict mixture) const {
+    const double* __restrict projection = projections.col(n).data();
+    const double* __restrict theta = theta_part.col(n).data();
+    for (Eigen::Index r = 0; r < projections.rows(); r += dofs)
+      for (int d = 0; d < dofs; ++d) mixture[r + d] = projection[r + d] + theta[d];
+  }
+};
+
+}  // namespace
+
+void Dmp::stream_perturbed(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta,
+                           const Eigen::Ref<const Eigen::MatrixXd>& noise, Eigen::MatrixXd& projections,
+                           const StepVisitor& visit) const {
+  check_grid(grid);
+  require_shape(theta, n_basis(), n_dofs(), "theta");
+  require_finite(theta, "theta");
+  const int rollouts = check_weights(noise, grid);
+  // One product for every channel and step: far cheaper than a small one per step.
+  projections.noalias() = noise.transpose() * grid.basis_t;
+  stream_steps(grid, rollouts, PerturbedMixture{projections, theta.transpose() * grid.basis_t, n_dofs()}, visit);
 }
 
 namespace {

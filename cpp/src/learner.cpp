@@ -28,7 +28,7 @@ struct Workspace {
   Eigen::MatrixXd eps;                      // K × (R·D), per-rollout noise
   std::vector<Eigen::MatrixXd> eps_steps;   // per-step noise: one K × (R·D) per step
   Eigen::MatrixXd projections;              // (R·D) × steps: g_iᵀε, per-rollout noise
-  Eigen::MatrixXd mixture;                  // (R·D) × steps: the forcing mixture g_iᵀ(θ + ε)
+  Eigen::MatrixXd mixture;                  // (R·D) × steps: per-step noise's forcing mixture g_iᵀ(θ + ε_i)
   TrajectoryBatch trajectories;
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
@@ -106,12 +106,15 @@ class Run {
  private:
   // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
   void record_mean(History& h, int u) {
-    dmp_.rollout_batch(grid_, theta_, mean_.trajectories);
-    task_.evaluate(mean_.trajectories, grid_, dmp_.goal(), mean_.costs);
+    Task::CostStream costs(task_, 1, dofs_, grid_, dmp_.goal(), mean_.costs);
+    dmp_.stream_batch(grid_, theta_, [&](int n, const double* p, const double* v, const double* a) {
+      costs.step(n, p, v, a);
+    });
     // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
-    const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
-    mean_.costs.terms(0, control_term) =
-        control_costs(grid_, theta_, no_noise, task_.weights().control).sum();
+    if (const double r = task_.weights().control; r != 0.0) {
+      const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
+      mean_.costs.terms(0, control_term) = control_costs(grid_, theta_, no_noise, r).sum();
+    }
     check_finite(mean_.costs.terms, u, "the noise-free rollout");
     h.cost_terms.row(u) = mean_.costs.terms.row(0);
     h.cost[u] = mean_.costs.terms.row(0).sum();
@@ -157,20 +160,13 @@ class Run {
     if (o_.noise == NoiseMode::per_rollout) {
       explorer().sample(rng_, r_fresh, w.eps);
       if (guidance_) guidance_->explore(u, explorer(), w.eps, log);
-      // The noise's projections g_iᵀε onto every step's basis are both its part of the
-      // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
-      // the one large product of an update serves both.
-      w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
-      const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
-      w.mixture.resize(w.projections.rows(), w.projections.cols());
-      for (int r = 0; r < r_fresh; ++r)
-        w.mixture.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) =
-            w.projections.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) + theta_mixture;
-      // Only the costs of the rollouts are needed: stream them, store no trajectory.
+      // Only the costs of the rollouts are needed: stream them, store no trajectory. The
+      // noise's projections g_iᵀε onto every step's basis are both its part of the rollouts'
+      // forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6): formed once,
+      // step by step inside the rollout, they serve both.
       Task::CostStream costs(task_, r_fresh, dofs_, grid_, dmp_.goal(), w.costs);
-      dmp_.stream_mixture(grid_, w.mixture, [&](int n, const double* p, const double* v, const double* a) {
-        costs.step(n, p, v, a);
-      });
+      dmp_.stream_perturbed(grid_, theta_, w.eps, w.projections,
+                            [&](int n, const double* p, const double* v, const double* a) { costs.step(n, p, v, a); });
     } else {
       sample_per_step(u, r_fresh, log);
       dmp_.rollout_mixture(grid_, w.mixture, w.trajectories);

@@ -1,19 +1,20 @@
 #include "pi2kcca/pi2.hpp"
 
+#include <algorithm>
+
 #include "pi2kcca/checks.hpp"
 
 namespace pi2kcca {
 
 Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
   Eigen::MatrixXd s(per_step_costs.rows(), per_step_costs.cols());
-  const Eigen::Index n = per_step_costs.rows();
-  // Column by column (each rollout's steps are contiguous): S_i = S_{i+1} + cost_i.
-  for (Eigen::Index k = 0; k < per_step_costs.cols(); ++k) {
-    const double* cost = per_step_costs.col(k).data();
-    double* to_go = s.col(k).data();
-    double sum = 0.0;
-    for (Eigen::Index i = n - 1; i >= 0; --i) to_go[i] = sum += cost[i];
-  }
+  const Eigen::Index n = per_step_costs.rows(), rollouts = per_step_costs.cols();
+  // S_i = S_{i+1} + cost_i, every rollout's sum carried together step by step: one sum
+  // after the other would wait on each addition's latency, while the rollouts' additions
+  // are independent (the same additions, in the same order per rollout).
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(rollouts);
+  for (Eigen::Index i = n - 1; i >= 0; --i)
+    for (Eigen::Index k = 0; k < rollouts; ++k) s(i, k) = sum[k] += per_step_costs(i, k);
   return s;
 }
 
@@ -102,13 +103,21 @@ Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::Matrix
   const Eigen::MatrixXd p_by_step = probabilities.transpose();  // R × steps
   const Eigen::VectorXd gg = grid.basis_t.colwise().squaredNorm().transpose();
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(dofs, steps);
-  for (Eigen::Index i = 0; i < steps; ++i) {
-    const double* __restrict projection = projections.col(i).data();
-    const double* __restrict p = p_by_step.col(i).data();
-    double* __restrict c_i = c.col(i).data();
+  // Steps in blocks of `block`, summed side by side: a step's sum over rollouts is a chain
+  // of dependent additions, and the steps' chains are independent (the same additions, in
+  // the same order, per step).
+  constexpr Eigen::Index block = 4;
+  for (Eigen::Index first = 0; first < steps; first += block) {
+    const Eigen::Index last = std::min(first + block, steps);
     for (Eigen::Index k = 0; k < rollouts; ++k)
-      for (int d = 0; d < dofs; ++d) c_i[d] += p[k] * projection[k * dofs + d];
-    for (int d = 0; d < dofs; ++d) c_i[d] /= gg[i];
+      for (Eigen::Index i = first; i < last; ++i) {
+        const double p = p_by_step(k, i);
+        const double* __restrict projection = projections.col(i).data() + k * dofs;
+        double* __restrict c_i = c.col(i).data();
+        for (int d = 0; d < dofs; ++d) c_i[d] += p * projection[d];
+      }
+    for (Eigen::Index i = first; i < last; ++i)
+      for (int d = 0; d < dofs; ++d) c(d, i) /= gg[i];
   }
   Eigen::MatrixXd delta;
   delta.noalias() = grid.averaging * c.transpose();

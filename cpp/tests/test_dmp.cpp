@@ -199,22 +199,40 @@ TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
   expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_batch(grid, batch, visit); });
 }
 
-// The learner's path: the mixture formed as θ's part plus the noise's projections, streamed.
-TEST(Rollout, StreamedMixtureOfMeanAndNoiseMatchesTheWeightsRollout) {
+// The learner's path: θ's part of the mixture plus the noise's projections, formed step by
+// step while streaming, and the projections handed back for PI²'s update.
+TEST(Rollout, StreamedPerturbationOfTheMeanMatchesTheWeightsRollout) {
   const double dt = 0.002;
   const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, dt), dt);
   const PhaseGrid grid = dmp.grid(dt);
   const Eigen::MatrixXd theta = dmp.weights().transpose();  // K × D
-  const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2) * 30.0;
-  const Eigen::MatrixXd mixture =
-      eps.transpose() * grid.basis_t + (theta.transpose() * grid.basis_t).replicate(3, 1);
-  TrajectoryBatch stored, by_weights;
-  dmp.rollout_mixture(grid, mixture, stored);
-  dmp.rollout_batch(grid, theta.replicate(1, 3) + eps, by_weights);
-  // Rounding apart, the split mixture is the weights' mixture g_iᵀ(θ + ε).
-  EXPECT_LT((stored.position - by_weights.position).norm(), 1e-12 * by_weights.position.norm());
-  EXPECT_LT((stored.acceleration - by_weights.acceleration).norm(), 1e-12 * by_weights.acceleration.norm());
-  expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, mixture, visit); });
-  EXPECT_THROW(dmp.stream_mixture(grid, mixture.leftCols(3), [](int, const double*, const double*, const double*) {}),
-               InvalidArgument);
+  for (int rollouts : {3, 7}) {
+    const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), rollouts * 2) * 30.0;
+    // The projections g_nᵀε, one dot product each.
+    Eigen::MatrixXd expected_projections(eps.cols(), grid.n_steps());
+    for (Eigen::Index c = 0; c < eps.cols(); ++c)
+      for (int n = 0; n < grid.n_steps(); ++n) expected_projections(c, n) = eps.col(c).dot(grid.basis_t.col(n));
+    Eigen::MatrixXd projections;
+    TrajectoryBatch by_weights;
+    dmp.rollout_batch(grid, theta.replicate(1, rollouts) + eps, by_weights);
+    int visited = 0;
+    dmp.stream_perturbed(grid, theta, eps, projections, [&](int n, const double* p, const double*, const double* a) {
+      // Rounding apart, the split mixture is the weights' mixture g_nᵀ(θ + ε).
+      const Eigen::Map<const Eigen::VectorXd> position(p, 2 * rollouts), acceleration(a, 2 * rollouts);
+      EXPECT_LT((position - by_weights.position.col(n)).norm(), 1e-12 * by_weights.position.col(n).norm() + 1e-300);
+      EXPECT_LE((acceleration - by_weights.acceleration.col(n)).norm(),
+                1e-10 * by_weights.acceleration.col(n).norm());
+      ++visited;
+    });
+    EXPECT_EQ(visited, grid.n_steps());
+    ASSERT_EQ(projections.rows(), expected_projections.rows());
+    ASSERT_EQ(projections.cols(), expected_projections.cols());
+    EXPECT_LE((projections - expected_projections).cwiseAbs().maxCoeff(),
+              1e-14 * expected_projections.cwiseAbs().maxCoeff());
+  }
+  const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), 4);
+  Eigen::MatrixXd projections;
+  const auto nothing = [](int, const double*, const double*, const double*) {};
+  EXPECT_THROW(dmp.stream_perturbed(grid, theta.leftCols(1), eps, projections, nothing), InvalidArgument);
+  EXPECT_THROW(dmp.stream_perturbed(grid, theta, eps.leftCols(3), projections, nothing), InvalidArgument);
 }

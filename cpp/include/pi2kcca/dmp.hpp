@@ -116,11 +116,14 @@ class Dmp {
   /// with per-step noise); rollout_batch is the case of constant weights.
   void rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
                        TrajectoryBatch& out) const;
-  /// rollout_mixture streamed to `visit` step by step, as stream_batch does: for a caller
-  /// that has formed the mixture itself (the learner forms θ's and the noise's parts apart,
-  /// since PI²'s update needs the noise's part too).
-  void stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
-                      const StepVisitor& visit) const;
+  /// stream_batch of the weights θ + ε_r of R rollouts around one mean: `theta` is K × D,
+  /// `noise` K × (R·D) in rollout_batch's layout. Also writes the noise's projections
+  /// g_nᵀε of every channel and step into `projections` ((R·D) × steps), which PI²'s update
+  /// needs (eq. 6): the mixture is θ's part g_nᵀθ_d plus them, added as each step is
+  /// integrated, so the mixture is never stored.
+  void stream_perturbed(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta,
+                        const Eigen::Ref<const Eigen::MatrixXd>& noise, Eigen::MatrixXd& projections,
+                        const StepVisitor& visit) const;
 
   /// Forcing scale per DOF: (g − y0) or 1, depending on options().forcing_scaling.
   Eigen::VectorXd forcing_scale() const;
@@ -134,7 +137,7 @@ class Dmp {
   // Integrates `channels` = R·D channels: mixture_at(n, m) writes step n's mixture into m;
   // columns(n) gives where step n's position, velocity and acceleration go; after(n) is
   // called once they are written.
-  // Integrates, handing each step to `visit` (stream_batch, stream_mixture).
+  // Integrates, handing each step to `visit` (stream_batch, stream_perturbed).
   template <typename MixtureAt>
   void stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
                     const StepVisitor& visit) const;
