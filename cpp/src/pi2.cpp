@@ -1,6 +1,8 @@
 #include "pi2kcca/pi2.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "pi2kcca/checks.hpp"
 
@@ -92,33 +94,69 @@ Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixX
   return grid.averaging * c;
 }
 
+namespace {
+
+// a·b + c, fused where the CPU has FMA: how GCC compiles `c += a * b` there, pinned so that
+// how a loop happens to be vectorised cannot change the sums' bits.
+inline double multiply_add(double a, double b, double c) {
+#ifdef FP_FAST_FMA
+  return std::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+
+// c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} / (g_iᵀg_i) into c (D × steps, zero on entry), step by
+// step: a step's projections are one contiguous column, read once. With the DOF count a
+// compile-time constant (Dofs > 0) the D sums stay in registers; through memory each
+// addition would wait on the store of the one before. The sums are the same either way.
+template <int Dofs>
+void sum_over_rollouts_with(const Eigen::MatrixXd& p_by_step, const Eigen::MatrixXd& projections,
+                       const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
+  const Eigen::Index dofs = c.rows(), rollouts = p_by_step.rows();
+  for (Eigen::Index i = 0; i < c.cols(); ++i) {
+    const double* __restrict projection = projections.col(i).data();
+    const double* __restrict p = p_by_step.col(i).data();
+    double* __restrict c_i = c.col(i).data();
+    if constexpr (Dofs > 0) {
+      std::array<double, Dofs> sum{};
+      for (Eigen::Index k = 0; k < rollouts; ++k)
+        for (int d = 0; d < Dofs; ++d) sum[d] = multiply_add(p[k], projection[k * Dofs + d], sum[d]);
+      std::copy(sum.begin(), sum.end(), c_i);
+    } else {
+      for (Eigen::Index k = 0; k < rollouts; ++k)
+        for (Eigen::Index d = 0; d < dofs; ++d) c_i[d] = multiply_add(p[k], projection[k * dofs + d], c_i[d]);
+    }
+    for (Eigen::Index d = 0; d < dofs; ++d) c_i[d] /= gg[i];
+  }
+}
+
+// sum_over_rollouts for c.rows() DOFs: compiled for 1 … 8 DOFs (the robots' range), at run
+// time beyond.
+template <int Dofs = 1>
+void sum_over_rollouts(const Eigen::MatrixXd& p_by_step, const Eigen::MatrixXd& projections,
+                       const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
+  if constexpr (Dofs <= 8) {
+    if (c.rows() == Dofs) return sum_over_rollouts_with<Dofs>(p_by_step, projections, gg, c);
+    return sum_over_rollouts<Dofs + 1>(p_by_step, projections, gg, c);
+  } else {
+    sum_over_rollouts_with<0>(p_by_step, projections, gg, c);
+  }
+}
+
+}  // namespace
+
 Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
                                       const Eigen::MatrixXd& projections, int dofs) {
   const Eigen::Index steps = grid.n_steps(), rollouts = probabilities.cols();
   require_shape(probabilities, steps, rollouts, "probabilities");
   require_shape(projections, rollouts * dofs, steps, "projections");
   // c_{i,d} = Σ_k P_{i,k} a_{i,k,d} = (Σ_k P_{i,k} g_iᵀε_{k,d}) / (g_iᵀg_i): one division
-  // per step and DOF instead of one per rollout. A step's projections are one contiguous
-  // column, read once.
+  // per step and DOF instead of one per rollout.
   const Eigen::MatrixXd p_by_step = probabilities.transpose();  // R × steps
   const Eigen::VectorXd gg = grid.basis_t.colwise().squaredNorm().transpose();
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(dofs, steps);
-  // Steps in blocks of `block`, summed side by side: a step's sum over rollouts is a chain
-  // of dependent additions, and the steps' chains are independent (the same additions, in
-  // the same order, per step).
-  constexpr Eigen::Index block = 4;
-  for (Eigen::Index first = 0; first < steps; first += block) {
-    const Eigen::Index last = std::min(first + block, steps);
-    for (Eigen::Index k = 0; k < rollouts; ++k)
-      for (Eigen::Index i = first; i < last; ++i) {
-        const double p = p_by_step(k, i);
-        const double* __restrict projection = projections.col(i).data() + k * dofs;
-        double* __restrict c_i = c.col(i).data();
-        for (int d = 0; d < dofs; ++d) c_i[d] += p * projection[d];
-      }
-    for (Eigen::Index i = first; i < last; ++i)
-      for (int d = 0; d < dofs; ++d) c(d, i) /= gg[i];
-  }
+  sum_over_rollouts(p_by_step, projections, gg, c);
   Eigen::MatrixXd delta;
   delta.noalias() = grid.averaging * c.transpose();
   return delta;
