@@ -28,7 +28,7 @@ struct Workspace {
   Eigen::MatrixXd eps;                      // K × (R·D), per-rollout noise
   std::vector<Eigen::MatrixXd> eps_steps;   // per-step noise: one K × (R·D) per step
   Eigen::MatrixXd projections;              // (R·D) × steps: g_iᵀε, per-rollout noise
-  Eigen::MatrixXd mixture;                  // (R·D) × steps: per-step noise's forcing mixture g_iᵀ(θ + ε_i)
+  Eigen::MatrixXd mixture;                  // (R·D) × steps: the forcing mixture g_iᵀ(θ + ε)
   TrajectoryBatch trajectories;
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
@@ -50,16 +50,16 @@ bool adapts_covariance(const LearnerOptions& o) {
 
 class Run {
  public:
-  Run(const Dmp& dmp, const Task& task, const LearnerOptions& options, std::uint64_t seed)
-      : dmp_(dmp),
-        task_(task),
+  Run(const Movement& movement, const LearnerOptions& options, std::uint64_t seed)
+      : movement_(movement),
+        task_(movement.task()),
         o_(options),
         rng_(seed),
-        grid_(dmp.grid(options.dt, options.n_steps)),
-        dofs_(dmp.n_dofs()),
-        basis_(dmp.n_basis()),
-        exploration_(per_dof(options.sigma, dmp.n_dofs()), dmp.n_basis()),
-        theta_(dmp.weights().transpose()),
+        grid_(movement.grid(options.dt, options.n_steps)),
+        dofs_(movement.n_dofs()),
+        basis_(movement.n_basis()),
+        exploration_(per_dof(options.sigma, movement.n_dofs()), movement.n_basis()),
+        theta_(movement.weights().transpose()),
         gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
     if (const Guidance g = o_.effective_guidance(); g != Guidance::none) {
       KccaGuidanceOptions k = o_.kcca;
@@ -73,7 +73,7 @@ class Run {
     } else {
       paths_.assign(dofs_, Eigen::VectorXd::Zero(basis_));
     }
-    task_.check(dofs_, grid_);
+    movement_.check(grid_);
   }
 
   History execute() {
@@ -99,18 +99,20 @@ class Run {
     }
     if (guidance_) h.dependence = guidance_->dependence();
     h.grid = grid_;
-    dmp_.rollout_batch(grid_, theta_, h.final_trajectory);
+    notes_.clear();  // the notes of this rollout were logged with the last update
+    movement_.joint_rollout(grid_, theta_, h.final_trajectory, notes_);
     return h;
   }
 
  private:
   // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
   void record_mean(History& h, int u) {
-    Task::CostStream costs(task_, 1, dofs_, grid_, dmp_.goal(), mean_.costs);
-    dmp_.stream_batch(grid_, theta_, [&](int n, const double* p, const double* v, const double* a) {
-      costs.step(n, p, v, a);
-    });
-    // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
+    notes_.clear();
+    movement_.joint_rollout(grid_, theta_, mean_.trajectories, notes_);
+    log_notes(u, h.log);
+    movement_.trajectory_costs(grid_, mean_.trajectories, mean_.costs);
+    // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step
+    // (and the costs' control column is already 0 without a control cost).
     if (const double r = task_.weights().control; r != 0.0) {
       const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
       mean_.costs.terms(0, control_term) = control_costs(grid_, theta_, no_noise, r).sum();
@@ -142,6 +144,11 @@ class Run {
     if (pcm) h.correlations.row(u - 1) = pcm->heldout_correlations().transpose();
   }
 
+  // The movement's notes on update u's rollouts.
+  void log_notes(int u, std::vector<std::string>& log) const {
+    for (const std::string& note : notes_) log.push_back("update " + std::to_string(u) + ": " + note);
+  }
+
   void check_finite(const Eigen::MatrixXd& terms, int u, const std::string& what) const {
     for (int t = 0; t < n_cost_terms; ++t)
       for (Eigen::Index r = 0; r < terms.rows(); ++r)
@@ -160,18 +167,28 @@ class Run {
     if (o_.noise == NoiseMode::per_rollout) {
       explorer().sample(rng_, r_fresh, w.eps);
       if (guidance_) guidance_->explore(u, explorer(), w.eps, log);
-      // Only the costs of the rollouts are needed: stream them, store no trajectory. The
-      // noise's projections g_iᵀε onto every step's basis are both its part of the rollouts'
-      // forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6): formed once,
-      // step by step inside the rollout, they serve both.
-      Task::CostStream costs(task_, r_fresh, dofs_, grid_, dmp_.goal(), w.costs);
-      dmp_.stream_perturbed(grid_, theta_, w.eps, w.projections,
-                            [&](int n, const double* p, const double* v, const double* a) { costs.step(n, p, v, a); });
+      // The noise's projections g_iᵀε onto every step's basis are both its part of the
+      // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
+      // the one large product of an update serves both.
+      w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
+      const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
+      w.mixture.resize(w.projections.rows(), w.projections.cols());
+      // Step by step, each a contiguous column (a rollout's rows of every step would be a
+      // strided block per rollout).
+      for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
+        const double* __restrict noise = w.projections.col(n).data();
+        const double* __restrict mean = theta_mixture.col(n).data();
+        double* __restrict mixture = w.mixture.col(n).data();
+        for (Eigen::Index c = 0; c < w.mixture.rows(); c += dofs_)
+          for (int d = 0; d < dofs_; ++d) mixture[c + d] = noise[c + d] + mean[d];
+      }
     } else {
       sample_per_step(u, r_fresh, log);
-      dmp_.rollout_mixture(grid_, w.mixture, w.trajectories);
-      task_.evaluate(w.trajectories, grid_, dmp_.goal(), w.costs);
     }
+    // The one dispatch of an update: the movement turns the batch's mixtures into costs.
+    notes_.clear();
+    movement_.evaluate(grid_, w.mixture, w.costs, notes_);
+    log_notes(u, log);
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);
     compute_coefficients(r_total);
@@ -377,7 +394,7 @@ class Run {
 
   Exploration& explorer() { return coupled_ ? static_cast<Exploration&>(*coupled_) : exploration_; }
 
-  const Dmp& dmp_;
+  const Movement& movement_;
   const Task& task_;
   const LearnerOptions& o_;
   std::mt19937_64 rng_;
@@ -391,18 +408,23 @@ class Run {
   Eigen::VectorXd gg_;     // gᵀg per step
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
+  std::vector<std::string> notes_;  // the movement's notes on one batch
   std::optional<KccaGuidance> guidance_;  // with guidance (pi2-kcca*, or the guidance option)
 };
 
 }  // namespace
 
 Learner::Learner(Dmp dmp, Task task, LearnerOptions options)
-    : dmp_(std::move(dmp)), task_(std::move(task)), options_(std::move(options)) {
-  options_.validate(dmp_.n_dofs());
+    : Learner(std::make_shared<const JointMovement>(std::move(dmp), std::move(task)), std::move(options)) {}
+
+Learner::Learner(std::shared_ptr<const Movement> movement, LearnerOptions options)
+    : movement_(std::move(movement)), options_(std::move(options)) {
+  if (!movement_) throw InvalidArgument("the learner needs a movement");
+  options_.validate(movement_->n_dofs());
 }
 
 History Learner::run(std::uint64_t seed) const {
-  History h = Run(dmp_, task_, options_, seed).execute();
+  History h = Run(*movement_, options_, seed).execute();
   h.seed = seed;
   return h;
 }
