@@ -135,9 +135,7 @@ struct WeightMixture {
 
   WeightMixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights)
       : all(weights.transpose() * grid.basis_t) {}
-  void operator()(int n, double* mixture) const {
-    std::copy_n(all.col(n).data(), all.rows(), mixture);
-  }
+  const double* operator()(int n) const { return all.col(n).data(); }
 };
 
 // Where each step goes when the whole trajectory is kept: the step's columns.
@@ -193,7 +191,7 @@ namespace {
 
 // Step n's mixture is column n of a given (R·D) × steps matrix.
 auto given_mixture(const Eigen::Ref<const Eigen::MatrixXd>& mixture) {
-  return [&mixture](int n, double* m) { std::copy_n(mixture.col(n).data(), mixture.rows(), m); };
+  return [&mixture](int n) { return mixture.col(n).data(); };
 }
 
 }  // namespace
@@ -247,14 +245,12 @@ void Dmp::integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
   const Eigen::VectorXd goal = goal_.replicate(rollouts, 1);
   Eigen::VectorXd y = start_.replicate(rollouts, 1);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(channels);
-  Eigen::VectorXd mixture(channels);
   const double inv_tau = 1.0 / tau_;
   const SpringConstants k{options_.alpha_z, options_.alpha_z * options_.beta_z, inv_tau,
                           inv_tau * inv_tau, grid.dt * tau_, grid.dt * inv_tau};
   for (int n = 0; n < steps; ++n) {
-    mixture_at(n, mixture.data());
     const std::array<double*, 3> out = columns(n);
-    step_channels(channels, k, grid.phase[n], goal.data(), scale.data(), mixture.data(), y.data(),
+    step_channels(channels, k, grid.phase[n], goal.data(), scale.data(), mixture_at(n), y.data(),
                   z.data(), out[0], out[1], out[2]);
     after(n);
   }

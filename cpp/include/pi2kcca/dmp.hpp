@@ -131,9 +131,9 @@ class Dmp {
   int check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights, const PhaseGrid& grid) const;
   // Checks an (R·D) × steps mixture on `grid`; returns R.
   int check_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture) const;
-  // Integrates `channels` = R·D channels: mixture_at(n, m) writes step n's mixture into m;
-  // columns(n) gives where step n's position, velocity and acceleration go; after(n) is
-  // called once they are written.
+  // Integrates `channels` = R·D channels: mixture_at(n) points at step n's mixture (read
+  // in place, not copied); columns(n) gives where step n's position, velocity and
+  // acceleration go; after(n) is called once they are written.
   // Integrates, handing each step to `visit` (stream_batch, stream_mixture).
   template <typename MixtureAt>
   void stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
