@@ -111,21 +111,21 @@ inline double multiply_add(double a, double b, double c) {
 // compile-time constant (Dofs > 0) the D sums stay in registers; through memory each
 // addition would wait on the store of the one before. The sums are the same either way.
 template <int Dofs>
-void sum_over_rollouts_with(const Eigen::MatrixXd& p_by_step, const Eigen::MatrixXd& projections,
-                       const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
-  const Eigen::Index dofs = c.rows(), rollouts = p_by_step.rows();
+void sum_over_rollouts_with(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
+                            const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
+  const Eigen::Index dofs = c.rows(), rollouts = probabilities.cols();
   for (Eigen::Index i = 0; i < c.cols(); ++i) {
     const double* __restrict projection = projections.col(i).data();
-    const double* __restrict p = p_by_step.col(i).data();
     double* __restrict c_i = c.col(i).data();
     if constexpr (Dofs > 0) {
       std::array<double, Dofs> sum{};
       for (Eigen::Index k = 0; k < rollouts; ++k)
-        for (int d = 0; d < Dofs; ++d) sum[d] = multiply_add(p[k], projection[k * Dofs + d], sum[d]);
+        for (int d = 0; d < Dofs; ++d) sum[d] = multiply_add(probabilities(i, k), projection[k * Dofs + d], sum[d]);
       std::copy(sum.begin(), sum.end(), c_i);
     } else {
       for (Eigen::Index k = 0; k < rollouts; ++k)
-        for (Eigen::Index d = 0; d < dofs; ++d) c_i[d] = multiply_add(p[k], projection[k * dofs + d], c_i[d]);
+        for (Eigen::Index d = 0; d < dofs; ++d)
+          c_i[d] = multiply_add(probabilities(i, k), projection[k * dofs + d], c_i[d]);
     }
     for (Eigen::Index d = 0; d < dofs; ++d) c_i[d] /= gg[i];
   }
@@ -134,13 +134,13 @@ void sum_over_rollouts_with(const Eigen::MatrixXd& p_by_step, const Eigen::Matri
 // sum_over_rollouts for c.rows() DOFs: compiled for 1 … 8 DOFs (the robots' range), at run
 // time beyond.
 template <int Dofs = 1>
-void sum_over_rollouts(const Eigen::MatrixXd& p_by_step, const Eigen::MatrixXd& projections,
+void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
                        const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
   if constexpr (Dofs <= 8) {
-    if (c.rows() == Dofs) return sum_over_rollouts_with<Dofs>(p_by_step, projections, gg, c);
-    return sum_over_rollouts<Dofs + 1>(p_by_step, projections, gg, c);
+    if (c.rows() == Dofs) return sum_over_rollouts_with<Dofs>(probabilities, projections, gg, c);
+    return sum_over_rollouts<Dofs + 1>(probabilities, projections, gg, c);
   } else {
-    sum_over_rollouts_with<0>(p_by_step, projections, gg, c);
+    sum_over_rollouts_with<0>(probabilities, projections, gg, c);
   }
 }
 
@@ -153,10 +153,9 @@ Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::Matrix
   require_shape(projections, rollouts * dofs, steps, "projections");
   // c_{i,d} = Σ_k P_{i,k} a_{i,k,d} = (Σ_k P_{i,k} g_iᵀε_{k,d}) / (g_iᵀg_i): one division
   // per step and DOF instead of one per rollout.
-  const Eigen::MatrixXd p_by_step = probabilities.transpose();  // R × steps
   const Eigen::VectorXd gg = grid.basis_t.colwise().squaredNorm().transpose();
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(dofs, steps);
-  sum_over_rollouts(p_by_step, projections, gg, c);
+  sum_over_rollouts(probabilities, projections, gg, c);
   Eigen::MatrixXd delta;
   delta.noalias() = grid.averaging * c.transpose();
   return delta;
