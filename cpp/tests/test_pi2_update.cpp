@@ -20,7 +20,7 @@ using namespace pi2kcca::testing;
 
 namespace {
 
-constexpr int dofs = 3, rollouts = 4;
+constexpr int rollouts = 4;
 
 // δθ_j = Σ_i (N−i)ψ_j(t_i)[Σ_k P_{i,k} M_{t_i} ε_k]_j / Σ_i (N−i)ψ_j(t_i) for one DOF.
 Eigen::VectorXd explicit_update(const PhaseGrid& grid, const Eigen::MatrixXd& p, const Eigen::MatrixXd& eps_d) {
@@ -47,28 +47,31 @@ Eigen::MatrixXd clamped_by_eigendecomposition(const Eigen::MatrixXd& sigma, cons
 
 }  // namespace
 
+// 3 and 6 DOFs take the sums compiled for their DOF count, 9 the one for any count.
 TEST(Pi2Updates, EveryDofFromProjectionsMatchesExplicitProjectionMatrices) {
   const Dmp dmp = toy_dmp();
   const PhaseGrid grid = dmp.grid(0.01);
-  std::mt19937_64 rng(5);
-  Eigen::MatrixXd eps(grid.n_basis(), rollouts * dofs);  // column r·D + d
-  standard_normal(rng, eps);
-  eps *= 20.0;
-  Eigen::MatrixXd costs(grid.n_steps(), rollouts);
-  standard_normal(rng, costs);
-  const Eigen::MatrixXd p = path_probabilities(cost_to_go(costs.cwiseAbs()), 10.0);
-  const Eigen::MatrixXd projections = eps.transpose() * grid.basis_t;
-  const Eigen::MatrixXd deltas = pi2_parameter_updates(grid, p, projections, dofs);
-  ASSERT_EQ(deltas.rows(), grid.n_basis());
-  ASSERT_EQ(deltas.cols(), dofs);
-  for (int d = 0; d < dofs; ++d) {
-    Eigen::MatrixXd eps_d(grid.n_basis(), rollouts);
-    for (int r = 0; r < rollouts; ++r) eps_d.col(r) = eps.col(r * dofs + d);
-    const Eigen::VectorXd expected = explicit_update(grid, p, eps_d);
-    EXPECT_LT((deltas.col(d) - expected).norm(), 1e-12 * expected.norm()) << "DOF " << d;
+  for (int dofs : {3, 6, 9}) {
+    std::mt19937_64 rng(5);
+    Eigen::MatrixXd eps(grid.n_basis(), rollouts * dofs);  // column r·D + d
+    standard_normal(rng, eps);
+    eps *= 20.0;
+    Eigen::MatrixXd costs(grid.n_steps(), rollouts);
+    standard_normal(rng, costs);
+    const Eigen::MatrixXd p = path_probabilities(cost_to_go(costs.cwiseAbs()), 10.0);
+    const Eigen::MatrixXd projections = eps.transpose() * grid.basis_t;
+    const Eigen::MatrixXd deltas = pi2_parameter_updates(grid, p, projections, dofs);
+    ASSERT_EQ(deltas.rows(), grid.n_basis());
+    ASSERT_EQ(deltas.cols(), dofs);
+    for (int d = 0; d < dofs; ++d) {
+      Eigen::MatrixXd eps_d(grid.n_basis(), rollouts);
+      for (int r = 0; r < rollouts; ++r) eps_d.col(r) = eps.col(r * dofs + d);
+      const Eigen::VectorXd expected = explicit_update(grid, p, eps_d);
+      EXPECT_LT((deltas.col(d) - expected).norm(), 1e-12 * expected.norm()) << dofs << " DOFs, DOF " << d;
+    }
+    EXPECT_THROW(pi2_parameter_updates(grid, p, projections, dofs + 1), InvalidArgument);
+    EXPECT_THROW(pi2_parameter_updates(grid, p.topRows(3), projections, dofs), InvalidArgument);
   }
-  EXPECT_THROW(pi2_parameter_updates(grid, p, projections, dofs + 1), InvalidArgument);
-  EXPECT_THROW(pi2_parameter_updates(grid, p.topRows(3), projections, dofs), InvalidArgument);
 }
 
 TEST(EigenvalueClamp, ShortcutAndEigendecompositionAgreeInAndOutOfBounds) {
