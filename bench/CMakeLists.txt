@@ -11,3 +11,8 @@ endforeach()
 # chain: this one sees the core's private headers and KDL.
 target_include_directories(bench_kdl PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_link_libraries(bench_kdl PRIVATE pi2kcca_orocos_kdl)
+# Not a case of the interleaved table (its sweep to n = 2000 takes minutes): built beside
+# the benches, run by hand (bench/README.md).
+add_executable(kcca_growth kcca_growth.cpp)
+target_link_libraries(kcca_growth PRIVATE pi2kcca::pi2kcca)
+target_compile_options(kcca_growth PRIVATE -Wall -Wextra)
