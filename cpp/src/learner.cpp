@@ -111,10 +111,12 @@ class Run {
     movement_.joint_rollout(grid_, theta_, mean_.trajectories, notes_);
     log_notes(u, h.log);
     movement_.trajectory_costs(grid_, mean_.trajectories, mean_.costs);
-    // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step.
-    const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
-    mean_.costs.terms(0, control_term) =
-        control_costs(grid_, theta_, no_noise, task_.weights().control).sum();
+    // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step
+    // (and the costs' control column is already 0 without a control cost).
+    if (const double r = task_.weights().control; r != 0.0) {
+      const std::vector<Eigen::MatrixXd> no_noise(dofs_, Eigen::MatrixXd::Zero(grid_.n_steps(), 1));
+      mean_.costs.terms(0, control_term) = control_costs(grid_, theta_, no_noise, r).sum();
+    }
     check_finite(mean_.costs.terms, u, "the noise-free rollout");
     h.cost_terms.row(u) = mean_.costs.terms.row(0);
     h.cost[u] = mean_.costs.terms.row(0).sum();
@@ -171,9 +173,15 @@ class Run {
       w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
       const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
       w.mixture.resize(w.projections.rows(), w.projections.cols());
-      for (int r = 0; r < r_fresh; ++r)
-        w.mixture.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) =
-            w.projections.middleRows(static_cast<Eigen::Index>(r) * dofs_, dofs_) + theta_mixture;
+      // Step by step, each a contiguous column (a rollout's rows of every step would be a
+      // strided block per rollout).
+      for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
+        const double* __restrict noise = w.projections.col(n).data();
+        const double* __restrict mean = theta_mixture.col(n).data();
+        double* __restrict mixture = w.mixture.col(n).data();
+        for (Eigen::Index c = 0; c < w.mixture.rows(); c += dofs_)
+          for (int d = 0; d < dofs_; ++d) mixture[c + d] = noise[c + d] + mean[d];
+      }
     } else {
       sample_per_step(u, r_fresh, log);
     }
