@@ -1,5 +1,6 @@
 // The median-heuristic width (docs/design.md §2 "KCCA"): exactly the median of the pairwise
-// distances as numpy.median defines it, bit for bit, computed here by sorting all of them.
+// distances as numpy.median defines it, bit for bit, computed here by sorting all of them
+// (the distance arithmetic itself is checked against numpy in tests/test_kcca.py).
 // The library selects from a sample-bracketed subset instead; these data sets include
 // many ties, clusters and outliers, where a sample is least like the whole.
 #include <gtest/gtest.h>
@@ -18,16 +19,14 @@
 namespace pi2kcca {
 namespace {
 
-// Squared distances summed coordinate by coordinate (the library's order), all sorted; the
-// median distance is the square root of the middle one, or the mean of the roots of the two.
+// The library's own squared distances (their rounding depends on the build's flags, e.g.
+// FMA contraction), all sorted; the median distance is the square root of the middle one,
+// or the mean of the roots of the two.
 double sorted_median_distance(const Eigen::MatrixXd& x) {
+  const Eigen::MatrixXd d = pairwise_squared_distances(x, x);
   std::vector<double> squared;
   for (Eigen::Index j = 0; j < x.rows(); ++j)
-    for (Eigen::Index i = 0; i < j; ++i) {
-      double d = 0.0;
-      for (Eigen::Index c = 0; c < x.cols(); ++c) d += (x(i, c) - x(j, c)) * (x(i, c) - x(j, c));
-      squared.push_back(d);
-    }
+    for (Eigen::Index i = 0; i < j; ++i) squared.push_back(d(i, j));
   std::sort(squared.begin(), squared.end());
   const std::size_t h = squared.size() / 2;
   return squared.size() % 2 ? std::sqrt(squared[h]) : 0.5 * (std::sqrt(squared[h - 1]) + std::sqrt(squared[h]));
