@@ -21,8 +21,11 @@ struct RobotWorkspace::Impl {
   // A private copy for KDL's IK solver: KDL joints cache their last pose in mutable
   // members, so a chain used by one thread must not be read by another.
   KDL::Chain chain;
-  // IK's Gauss-Newton steps reuse this 6 x n buffer.
-  Eigen::MatrixXd jacobian;
+  // IK's Gauss-Newton steps reuse this 6 x n buffer. Its 6-row type keeps the steps'
+  // decomposition a different template instance from the MatrixXd ones inside KDL's LMA
+  // solver: with one shared instance, code built under AddressSanitizer (whose Eigen pads
+  // its allocations itself) allocated what the system's KDL then freed with free().
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian;
 };
 
 }  // namespace pi2kcca
