@@ -152,13 +152,15 @@ py::array_t<double> from_trajectory(const Eigen::MatrixXd& dofs_by_steps) {
   return out;
 }
 
-py::array_t<double> from_batch(const Eigen::MatrixXd& channels_by_steps, int rollouts, int dofs) {
-  // Column-major (R·D) × steps is, in memory, a C-ordered steps × R × D array: copy it as
-  // is and hand out the R × steps × D view.
-  const py::ssize_t steps = channels_by_steps.cols();
-  py::array_t<double> out({steps, static_cast<py::ssize_t>(rollouts), static_cast<py::ssize_t>(dofs)});
-  std::copy_n(channels_by_steps.data(), channels_by_steps.size(), out.mutable_data());
-  return out.attr("transpose")(1, 0, 2);
+void write_batch(const Eigen::MatrixXd& channels_by_steps, Eigen::Index dofs, double* to) {
+  // Step n's column holds every rollout's D values in a row: read it in order, write each
+  // rollout's D values to [r, n, :].
+  const Eigen::Index rollouts = channels_by_steps.rows() / dofs, steps = channels_by_steps.cols();
+  for (Eigen::Index n = 0; n < steps; ++n) {
+    const double* from = channels_by_steps.col(n).data();
+    for (Eigen::Index r = 0; r < rollouts; ++r)
+      for (Eigen::Index k = 0; k < dofs; ++k) to[(r * steps + n) * dofs + k] = from[r * dofs + k];
+  }
 }
 
 py::array_t<double> from_vector(const Eigen::VectorXd& v) {

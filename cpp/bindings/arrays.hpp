@@ -94,9 +94,9 @@ Eigen::MatrixXd to_trajectory(const pybind11::handle& obj, const std::string& na
 
 /// The core's D × steps matrix as a steps × D numpy array.
 pybind11::array_t<double> from_trajectory(const Eigen::MatrixXd& dofs_by_steps);
-/// An (R·D) × steps batch as an R × steps × D numpy array.
-pybind11::array_t<double> from_batch(const Eigen::MatrixXd& channels_by_steps, int rollouts,
-                                     int dofs);
+/// Writes the core's (R·D) × steps batch (row r·D + d: DOF d of rollout r) into `to`, a
+/// C-ordered R × steps × D array's buffer.
+void write_batch(const Eigen::MatrixXd& channels_by_steps, Eigen::Index dofs, double* to);
 /// A vector as a 1-D numpy array; a matrix as a 2-D one.
 pybind11::array_t<double> from_vector(const Eigen::VectorXd& v);
 pybind11::array_t<double> from_matrix(const Eigen::MatrixXd& m);

@@ -4,6 +4,8 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "choices.hpp"
+#include "grid_cache.hpp"
+#include "result_arrays.hpp"
 #include "pi2kcca/dmp.hpp"
 #include "pi2kcca/errors.hpp"
 
@@ -34,58 +36,8 @@ Eigen::Map<const Eigen::MatrixXd> weight_batch_of(const RealArray& a) {
   return {a.data(), a.shape(2), a.shape(0) * a.shape(1)};
 }
 
-/// rollout_batch's three (R, steps, D) results: the arrays of a caller's `out` dict
-/// (checked: none may share memory with another or with the weights), or new ones.
-struct BatchArrays {
-  static constexpr std::array<const char*, 3> keys{"position", "velocity", "acceleration"};
-  std::array<py::array_t<double>, 3> arrays;
-
-  BatchArrays(const py::handle& out, const Shape& shape, const RealArray& weights) {
-    if (!out.is_none() && !py::isinstance<py::dict>(out))
-      throw InvalidArgument("out must be a dict of position, velocity and acceleration arrays "
-                            "(as rollout_batch returns it), got " +
-                            std::string(py::str(py::type::handle_of(out).attr("__name__"))));
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (out.is_none()) {
-        arrays[i] = new_array(shape);
-        continue;
-      }
-      const auto given = py::reinterpret_borrow<py::dict>(out);
-      const std::string name = std::string("out['") + keys[i] + "']";
-      if (!given.contains(keys[i])) throw InvalidArgument("out has no '" + std::string(keys[i]) + "' array");
-      arrays[i] = checked_out(given[keys[i]], name, shape, weights, "weights");
-      for (std::size_t j = 0; j < i; ++j)
-        require_disjoint(arrays[i], name, arrays[j], std::string("out['") + keys[j] + "']");
-    }
-  }
-};
-
 int steps_or_default(const Dmp& dmp, double dt, std::optional<int> n_steps) {
   return n_steps ? *n_steps : dmp.default_steps(dt);
-}
-
-/// The phase grid of this thread's last rollout_batch, reused while the DMP's basis, α_s
-/// and τ and the call's dt and steps stay the same: building a grid (the exponentials of
-/// every step and basis function, and PI²'s averaging map) costs about as much as the
-/// batch itself, and a caller rolling out batch after batch asks for the same one.
-const PhaseGrid& cached_grid(const Dmp& d, double dt, int steps) {
-  struct Cached {
-    Eigen::VectorXd centers, widths;
-    double alpha_s = 0.0;
-    PhaseGrid grid;
-  };
-  thread_local Cached cached;
-  const BasisFunctions& basis = d.basis();
-  const bool same = cached.grid.n_steps() == steps && cached.grid.dt == dt && cached.grid.tau == d.tau() &&
-                    cached.alpha_s == d.options().alpha_s() && cached.centers.size() == basis.centers.size() &&
-                    cached.centers == basis.centers && cached.widths == basis.widths;
-  if (!same) {
-    cached.grid = d.grid(dt, steps);
-    cached.centers = basis.centers;
-    cached.widths = basis.widths;
-    cached.alpha_s = d.options().alpha_s();
-  }
-  return cached.grid;
 }
 
 /// A Python sequence of (steps, dofs) arrays as the core's D × steps demonstrations.
@@ -234,9 +186,10 @@ void bind_dmp(py::module_& m) {
             const RealArray w = checked_weight_batch(weights, d);
             const PhaseGrid& grid = cached_grid(d, dt, steps_or_default(d, dt, n_steps));
             const py::ssize_t rollouts = w.shape(0), steps = grid.n_steps(), dofs = d.n_dofs();
-            BatchArrays results(out, {rollouts, steps, dofs}, w);
-            std::array<double*, 3> data{};
-            for (std::size_t i = 0; i < data.size(); ++i) data[i] = results.arrays[i].mutable_data();
+            const Shape shape{rollouts, steps, dofs};
+            ResultArrays results(out, {{"position", shape}, {"velocity", shape}, {"acceleration", shape}}, w,
+                                 "weights", "rollout_batch");
+            const std::array<double*, 3> data{results.data(0), results.data(1), results.data(2)};
             {
               py::gil_scoped_release release;
               // Streamed straight into the results: step n's channel r·D + d is [r, n, d].
@@ -253,9 +206,8 @@ void bind_dmp(py::module_& m) {
                   }
               });
             }
-            py::dict result = out.is_none() ? py::dict() : py::reinterpret_borrow<py::dict>(out);
+            py::dict result = results.dict();
             result["time"] = from_vector(grid.time);
-            for (std::size_t i = 0; i < results.arrays.size(); ++i) result[BatchArrays::keys[i]] = results.arrays[i];
             return result;
           },
           py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(), py::kw_only(),

@@ -4,6 +4,8 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "grid_cache.hpp"
+#include "result_arrays.hpp"
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/pose_dmp.hpp"
 #include "pi2kcca/task_space.hpp"
@@ -25,30 +27,46 @@ PhaseGrid grid_of(const PoseDmp& dmp, double dt, std::optional<int> n_steps) {
   return dmp.grid(dt, n_steps ? *n_steps : -1);
 }
 
-/// The weights of R rollouts, an R × 6 × K array, in the core's K × (6R) layout.
-Eigen::MatrixXd to_pose_weights(const py::handle& obj, const PoseDmp& dmp) {
-  const RealArray a = to_real_array(obj, "weights");
+/// The weights of R rollouts, an R × 6 × K array (checked, finite, read in place).
+RealArray checked_pose_weights(const py::handle& obj, const PoseDmp& dmp) {
+  RealArray a = to_real_array(obj, "weights");
   if (a.ndim() != 3 || a.shape(1) != PoseDmp::n_dofs || a.shape(2) != dmp.n_basis())
     throw InvalidArgument("weights must be an array of shape (rollouts, 6, " + std::to_string(dmp.n_basis()) + ")");
   require_finite(a, "weights");
-  // A C-ordered R × 6 × K array is, in memory, a column-major K × (6R) matrix.
-  return Eigen::Map<const Eigen::MatrixXd>(a.data(), dmp.n_basis(), a.shape(0) * PoseDmp::n_dofs);
+  return a;
 }
 
-py::dict pose_dict(const PhaseGrid& grid, const PoseBatch& b, bool batched) {
-  const int r = b.n_rollouts();
-  const auto out = [&](const Eigen::MatrixXd& m, int width) {
-    return batched ? from_batch(m, r, width) : from_trajectory(m);
-  };
+/// A C-ordered R × 6 × K array is, in memory, the core's column-major K × (6R) matrix.
+Eigen::Map<const Eigen::MatrixXd> pose_weight_batch_of(const RealArray& a) {
+  return {a.data(), a.shape(2), a.shape(0) * PoseDmp::n_dofs};
+}
+
+/// The batch's six results in the order of pose_dict's keys, with their widths.
+constexpr std::array<std::pair<const char*, int>, 6> pose_results{{{"position", 3},
+                                                                    {"velocity", 3},
+                                                                    {"acceleration", 3},
+                                                                    {"quaternion", 4},
+                                                                    {"angular_velocity", 3},
+                                                                    {"angular_acceleration", 3}}};
+
+std::array<const Eigen::MatrixXd*, 6> pose_parts(const PoseBatch& b) {
+  return {&b.position.position,     &b.position.velocity,          &b.position.acceleration,
+          &b.orientation.quaternion, &b.orientation.angular_velocity, &b.orientation.angular_acceleration};
+}
+
+py::dict pose_dict(const PhaseGrid& grid, const PoseBatch& b) {
   py::dict d;
   d["time"] = from_vector(grid.time);
-  d["position"] = out(b.position.position, 3);
-  d["velocity"] = out(b.position.velocity, 3);
-  d["acceleration"] = out(b.position.acceleration, 3);
-  d["quaternion"] = out(b.orientation.quaternion, 4);
-  d["angular_velocity"] = out(b.orientation.angular_velocity, 3);
-  d["angular_acceleration"] = out(b.orientation.angular_acceleration, 3);
+  const auto parts = pose_parts(b);
+  for (std::size_t i = 0; i < parts.size(); ++i) d[pose_results[i].first] = from_trajectory(*parts[i]);
   return d;
+}
+
+/// The core's scratch batch of this thread's last PoseDmp.rollout_batch: refilled in place,
+/// so that a caller rolling out batch after batch into `out` allocates nothing.
+PoseBatch& scratch_batch() {
+  thread_local PoseBatch batch;
+  return batch;
 }
 
 }  // namespace
@@ -96,7 +114,7 @@ void bind_pose_dmp(py::module_& m) {
               py::gil_scoped_release release;
               b = d.rollout(grid);
             }
-            return pose_dict(grid, b, false);
+            return pose_dict(grid, b);
           },
           py::arg("dt"), py::arg("n_steps") = py::none(),
           "Integrates the pose DMP. Returns a dict: time (steps,), position, velocity,\n"
@@ -104,19 +122,39 @@ void bind_pose_dmp(py::module_& m) {
           "angular_acceleration (steps, 3; rad/s, rad/s^2 in the base frame).")
       .def(
           "rollout_batch",
-          [](const PoseDmp& d, const py::object& weights, double dt, std::optional<int> n_steps) {
-            const Eigen::MatrixXd w = to_pose_weights(weights, d);
-            const PhaseGrid grid = grid_of(d, dt, n_steps);
-            PoseBatch b;
+          [](const PoseDmp& d, const py::handle& weights, double dt, std::optional<int> n_steps,
+             const py::handle& out) {
+            const RealArray w = checked_pose_weights(weights, d);
+            const PhaseGrid& grid = cached_grid(d.position(), dt, n_steps ? *n_steps : d.position().default_steps(dt));
+            const py::ssize_t rollouts = w.shape(0), steps = grid.n_steps();
+            const auto shape = [&](int width) { return Shape{rollouts, steps, width}; };
+            ResultArrays results(out,
+                                 {{pose_results[0].first, shape(pose_results[0].second)},
+                                  {pose_results[1].first, shape(pose_results[1].second)},
+                                  {pose_results[2].first, shape(pose_results[2].second)},
+                                  {pose_results[3].first, shape(pose_results[3].second)},
+                                  {pose_results[4].first, shape(pose_results[4].second)},
+                                  {pose_results[5].first, shape(pose_results[5].second)}},
+                                 w, "weights", "rollout_batch");
+            std::array<double*, pose_results.size()> data{};
+            for (std::size_t i = 0; i < data.size(); ++i) data[i] = results.data(i);
             {
               py::gil_scoped_release release;
-              d.rollout_batch(grid, w, b);
+              PoseBatch& b = scratch_batch();
+              d.rollout_batch(grid, pose_weight_batch_of(w), b);
+              const auto parts = pose_parts(b);
+              for (std::size_t i = 0; i < parts.size(); ++i) write_batch(*parts[i], pose_results[i].second, data[i]);
             }
-            return pose_dict(grid, b, true);
+            py::dict result = results.dict();
+            result["time"] = from_vector(grid.time);
+            return result;
           },
-          py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(),
+          py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(), py::kw_only(),
+          py::arg("out") = py::none(),
           "Rolls out R weight sets (rollouts, 6, n_basis) in one call; the same keys as\n"
-          "rollout with arrays of shape (rollouts, steps, ...).");
+          "rollout with arrays of shape (rollouts, steps, ...). out: a dict whose six arrays\n"
+          "(float64, C-contiguous, writeable, of exactly those shapes) are written into\n"
+          "instead of new ones, such as an earlier call's result; it is returned, with time set.");
 
   m.def(
       "joints_along_poses",

@@ -5,6 +5,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "result_arrays.hpp"
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/task_space_movement.hpp"
 
@@ -59,7 +60,8 @@ void bind_task_space(py::module_& m) {
       .def_property_readonly("via_poses", &TaskSpaceMovement::via_poses)
       .def(
           "costs",
-          [](const TaskSpaceMovement& t, const py::object& weights, double dt, std::optional<int> n_steps) {
+          [](const TaskSpaceMovement& t, const py::handle& weights, double dt, std::optional<int> n_steps,
+             const py::handle& out) {
             const RealArray a = to_real_array(weights, "weights");
             if (a.ndim() != 3 || a.shape(1) != PoseDmp::n_dofs || a.shape(2) != t.n_basis())
               throw InvalidArgument("weights must be an array of shape (rollouts, 6, " + std::to_string(t.n_basis()) +
@@ -69,22 +71,30 @@ void bind_task_space(py::module_& m) {
             const Eigen::Map<const Eigen::MatrixXd> w(a.data(), t.n_basis(), a.shape(0) * PoseDmp::n_dofs);
             const PhaseGrid grid = t.grid(dt, n_steps.value_or(-1));
             t.check(grid);
+            const py::ssize_t rollouts = a.shape(0), steps = grid.n_steps();
+            const py::ssize_t terms = static_cast<py::ssize_t>(cost_term_names.size());
+            ResultArrays results(out, {{"per_step", {steps, rollouts}}, {"terms", {rollouts, terms}}}, a, "weights",
+                                 "costs");
             CostBatch costs;
             std::vector<std::string> notes;
             {
               py::gil_scoped_release release;
               t.evaluate(grid, w.transpose() * grid.basis_t, costs, notes);
+              rows_view(results.data(0), steps, rollouts) = costs.per_step;
+              rows_view(results.data(1), rollouts, terms) = costs.terms;
             }
-            py::dict d;
-            d["per_step"] = from_matrix(costs.per_step);
-            d["terms"] = from_matrix(costs.terms);
+            py::dict d = results.dict();
             d["notes"] = notes;
             return d;
           },
-          py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(),
+          py::arg("weights"), py::arg("dt"), py::arg("n_steps") = py::none(), py::kw_only(),
+          py::arg("out") = py::none(),
           "State costs of R rollouts of weights (rollouts, 6, n_basis), as the learner forms\n"
           "them: per_step (steps, rollouts), terms (rollouts, len(Task.term_names); control 0)\n"
-          "and notes (one line per rollout with unreachable steps).");
+          "and notes (one line per rollout with unreachable steps). out: a dict whose per_step\n"
+          "and terms arrays (float64, C-contiguous, writeable, of exactly those shapes) are\n"
+          "written into instead of new ones, such as an earlier call's result; it is returned,\n"
+          "with notes set.");
 }
 
 }  // namespace pi2kcca::bindings

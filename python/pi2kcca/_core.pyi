@@ -198,7 +198,14 @@ class PoseDmp:
     def set_goal(self, position: _ArrayLike, quaternion: _ArrayLike) -> None: ...
     weights: _Array
     def rollout(self, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
-    def rollout_batch(self, weights: _ArrayLike, dt: float, n_steps: Optional[int] = None) -> dict[str, _Array]: ...
+    def rollout_batch(
+        self,
+        weights: _ArrayLike,
+        dt: float,
+        n_steps: Optional[int] = None,
+        *,
+        out: Optional[dict[str, _Array]] = None,
+    ) -> dict[str, _Array]: ...
 
 def joints_along_poses(
     robot: Robot, positions: _ArrayLike, quaternions: _ArrayLike, dt: float, seed: _ArrayLike,
@@ -312,7 +319,14 @@ class TaskSpaceMovement:
     def dmp(self) -> PoseDmp: ...
     @property
     def via_poses(self) -> list[ViaPose]: ...
-    def costs(self, weights: _ArrayLike, dt: float, n_steps: Optional[int] = None) -> dict[str, Any]: ...
+    def costs(
+        self,
+        weights: _ArrayLike,
+        dt: float,
+        n_steps: Optional[int] = None,
+        *,
+        out: Optional[dict[str, Any]] = None,
+    ) -> dict[str, Any]: ...
 
 class Learner:
     def __init__(
