@@ -2,6 +2,8 @@
 #include "pi2kcca/gaussian_kernel.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -12,13 +14,18 @@
 
 namespace pi2kcca {
 
-Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+void pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& d) {
   // Column j of the result is vectorised over the rows of a (contiguous, column-major).
-  Eigen::MatrixXd d(a.rows(), b.rows());
+  d.resize(a.rows(), b.rows());
   for (Eigen::Index j = 0; j < b.rows(); ++j) {
     d.col(j).array() = (a.col(0).array() - b(j, 0)).square();
     for (Eigen::Index c = 1; c < a.cols(); ++c) d.col(j).array() += (a.col(c).array() - b(j, c)).square();
   }
+}
+
+Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  Eigen::MatrixXd d;
+  pairwise_squared_distances(a, b, d);
   return d;
 }
 
@@ -106,16 +113,81 @@ MiddleValues middle_of_upper_triangle(const Eigen::MatrixXd& m) {
   }
 }
 
-}  // namespace
+// Pairs (i < j) of the ascending values s whose difference fl(s_j − s_i) is at most t.
+// fl(s_j − s_i) grows with j and falls with i (rounding is monotone), so for each j the
+// pairs form a run i ∈ [first, j) whose start only moves forward: two pointers, O(n).
+std::size_t pairs_at_most(const std::vector<double>& s, double t) {
+  std::size_t count = 0, first = 0;
+  for (std::size_t j = 1; j < s.size(); ++j) {
+    while (s[j] - s[first] > t) ++first;
+    count += j - first;
+  }
+  return count;
+}
 
-double median_distance(const Eigen::MatrixXd& squared_distances) {
-  // The median of squared distances is the square of the median distance (monotone map),
-  // so select on squared values and take square roots of the one or two middle ones (for
-  // an even count their mean, as numpy.median).
-  if (squared_distances.rows() < 2)
-    throw InvalidArgument("the median heuristic needs at least 2 samples, got " +
-                          std::to_string(squared_distances.rows()));
-  const MiddleValues middle = middle_of_upper_triangle(squared_distances);
+// The bit patterns of non-negative doubles are ordered as the values: bisecting them
+// finds any value in at most 64 steps, whatever the data's scale.
+std::uint64_t bits_of(double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+double value_of(std::uint64_t bits) {
+  double v;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+// MiddleValues of one-dimensional samples without the n × n matrix: sorted, the n(n − 1)/2
+// distances |x_i − x_j| are the differences fl(s_j − s_i) of the sorted values s, the same
+// doubles as the matrix's (fl(a − b) = −fl(b − a)), and their squares are its entries. The
+// middle ranks are bracketed by bisection on the difference, counting pairs in O(n) per
+// step, until at most a few n differences remain inside; those are copied and partially
+// sorted, as middle_of_upper_triangle does with its bracket. Squaring is monotone, so the
+// middle squared distances are the squares of the middle differences, bit for bit.
+MiddleValues middle_of_sorted_differences(std::vector<double> s) {
+  std::sort(s.begin(), s.end());
+  const std::size_t n = s.size(), count = n * (n - 1) / 2;
+  const std::size_t lower_rank = (count - 1) / 2, upper_rank = count / 2;
+  // Invariant: at most lower_rank differences are ≤ low (low = none: −1 as a pattern,
+  // below +0) and more than upper_rank are ≤ high.
+  std::int64_t low = -1;
+  std::uint64_t high = bits_of(std::numeric_limits<double>::infinity());
+  std::size_t below = 0, up_to_high = count;
+  const std::size_t few = std::max<std::size_t>(4 * n, 256);
+  while (up_to_high - below > few && static_cast<std::int64_t>(high) - low > 1) {
+    const std::uint64_t middle = static_cast<std::uint64_t>(low + (static_cast<std::int64_t>(high) - low) / 2);
+    const std::size_t at_most = pairs_at_most(s, value_of(middle));
+    if (at_most > upper_rank) {
+      high = middle;
+      up_to_high = at_most;
+    } else if (at_most <= lower_rank) {
+      low = static_cast<std::int64_t>(middle);
+      below = at_most;
+    } else {
+      break;  // middle splits the two middle ranks: the bracket already holds few enough
+    }
+  }
+  // Copy the differences in (low, high]: per j the run of i between the two bounds.
+  const double low_value = low < 0 ? -1.0 : value_of(static_cast<std::uint64_t>(low));
+  const double high_value = value_of(high);
+  std::vector<double> inside;
+  inside.reserve(up_to_high - below);
+  std::size_t after_high = 0, after_low = 0;  // first i with s_j − s_i ≤ high, resp. ≤ low
+  for (std::size_t j = 1; j < n; ++j) {
+    while (s[j] - s[after_high] > high_value) ++after_high;
+    while (after_low < j && s[j] - s[after_low] > low_value) ++after_low;
+    for (std::size_t i = after_high; i < after_low; ++i) inside.push_back(s[j] - s[i]);
+  }
+  const auto upper = inside.begin() + static_cast<std::ptrdiff_t>(upper_rank - below);
+  std::nth_element(inside.begin(), upper, inside.end());
+  const double lower_difference = lower_rank == upper_rank ? *upper : *std::max_element(inside.begin(), upper);
+  return {lower_difference * lower_difference, *upper * *upper};
+}
+
+// The median distance from the one or two middle squared distances: the mean of their
+// square roots (for an odd count the two are one).
+double median_of_middle(const MiddleValues& middle) {
   const double median = 0.5 * (std::sqrt(middle.lower) + std::sqrt(middle.upper));
   if (!(median > 0.0))
     throw InvalidArgument(
@@ -124,7 +196,24 @@ double median_distance(const Eigen::MatrixXd& squared_distances) {
   return median;
 }
 
+void require_two_samples(Eigen::Index n) {
+  if (n < 2) throw InvalidArgument("the median heuristic needs at least 2 samples, got " + std::to_string(n));
+}
+
+}  // namespace
+
+double median_distance(const Eigen::MatrixXd& squared_distances) {
+  // The median of squared distances is the square of the median distance (monotone map),
+  // so select on squared values and take square roots of the one or two middle ones (for
+  // an even count their mean, as numpy.median).
+  require_two_samples(squared_distances.rows());
+  return median_of_middle(middle_of_upper_triangle(squared_distances));
+}
+
 double median_heuristic_width(const Eigen::MatrixXd& x) {
+  require_two_samples(x.rows());
+  if (x.cols() == 1)
+    return median_of_middle(middle_of_sorted_differences(std::vector<double>(x.data(), x.data() + x.rows())));
   return median_distance(pairwise_squared_distances(x, x));
 }
 

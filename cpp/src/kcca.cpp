@@ -35,10 +35,32 @@ void check_columns_match(const Eigen::MatrixXd& given, const Eigen::MatrixXd& tr
                           " columns but the model was trained on " + std::to_string(train.cols()));
 }
 
+// The two n × n matrices of a fit (distances, then kernel, then centred kernel, in place).
+struct KernelPair {
+  Eigen::MatrixXd x, y;
+};
+
+// Fits of up to this many samples keep this thread's pair of n × n matrices for the next fit
+// (2 × 8 MB at most): an n × n matrix allocated afresh for every fit arrives as untouched
+// pages, whose faults were about a third of a 1-D fit at n = 500 (docs/design.md §6).
+// Larger fits use, and free, their own.
+constexpr Eigen::Index kKeptKernelSamples = 1024;
+
+KernelPair& kernel_storage(Eigen::Index n, KernelPair& own) {
+  thread_local KernelPair kept;
+  return n <= kKeptKernelSamples ? kept : own;
+}
+
+// The median heuristic of `samples`, whose squared distances are given.
+double median_width(const Eigen::MatrixXd& samples, const Eigen::MatrixXd& squared_distances) {
+  return samples.cols() == 1 ? median_heuristic_width(samples) : median_distance(squared_distances);
+}
+
 // Everything after the raw Gram matrices, so that leave-one-out refits reuse sub-matrices
-// of the full kernels instead of recomputing them.
-KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eigen::MatrixXd gram_x,
-                         Eigen::MatrixXd gram_y, double width_x, double width_y, const KccaOptions& options) {
+// of the full kernels instead of recomputing them. The Gram matrices are centred in place
+// (their storage stays the caller's).
+KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eigen::MatrixXd& gram_x,
+                         Eigen::MatrixXd& gram_y, double width_x, double width_y, const KccaOptions& options) {
   const Eigen::Index n = x.rows();
   if (options.n_components > n - 1)
     throw InvalidArgument("n_components must be <= n - 1 = " + std::to_string(n - 1) + " (got " +
@@ -52,8 +74,10 @@ KccaModel fit_from_grams(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eig
   model.ridge = static_cast<double>(n) * options.kappa;
   model.centring_x = centring_of(gram_x);
   model.centring_y = centring_of(gram_y);
-  const Eigen::MatrixXd centred_x = centre_train_gram(std::move(gram_x), model.centring_x);
-  const Eigen::MatrixXd centred_y = centre_train_gram(std::move(gram_y), model.centring_y);
+  gram_x = centre_train_gram(std::move(gram_x), model.centring_x);
+  gram_y = centre_train_gram(std::move(gram_y), model.centring_y);
+  const Eigen::MatrixXd& centred_x = gram_x;
+  const Eigen::MatrixXd& centred_y = gram_y;
 
   const detail::KccaDual dual =
       options.solver == KccaSolver::fast
@@ -110,13 +134,18 @@ void validate(const KccaOptions& options) {
 KccaModel fit_kcca(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const KccaOptions& options) {
   validate(options);
   check_paired_views(x, y, 3, "fit_kcca");
-  // One distance matrix per view serves both the median heuristic and the kernel.
-  Eigen::MatrixXd distances_x = pairwise_squared_distances(x, x);
-  Eigen::MatrixXd distances_y = pairwise_squared_distances(y, y);
-  const double width_x = options.width_x > 0.0 ? options.width_x : median_distance(distances_x);
-  const double width_y = options.width_y > 0.0 ? options.width_y : median_distance(distances_y);
-  return fit_from_grams(x, y, gaussian_of_squared_distances(std::move(distances_x), width_x),
-                        gaussian_of_squared_distances(std::move(distances_y), width_y), width_x, width_y, options);
+  // One distance matrix per view serves the kernel and, for samples of several columns, the
+  // median heuristic (one-dimensional samples are sorted instead: median_heuristic_width).
+  // Distances, kernel and centred kernel share one n × n matrix per view (moved, never copied).
+  KernelPair own;
+  KernelPair& kernels = kernel_storage(x.rows(), own);
+  pairwise_squared_distances(x, x, kernels.x);
+  pairwise_squared_distances(y, y, kernels.y);
+  const double width_x = options.width_x > 0.0 ? options.width_x : median_width(x, kernels.x);
+  const double width_y = options.width_y > 0.0 ? options.width_y : median_width(y, kernels.y);
+  kernels.x = gaussian_of_squared_distances(std::move(kernels.x), width_x);
+  kernels.y = gaussian_of_squared_distances(std::move(kernels.y), width_y);
+  return fit_from_grams(x, y, kernels.x, kernels.y, width_x, width_y, options);
 }
 
 CanonicalVariates transform(const KccaModel& model, const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
@@ -166,10 +195,10 @@ Eigen::VectorXd loo_correlation(const KccaModel& model) {
   const Eigen::MatrixXd gram_y = gaussian_kernel(model.y_train, model.y_train, model.width_y);
   Eigen::MatrixXd left_out_u(n, m), left_out_v(n, m);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const KccaModel refit =
-        fit_from_grams(without_row(model.x_train, i), without_row(model.y_train, i),
-                       without_row_and_column(gram_x, i), without_row_and_column(gram_y, i), model.width_x,
-                       model.width_y, model.options);
+    Eigen::MatrixXd refit_gram_x = without_row_and_column(gram_x, i);
+    Eigen::MatrixXd refit_gram_y = without_row_and_column(gram_y, i);
+    const KccaModel refit = fit_from_grams(without_row(model.x_train, i), without_row(model.y_train, i),
+                                           refit_gram_x, refit_gram_y, model.width_x, model.width_y, model.options);
     // K(i, others), centred with the refit's statistics: sample i as new data.
     const Eigen::RowVectorXd row_x = without_row(gram_x.col(i), i).transpose();
     const Eigen::RowVectorXd row_y = without_row(gram_y.col(i), i).transpose();

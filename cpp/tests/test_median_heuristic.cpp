@@ -57,12 +57,43 @@ TEST(MedianHeuristic, EqualsTheSortedMedianBitForBit) {
   }
 }
 
+// One-dimensional samples take the sorted-differences path; the matrix path and a full
+// sort must agree with it bit for bit, at sizes where the bisection stops early (few
+// pairs), runs to the end, and meets ties, clusters, an outlier and huge or tiny scales.
+TEST(MedianHeuristic, OneDimensionalSamplesEqualTheMatrixPathBitForBit) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> small_integer(0, 5);
+  for (const Eigen::Index n : {2, 3, 4, 17, 100, 101, 500, 1201}) {
+    SCOPED_TRACE("n=" + std::to_string(n));
+    const Eigen::MatrixXd normal = testing::gaussian_samples(n, 1, rng);
+    const Eigen::MatrixXd ties = Eigen::MatrixXd::NullaryExpr(n, 1, [&] { return double(small_integer(rng)); });
+    Eigen::MatrixXd clusters = 1e-3 * testing::gaussian_samples(n, 1, rng);
+    clusters.bottomRows(n / 10).array() += 1e3;
+    Eigen::MatrixXd outlier = testing::gaussian_samples(n, 1, rng);
+    outlier(n - 1, 0) = 1e6;
+    const Eigen::MatrixXd huge = 1e140 * testing::gaussian_samples(n, 1, rng);
+    const Eigen::MatrixXd tiny = 1e-140 * testing::gaussian_samples(n, 1, rng);
+    for (const Eigen::MatrixXd* x :
+         std::vector<const Eigen::MatrixXd*>{&normal, &ties, &clusters, &outlier, &huge, &tiny}) {
+      const double expected = sorted_median_distance(*x);
+      if (!(expected > 0.0)) {
+        EXPECT_THROW(median_heuristic_width(*x), InvalidArgument);
+        continue;
+      }
+      EXPECT_EQ(median_heuristic_width(*x), expected);
+      EXPECT_EQ(median_distance(pairwise_squared_distances(*x, *x)), expected);
+    }
+  }
+}
+
 TEST(MedianHeuristic, RefusesFewerThanTwoSamplesAndCoincidentOnes) {
   EXPECT_THROW(median_heuristic_width(Eigen::MatrixXd::Ones(1, 3)), InvalidArgument);
   EXPECT_THROW(median_heuristic_width(Eigen::MatrixXd(0, 2)), InvalidArgument);
   Eigen::MatrixXd mostly_equal = Eigen::MatrixXd::Zero(40, 2);
   mostly_equal(0, 0) = 1.0;  // 39 nonzero distances out of 780
   EXPECT_THROW(median_heuristic_width(mostly_equal), InvalidArgument);
+  EXPECT_THROW(median_heuristic_width(mostly_equal.leftCols(1)), InvalidArgument);  // the 1-D path
+  EXPECT_THROW(median_heuristic_width(Eigen::MatrixXd::Ones(1, 1)), InvalidArgument);
 }
 
 }  // namespace

@@ -19,10 +19,14 @@ void check_kernel_width(double width, const std::string& what);
 /// Squared Euclidean distances between the rows of `a` (na × p) and of `b` (nb × p),
 /// from coordinate differences (no cancellation for nearby samples).
 Eigen::MatrixXd pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+/// The same into `out`, resized to na × nb (its storage reused when it has that size).
+void pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& out);
 
 /// Median heuristic: σ = the median of the n(n−1)/2 pairwise Euclidean distances between
 /// distinct rows of `x` (for an even count, the mean of the two middle values, as
 /// numpy.median). Throws InvalidArgument when that median is 0 (most pairs coincide).
+/// One-dimensional samples (one column) are sorted and their pairwise differences selected
+/// from without the n × n matrix, with the same result bit for bit.
 double median_heuristic_width(const Eigen::MatrixXd& x);
 
 /// The same from the symmetric matrix of squared distances within one set of samples.
