@@ -223,12 +223,45 @@ void check_kernel_width(double width, const std::string& what) {
                           "], got " + show(width));
 }
 
-Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width) {
+namespace {
+
+// −1/(2 width²), the factor of the squared distance in the kernel's exponent.
+double exponent_scale(double width) {
   check_kernel_width(width, "kernel width (the samples' values are too small or too large)");
-  const double scale = -0.5 / (width * width);
+  return -0.5 / (width * width);
+}
+
+}  // namespace
+
+Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width) {
+  const double scale = exponent_scale(width);
   // In place: n × n temporaries cost page faults.
   squared_distances.array() = (scale * squared_distances.array()).exp();
   return squared_distances;
+}
+
+void gaussian_gram_of_values(const Eigen::Ref<const Eigen::VectorXd>& x, double width, Eigen::ArrayXd& packed,
+                             Eigen::MatrixXd& gram) {
+  const double scale = exponent_scale(width);
+  const Eigen::Index n = x.size();
+  // The upper triangle, column by column, in one contiguous array padded to whole packets,
+  // so that the vectorised exponential serves every entry (a scalar tail would round some
+  // entries differently from the others).
+  constexpr Eigen::Index kPad = 8;
+  const Eigen::Index upper = n * (n + 1) / 2;
+  packed.resize((upper + kPad - 1) / kPad * kPad);
+  for (Eigen::Index j = 0, at = 0; j < n; at += ++j)
+    packed.segment(at, j + 1) = scale * (x.head(j + 1).array() - x(j)).square();
+  packed.tail(packed.size() - upper).setZero();
+  packed = packed.exp();
+  gram.resize(n, n);
+  for (Eigen::Index j = 0, at = 0; j < n; at += ++j) gram.col(j).head(j + 1) = packed.segment(at, j + 1).matrix();
+  // The lower triangle by blocks, so that the transposed reads stay in cache.
+  constexpr Eigen::Index kBlock = 16;
+  for (Eigen::Index jb = 0; jb < n; jb += kBlock)
+    for (Eigen::Index ib = jb; ib < n; ib += kBlock)
+      for (Eigen::Index j = jb; j < std::min(n, jb + kBlock); ++j)
+        for (Eigen::Index i = std::max(ib, j + 1); i < std::min(n, ib + kBlock); ++i) gram(i, j) = gram(j, i);
 }
 
 Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width) {

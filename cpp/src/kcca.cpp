@@ -35,25 +35,38 @@ void check_columns_match(const Eigen::MatrixXd& given, const Eigen::MatrixXd& tr
                           " columns but the model was trained on " + std::to_string(train.cols()));
 }
 
-// The two n × n matrices of a fit (distances, then kernel, then centred kernel, in place).
-struct KernelPair {
+// The two n × n matrices of a fit (distances, then kernel, then centred kernel, in place)
+// and the scratch of one-dimensional kernels.
+struct KernelStorage {
   Eigen::MatrixXd x, y;
+  Eigen::ArrayXd packed;
 };
 
-// Fits of up to this many samples keep this thread's pair of n × n matrices for the next fit
-// (2 × 8 MB at most): an n × n matrix allocated afresh for every fit arrives as untouched
+// Fits of up to this many samples keep this thread's storage for the next fit (2 × 8 MB
+// and 4 MB at most): an n × n matrix allocated afresh for every fit arrives as untouched
 // pages, whose faults were about a third of a 1-D fit at n = 500 (docs/design.md §6).
 // Larger fits use, and free, their own.
 constexpr Eigen::Index kKeptKernelSamples = 1024;
 
-KernelPair& kernel_storage(Eigen::Index n, KernelPair& own) {
-  thread_local KernelPair kept;
+KernelStorage& kernel_storage(Eigen::Index n, KernelStorage& own) {
+  thread_local KernelStorage kept;
   return n <= kKeptKernelSamples ? kept : own;
 }
 
-// The median heuristic of `samples`, whose squared distances are given.
-double median_width(const Eigen::MatrixXd& samples, const Eigen::MatrixXd& squared_distances) {
-  return samples.cols() == 1 ? median_heuristic_width(samples) : median_distance(squared_distances);
+// The training kernel of `samples` into `kernel`; returns its width, `given` or (0) the
+// median heuristic. One distance matrix serves the median and the kernel; one-dimensional
+// samples need none: the median comes from the sorted values (median_heuristic_width), the
+// kernel from its upper triangle (gaussian_gram_of_values).
+double training_kernel(const Eigen::MatrixXd& samples, double given, KernelStorage& storage, Eigen::MatrixXd& kernel) {
+  if (samples.cols() == 1) {
+    const double width = given > 0.0 ? given : median_heuristic_width(samples);
+    gaussian_gram_of_values(samples.col(0), width, storage.packed, kernel);
+    return width;
+  }
+  pairwise_squared_distances(samples, samples, kernel);
+  const double width = given > 0.0 ? given : median_distance(kernel);
+  kernel = gaussian_of_squared_distances(std::move(kernel), width);
+  return width;
 }
 
 // Everything after the raw Gram matrices, so that leave-one-out refits reuse sub-matrices
@@ -134,17 +147,10 @@ void validate(const KccaOptions& options) {
 KccaModel fit_kcca(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const KccaOptions& options) {
   validate(options);
   check_paired_views(x, y, 3, "fit_kcca");
-  // One distance matrix per view serves the kernel and, for samples of several columns, the
-  // median heuristic (one-dimensional samples are sorted instead: median_heuristic_width).
-  // Distances, kernel and centred kernel share one n × n matrix per view (moved, never copied).
-  KernelPair own;
-  KernelPair& kernels = kernel_storage(x.rows(), own);
-  pairwise_squared_distances(x, x, kernels.x);
-  pairwise_squared_distances(y, y, kernels.y);
-  const double width_x = options.width_x > 0.0 ? options.width_x : median_width(x, kernels.x);
-  const double width_y = options.width_y > 0.0 ? options.width_y : median_width(y, kernels.y);
-  kernels.x = gaussian_of_squared_distances(std::move(kernels.x), width_x);
-  kernels.y = gaussian_of_squared_distances(std::move(kernels.y), width_y);
+  KernelStorage own;
+  KernelStorage& kernels = kernel_storage(x.rows(), own);
+  const double width_x = training_kernel(x, options.width_x, kernels, kernels.x);
+  const double width_y = training_kernel(y, options.width_y, kernels, kernels.y);
   return fit_from_grams(x, y, kernels.x, kernels.y, width_x, width_y, options);
 }
 
