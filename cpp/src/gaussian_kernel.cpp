@@ -244,18 +244,23 @@ void gaussian_gram_of_values(const Eigen::Ref<const Eigen::VectorXd>& x, double 
                              Eigen::MatrixXd& gram) {
   const double scale = exponent_scale(width);
   const Eigen::Index n = x.size();
-  // The upper triangle, column by column, in one contiguous array padded to whole packets,
-  // so that the vectorised exponential serves every entry (a scalar tail would round some
-  // entries differently from the others).
-  constexpr Eigen::Index kPad = 8;
+  // The upper triangle, column by column, in one contiguous run that starts at a 64-byte
+  // boundary and is padded to whole 64-byte blocks: Eigen's vectorised exponential then
+  // serves every entry. (Eigen rounds an unaligned head or a tail with the scalar exp,
+  // which differs in the last bit; the library's Eigen alignment is 16 bytes.)
+  constexpr Eigen::Index kBlockDoubles = 64 / sizeof(double);
   const Eigen::Index upper = n * (n + 1) / 2;
-  packed.resize((upper + kPad - 1) / kPad * kPad);
+  const Eigen::Index padded = (upper + kBlockDoubles - 1) / kBlockDoubles * kBlockDoubles;
+  packed.resize(padded + kBlockDoubles);
+  const auto address = reinterpret_cast<std::uintptr_t>(packed.data());
+  const auto skip = static_cast<Eigen::Index>((64 - address % 64) % 64 / sizeof(double));
+  Eigen::Map<Eigen::ArrayXd> run(packed.data() + skip, padded);
   for (Eigen::Index j = 0, at = 0; j < n; at += ++j)
-    packed.segment(at, j + 1) = scale * (x.head(j + 1).array() - x(j)).square();
-  packed.tail(packed.size() - upper).setZero();
-  packed = packed.exp();
+    run.segment(at, j + 1) = scale * (x.head(j + 1).array() - x(j)).square();
+  run.tail(padded - upper).setZero();
+  run = run.exp();
   gram.resize(n, n);
-  for (Eigen::Index j = 0, at = 0; j < n; at += ++j) gram.col(j).head(j + 1) = packed.segment(at, j + 1).matrix();
+  for (Eigen::Index j = 0, at = 0; j < n; at += ++j) gram.col(j).head(j + 1) = run.segment(at, j + 1).matrix();
   // The lower triangle by blocks, so that the transposed reads stay in cache.
   constexpr Eigen::Index kBlock = 16;
   for (Eigen::Index jb = 0; jb < n; jb += kBlock)

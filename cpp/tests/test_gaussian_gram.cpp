@@ -1,7 +1,6 @@
 // The one-dimensional training kernel built from its upper triangle (gaussian_gram_of_values,
 // docs/design.md §6): exactly symmetric, its entries the Gaussian of each pair written out
-// with std::exp, and, where the general kernel evaluates every entry the same vectorised
-// way, its very entries.
+// with std::exp, with one scratch reused across sizes.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -36,19 +35,6 @@ TEST(GaussianGramOfValues, IsTheSymmetricKernelOfEveryPair) {
         EXPECT_NEAR(gram(i, j), expected, 2e-14 * expected) << i << ", " << j;
       }
     }
-  }
-}
-
-TEST(GaussianGramOfValues, EqualsTheGeneralKernelWhereItIsVectorisedThroughout) {
-  // n² a multiple of the packet size: the general kernel's one pass over the matrix has no
-  // scalar tail, so both evaluate every entry with the same vectorised exponential.
-  std::mt19937 rng(12);
-  Eigen::ArrayXd packed;
-  for (const Eigen::Index n : {8, 100, 500}) {
-    const Eigen::MatrixXd x = testing::gaussian_samples(n, 1, rng);
-    Eigen::MatrixXd gram;
-    gaussian_gram_of_values(x.col(0), 1.3, packed, gram);
-    EXPECT_TRUE((gram.array() == gaussian_kernel(x, x, 1.3).array()).all()) << "n=" << n;
   }
 }
 

@@ -40,10 +40,12 @@ Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 /// The same from precomputed squared distances (pass an rvalue to reuse its storage).
 Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width);
 
-/// K(x, x) for one-dimensional samples x (n values) into `gram`: the entries of
-/// gaussian_kernel(x, x, width), each exponential evaluated once for the pairs (i, j) and
-/// (j, i), so that gram is exactly symmetric and costs half the exponentials. `packed` is
-/// scratch of about n(n + 1)/2 values (its storage reused when it has that size).
+/// K(x, x) for one-dimensional samples x (n values) into `gram`: gaussian_kernel(x, x, width)
+/// with each exponential evaluated once for the pairs (i, j) and (j, i), every one by
+/// Eigen's vectorised exp, so that gram is exactly symmetric and costs half the
+/// exponentials (gaussian_kernel's entries may differ in the last bit, where its one pass
+/// meets an unaligned start or a tail). `packed` is scratch of about n(n + 1)/2 values
+/// (its storage reused when it has that size).
 void gaussian_gram_of_values(const Eigen::Ref<const Eigen::VectorXd>& x, double width, Eigen::ArrayXd& packed,
                              Eigen::MatrixXd& gram);
 
