@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import pi2kcca
+from out_helpers import check_bad_out_dicts
 
 DT = 0.002
 KEYS = ("position", "velocity", "acceleration")
@@ -69,28 +70,8 @@ def test_reused_grid_follows_the_dmp_and_the_call(dmp):
                                    rtol=1e-12, atol=1e-12)
 
 
-def one_line_error(call, needle):
-    with pytest.raises(pi2kcca.InvalidArgument, match=needle) as error:
-        call()
-    assert "\n" not in str(error.value)
-
-
 def test_bad_out_is_a_one_line_invalid_argument(dmp):
     w = weights(dmp)
     steps = dmp.rollout_batch(w, DT)["time"].size
-    good = {key: np.zeros((4, steps, 3)) for key in KEYS}
-    call = lambda out: (lambda: dmp.rollout_batch(w, DT, out=out))
-    one_line_error(call([good["position"]]), "out must be a dict of position, velocity and acceleration arrays")
-    one_line_error(call({"position": good["position"], "velocity": good["velocity"]}),
-                   "out has no 'acceleration' array")
-    one_line_error(call({**good, "velocity": np.zeros((4, steps, 2))}),
-                   rf"out\['velocity'\] has shape \(4, {steps}, 2\), expected \(4, {steps}, 3\)")
-    one_line_error(call({**good, "position": np.zeros((4, steps, 3), dtype=np.float32)}),
-                   r"out\['position'\] has dtype float32, expected float64")
-    one_line_error(call({**good, "acceleration": np.zeros((4, 3, steps)).transpose(0, 2, 1)}),
-                   r"out\['acceleration'\] is not C-contiguous")
-    read_only = np.zeros((4, steps, 3))
-    read_only.flags.writeable = False
-    one_line_error(call({**good, "velocity": read_only}), r"out\['velocity'\] is read-only")
-    one_line_error(call({**good, "acceleration": good["position"]}),
-                   r"out\['acceleration'\] shares memory with out\['position'\]")
+    check_bad_out_dicts(lambda out: dmp.rollout_batch(w, DT, out=out), {key: (4, steps, 3) for key in KEYS},
+                        "rollout_batch")

@@ -9,6 +9,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 import pi2kcca
+from out_helpers import check_bad_out_dicts, one_line_error
 
 DT = 0.004
 POSE_KEYS = ("position", "velocity", "acceleration", "quaternion", "angular_velocity", "angular_acceleration")
@@ -38,12 +39,6 @@ def weights(dmp, rollouts=3, seed=0):
 
 def empty_pose_out(rollouts, steps):
     return {key: np.full((rollouts, steps, WIDTHS[key]), np.nan) for key in POSE_KEYS}
-
-
-def one_line_error(call, needle):
-    with pytest.raises(pi2kcca.InvalidArgument, match=needle) as error:
-        call()
-    assert "\n" not in str(error.value)
 
 
 def test_pose_batch_results_are_c_ordered_and_each_rollout_alone(dmp):
@@ -94,37 +89,16 @@ def test_pose_batch_grid_follows_the_dmp_and_the_call(dmp):
 def test_bad_pose_out_is_a_one_line_invalid_argument(dmp):
     w = weights(dmp)
     steps = dmp.rollout_batch(w, DT)["time"].size
-    good = {key: np.zeros((3, steps, WIDTHS[key])) for key in POSE_KEYS}
-    call = lambda out: (lambda: dmp.rollout_batch(w, DT, out=out))
-    one_line_error(call([good["position"]]),
-                   r"out must be a dict of position, velocity, acceleration, quaternion, angular_velocity and "
-                   r"angular_acceleration arrays \(as rollout_batch returns it\), got list")
-    one_line_error(call({k: v for k, v in good.items() if k != "angular_velocity"}),
-                   "out has no 'angular_velocity' array")
-    one_line_error(call({**good, "quaternion": np.zeros((3, steps, 3))}),
-                   rf"out\['quaternion'\] has shape \(3, {steps}, 3\), expected \(3, {steps}, 4\)")
-    one_line_error(call({**good, "position": np.zeros((2, steps, 3))}),
-                   rf"out\['position'\] has shape \(2, {steps}, 3\), expected \(3, {steps}, 3\)")
-    one_line_error(call({**good, "velocity": np.zeros((3, steps, 3), dtype=np.float32)}),
-                   r"out\['velocity'\] has dtype float32, expected float64")
-    one_line_error(call({**good, "acceleration": np.zeros((3, 3, steps)).transpose(0, 2, 1)}),
-                   r"out\['acceleration'\] is not C-contiguous")
-    read_only = np.zeros((3, steps, 3))
-    read_only.flags.writeable = False
-    one_line_error(call({**good, "angular_acceleration": read_only}), r"out\['angular_acceleration'\] is read-only")
-    one_line_error(call({**good, "angular_velocity": good["velocity"]}),
-                   r"out\['angular_velocity'\] shares memory with out\['velocity'\]")
-    one_line_error(call({**good, "position": "not an array"}), r"out\['position'\] must be a numpy array, got str")
+    check_bad_out_dicts(lambda out: dmp.rollout_batch(w, DT, out=out),
+                        {key: (3, steps, WIDTHS[key]) for key in POSE_KEYS}, "rollout_batch")
     # Weights inside an out array's memory: read while written.
+    good = empty_pose_out(3, steps)
     buffer = np.zeros((3, steps, 3))
     aliased = buffer.reshape(-1)[:w.size].reshape(w.shape)
     aliased[...] = w
     one_line_error(lambda: dmp.rollout_batch(aliased, DT, out={**good, "velocity": buffer}),
                    r"out\['velocity'\] shares memory with weights")
     np.testing.assert_array_equal(aliased, w)
-    # Nothing was written by any refused call.
-    for key in POSE_KEYS:
-        np.testing.assert_array_equal(good[key], 0.0)
 
 
 def test_out_is_keyword_only(dmp):
@@ -157,22 +131,5 @@ def test_costs_out_is_filled_in_place_and_returned(movement, dmp):
 def test_bad_costs_out_is_a_one_line_invalid_argument(movement, dmp):
     w = weights(dmp)
     fresh = movement.costs(w, DT)
-    steps, terms = fresh["per_step"].shape[0], fresh["terms"].shape[1]
-    good = {"per_step": np.zeros((steps, 3)), "terms": np.zeros((3, terms))}
-    call = lambda out: (lambda: movement.costs(w, DT, out=out))
-    one_line_error(call((good["per_step"], good["terms"])),
-                   r"out must be a dict of per_step and terms arrays \(as costs returns it\), got tuple")
-    one_line_error(call({"per_step": good["per_step"]}), "out has no 'terms' array")
-    one_line_error(call({**good, "terms": np.zeros((terms, 3))}),
-                   rf"out\['terms'\] has shape \({terms}, 3\), expected \(3, {terms}\)")
-    one_line_error(call({**good, "per_step": np.zeros((steps, 3), dtype=np.int64)}),
-                   r"out\['per_step'\] has dtype int64, expected float64")
-    one_line_error(call({**good, "per_step": np.zeros((3, steps)).T}), r"out\['per_step'\] is not C-contiguous")
-    read_only = np.zeros((3, terms))
-    read_only.flags.writeable = False
-    one_line_error(call({**good, "terms": read_only}), r"out\['terms'\] is read-only")
-    shared = np.zeros((steps, 3))
-    one_line_error(call({"per_step": shared, "terms": shared.reshape(-1)[:3 * terms].reshape(3, terms)}),
-                   r"out\['terms'\] shares memory with out\['per_step'\]")
-    for key in good:
-        np.testing.assert_array_equal(good[key], 0.0)
+    check_bad_out_dicts(lambda out: movement.costs(w, DT, out=out),
+                        {"per_step": fresh["per_step"].shape, "terms": fresh["terms"].shape}, "costs")
