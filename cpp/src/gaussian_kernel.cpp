@@ -212,6 +212,7 @@ double median_distance(const Eigen::MatrixXd& squared_distances) {
 
 double median_heuristic_width(const Eigen::MatrixXd& x) {
   require_two_samples(x.rows());
+  require_finite(x, "the median heuristic's samples");  // NaN has no place in a sort
   if (x.cols() == 1)
     return median_of_middle(middle_of_sorted_differences(std::vector<double>(x.data(), x.data() + x.rows())));
   return median_distance(pairwise_squared_distances(x, x));

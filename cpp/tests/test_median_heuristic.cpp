@@ -94,6 +94,9 @@ TEST(MedianHeuristic, RefusesFewerThanTwoSamplesAndCoincidentOnes) {
   EXPECT_THROW(median_heuristic_width(mostly_equal), InvalidArgument);
   EXPECT_THROW(median_heuristic_width(mostly_equal.leftCols(1)), InvalidArgument);  // the 1-D path
   EXPECT_THROW(median_heuristic_width(Eigen::MatrixXd::Ones(1, 1)), InvalidArgument);
+  Eigen::MatrixXd with_nan = Eigen::MatrixXd::Ones(5, 1);
+  with_nan(2, 0) = std::nan("");
+  EXPECT_THROW(median_heuristic_width(with_nan), InvalidArgument);
 }
 
 }  // namespace

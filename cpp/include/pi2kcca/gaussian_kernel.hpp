@@ -24,9 +24,9 @@ void pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 
 /// Median heuristic: σ = the median of the n(n−1)/2 pairwise Euclidean distances between
 /// distinct rows of `x` (for an even count, the mean of the two middle values, as
-/// numpy.median). Throws InvalidArgument when that median is 0 (most pairs coincide).
-/// One-dimensional samples (one column) are sorted and their pairwise differences selected
-/// from without the n × n matrix, with the same result bit for bit.
+/// numpy.median). Throws InvalidArgument when that median is 0 (most pairs coincide) or x
+/// holds NaN or inf. One-dimensional samples (one column) are sorted and their pairwise
+/// differences selected from without the n × n matrix, with the same result bit for bit.
 double median_heuristic_width(const Eigen::MatrixXd& x);
 
 /// The same from the symmetric matrix of squared distances within one set of samples.
