@@ -1,10 +1,13 @@
 #include "pi2kcca/coupled_exploration.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "pi2kcca/checks.hpp"
+#include "pi2kcca/symmetric_eigen.hpp"
 
 namespace pi2kcca {
 
@@ -39,7 +42,35 @@ Eigen::MatrixXd coupled_covariance_step(const Eigen::MatrixXd& covariance, const
   require_shape(estimate, covariance.rows(), covariance.cols(), "covariance estimate");
   require_shape(mask, covariance.rows(), covariance.cols(), "coupling mask");
   const Eigen::MatrixXd blended = blend_covariance(covariance, estimate, eta, path_options, path);
-  return clamp_eigenvalues(mask.cwiseProduct(blended), bounds);
+  return clamp_joint_eigenvalues(mask.cwiseProduct(blended), bounds);
+}
+
+Eigen::MatrixXd clamp_joint_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
+  if (covariance.rows() == 0 || covariance.rows() != covariance.cols())
+    throw InvalidArgument("joint covariance must be a non-empty square matrix, got (" +
+                          std::to_string(covariance.rows()) + ", " + std::to_string(covariance.cols()) + ")");
+  require_finite(covariance, "joint covariance");
+  const Eigen::MatrixXd symmetric = 0.5 * (covariance + covariance.transpose());
+  Eigen::MatrixXd work = symmetric, vectors;
+  Eigen::VectorXd lambda;
+  symmetric_eigen(work, vectors, lambda);
+  const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0), bounds.absolute_min);
+  const double ceiling = std::max(bounds.absolute_max, floor);
+  std::vector<Eigen::Index> moved;
+  for (Eigen::Index i = 0; i < lambda.size(); ++i)
+    if (lambda[i] < floor || lambda[i] > ceiling) moved.push_back(i);
+  if (moved.empty()) return symmetric;
+  // VΛ'Vᵀ = Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the moved eigenvalues only.
+  const Eigen::Index n = symmetric.rows(), m = static_cast<Eigen::Index>(moved.size());
+  Eigen::MatrixXd v(n, m), scaled(n, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double l = lambda[moved[j]];
+    v.col(j) = vectors.col(moved[j]);
+    scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * v.col(j);
+  }
+  Eigen::MatrixXd correction;
+  correction.noalias() = scaled * v.transpose();
+  return symmetric + 0.5 * (correction + correction.transpose());
 }
 
 CoupledExploration::CoupledExploration(const Eigen::VectorXd& sigma, int n_basis)

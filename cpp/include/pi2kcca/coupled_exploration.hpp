@@ -33,9 +33,15 @@ Eigen::MatrixXd coupling_mask(int dofs, int n_basis, int reference_joint, bool c
 /// (D·K × R) without a copy.
 Eigen::Map<const Eigen::MatrixXd> stacked_noise(const Eigen::MatrixXd& eps, int dofs);
 
+/// clamp_eigenvalues for the (D·K)² joint covariance, the same bounds and result up to
+/// rounding (docs/design.md §6): the eigenvalues from symmetric_eigen, and Σ changed only
+/// by the moved ones, Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ (Σ itself, symmetrised, when none
+/// moves). Throws InvalidArgument for a non-square, empty or non-finite matrix.
+Eigen::MatrixXd clamp_joint_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
+
 /// One adaptation step of the coupled covariance: the blend of blend_covariance (η, and
 /// the evolution path if enabled), masked to the pattern, then made symmetric positive
-/// definite by clamp_eigenvalues over the whole matrix. The mask is needed because the
+/// definite by clamp_joint_eigenvalues over the whole matrix. The mask is needed because the
 /// clamp fills every block; masking, in turn, can make an SPD matrix indefinite (e.g. the
 /// all-ones 3 × 3 matrix masked to one reference row and column has eigenvalue 1 − √2),
 /// which the clamp then lifts to its floor.

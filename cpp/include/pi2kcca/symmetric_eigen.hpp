@@ -1,0 +1,20 @@
+#pragma once
+// Eigendecomposition of a dense symmetric matrix for the coupled learner's (D·K)² joint
+// covariance (docs/design.md §6): Householder reduction to tridiagonal form on full
+// storage, then the implicit symmetric QR algorithm with Wilkinson shifts (Golub & Van
+// Loan, Matrix Computations, algorithms 8.3.1 and 8.3.3). The same method as Eigen's
+// SelfAdjointEigenSolver, written for the 60 × 60 case: its reduction updates both
+// triangles with plain column operations and its rotations cost one square root and one
+// division, where Eigen's spend most of their time in short self-adjoint products and in
+// the latency of a branchy Givens construction (about 3× faster at 60 × 60).
+#include <Eigen/Core>
+
+namespace pi2kcca {
+
+/// Σ = V diag(λ) Vᵀ for a symmetric Σ (only its lower triangle is read). `work` is Σ on
+/// entry and is overwritten; `vectors` receives V (orthonormal columns) and `values` λ,
+/// in no particular order. Throws InvalidArgument for a non-square or empty matrix and
+/// NumericalError if the QR iteration does not converge (30 sweeps per eigenvalue).
+void symmetric_eigen(Eigen::MatrixXd& work, Eigen::MatrixXd& vectors, Eigen::VectorXd& values);
+
+}  // namespace pi2kcca

@@ -1,0 +1,218 @@
+#include "pi2kcca/symmetric_eigen.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pi2kcca/errors.hpp"
+
+namespace pi2kcca {
+namespace {
+
+// A vector of m doubles in place; Eigen's dot products keep several partial sums, where a
+// plain loop waits on each addition.
+Eigen::Map<const Eigen::VectorXd> column(const double* data, Eigen::Index m) { return {data, m}; }
+
+// Householder reduction A = Q T Qᵀ (GVL 8.3.1). Step k reflects A(k+1:, k) onto α e₁ with
+// H = I − β v vᵀ and updates the trailing block as A ← A − v wᵀ − w vᵀ with p = β A v,
+// w = p − (β pᵀv / 2) v, on both triangles. v is kept in A(k+1:, k), β in `beta`. The
+// loops are plain column loops: at these sizes Eigen's per-expression set-up costs more
+// than the arithmetic.
+void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
+  const Eigen::Index n = a.rows();
+  Eigen::VectorXd p(n), w(n);
+  for (Eigen::Index k = 0; k + 2 < n; ++k) {
+    const Eigen::Index m = n - k - 1;
+    double* v = a.col(k).data() + k + 1;
+    const double norm = std::sqrt(column(v, m).squaredNorm());
+    if (norm == 0.0) {
+      beta[k] = 0.0;
+      sub[k] = 0.0;
+      continue;
+    }
+    const double alpha = v[0] > 0.0 ? -norm : norm;
+    // vᵀv = 2‖x‖(‖x‖ + |x₀|) for v = x − α e₁.
+    const double b = 1.0 / (norm * (norm + std::abs(v[0])));
+    beta[k] = b;
+    v[0] -= alpha;
+    sub[k] = alpha;
+    // p = β A v, column by column.
+    double* pk = p.data();
+    for (Eigen::Index i = 0; i < m; ++i) pk[i] = 0.0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double* col = a.col(k + 1 + j).data() + k + 1;
+      const double vj = b * v[j];
+      for (Eigen::Index i = 0; i < m; ++i) pk[i] += col[i] * vj;
+    }
+    const double half = 0.5 * b * column(pk, m).dot(column(v, m));
+    double* wk = w.data();
+    for (Eigen::Index i = 0; i < m; ++i) wk[i] = pk[i] - half * v[i];
+    for (Eigen::Index j = 0; j < m; ++j) {
+      double* col = a.col(k + 1 + j).data() + k + 1;
+      const double wj = wk[j], vj = v[j];
+      for (Eigen::Index i = 0; i < m; ++i) col[i] -= wj * v[i] + vj * wk[i];
+    }
+  }
+  diag = a.diagonal();
+  if (n >= 2) sub[n - 2] = a(n - 1, n - 2);
+}
+
+// Q = H₀ H₁ … H_{n−3}, accumulated from the last reflector backwards so that each one
+// only touches the block it acts on: column j of the block gets −β (vᵀq_j) v.
+void accumulate_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::MatrixXd& q) {
+  const Eigen::Index n = a.rows();
+  q.setIdentity(n, n);
+  for (Eigen::Index k = n - 3; k >= 0; --k) {
+    if (beta[k] == 0.0) continue;
+    const Eigen::Index m = n - k - 1;
+    const double* v = a.col(k).data() + k + 1;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      double* col = q.col(k + 1 + j).data() + k + 1;
+      const double y = beta[k] * column(v, m).dot(column(col, m));
+      for (Eigen::Index i = 0; i < m; ++i) col[i] -= y * v[i];
+    }
+  }
+}
+
+// V ← V G for the rotation G on columns (k, k+1), c = cos, s = sin as in qr_step.
+void rotate_columns(Eigen::MatrixXd& q, Eigen::Index k, double c, double s) {
+  double* qk = q.col(k).data();
+  double* qk1 = q.col(k + 1).data();
+  for (Eigen::Index i = 0; i < q.rows(); ++i) {
+    const double u = qk[i], t = qk1[i];
+    qk[i] = c * u - s * t;
+    qk1[i] = s * u + c * t;
+  }
+}
+
+// The rotations of one QR step, applied to V during the next step. A step's rotations
+// form a chain (each depends on the one before through a square root and a division);
+// V's columns only need them in order, so applying the previous step's while the next
+// one's chain is computed keeps the CPU busy during the chain's latency (applied at once,
+// the column updates wait for their rotation and stall the chain behind them). Same
+// rotations, same order: the same V, bit for bit.
+struct PendingRotations {
+  std::vector<Eigen::Index> column;
+  std::vector<double> cos, sin;
+  std::size_t next = 0;
+
+  void add(Eigen::Index k, double c, double s) {
+    column.push_back(k);
+    cos.push_back(c);
+    sin.push_back(s);
+  }
+  void apply_one(Eigen::MatrixXd& q) {
+    if (next < column.size()) {
+      rotate_columns(q, column[next], cos[next], sin[next]);
+      ++next;
+    }
+  }
+  void apply_rest(Eigen::MatrixXd& q) {
+    while (next < column.size()) apply_one(q);
+    column.clear();
+    cos.clear();
+    sin.clear();
+    next = 0;
+  }
+};
+
+// One implicit QR step with the Wilkinson shift on the unreduced block [lo, hi] of T
+// (GVL 8.3.2). A rotation G on (k, k+1) with c = x/r, s = −z/r zeroes the bulge z against
+// x (r = √(x² + z²)); T ← Gᵀ T G moves the bulge one row down. The steps form a chain, so
+// T's entries are updated from x², xz, z² and q = 1/r² (c² = x²q, cs = −xzq, s² = z²q)
+// and the next bulge's square from z² too: along the chain one division per rotation,
+// the square root only for V's c and s beside it. The step's rotations go to `current`;
+// `previous` (the step before's) is applied to q meanwhile, then in full.
+void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi, Eigen::MatrixXd& q,
+             PendingRotations& previous, PendingRotations& current) {
+  const double half_gap = 0.5 * (d[hi - 1] - d[hi]);
+  const double off = e[hi - 1];
+  double shift = d[hi];
+  if (half_gap == 0.0) {
+    shift -= std::abs(off);
+  } else {
+    const double root = std::hypot(half_gap, off);
+    const double denominator = half_gap + (half_gap > 0.0 ? root : -root);
+    // off² / denominator without underflowing off².
+    shift -= off * (off / denominator);
+  }
+  double x = d[lo] - shift, z = e[lo], z2 = z * z;
+  for (Eigen::Index k = lo; k < hi && z != 0.0; ++k) {
+    // x, z scaled by a power of two where their squares would underflow (c, s, c², cs
+    // and s² do not change; r does, hence `unscale`).
+    double unscale = 1.0;
+    if (std::abs(x) + std::abs(z) < 1e-140) {
+      x *= 0x1p500;
+      z *= 0x1p500;
+      z2 = z * z;
+      unscale = 0x1p-500;
+    }
+    const double x2 = x * x, xz = x * z, r2 = x2 + z2;
+    const double inv_r2 = 1.0 / r2, r = std::sqrt(r2), inv_r = r * inv_r2;
+    const double c = x * inv_r, s = -z * inv_r;
+    const double dk = d[k], dk1 = d[k + 1], ek = e[k];
+    d[k] = inv_r2 * (x2 * dk + 2.0 * xz * ek + z2 * dk1);
+    d[k + 1] = inv_r2 * (z2 * dk - 2.0 * xz * ek + x2 * dk1);
+    e[k] = inv_r2 * ((x2 - z2) * ek - xz * (dk - dk1));
+    if (k > lo) e[k - 1] = r * unscale;
+    if (k + 1 < hi) {
+      const double ek1 = e[k + 1];
+      z = -s * ek1;
+      z2 = (z2 * inv_r2) * (ek1 * ek1);
+      e[k + 1] = c * ek1;
+    }
+    x = e[k];
+    current.add(k, c, s);
+    previous.apply_one(q);
+  }
+  previous.apply_rest(q);
+  std::swap(previous, current);
+}
+
+}  // namespace
+
+void symmetric_eigen(Eigen::MatrixXd& work, Eigen::MatrixXd& vectors, Eigen::VectorXd& values) {
+  const Eigen::Index n = work.rows();
+  if (n == 0 || work.cols() != n)
+    throw InvalidArgument("symmetric_eigen needs a non-empty square matrix, got (" + std::to_string(work.rows()) +
+                          ", " + std::to_string(work.cols()) + ")");
+  work.triangularView<Eigen::StrictlyUpper>() = work.transpose();
+  // Scaled to entries of at most 1, so that no square below over- or underflows.
+  const double scale = work.cwiseAbs().maxCoeff();
+  if (scale == 0.0) {
+    vectors.setIdentity(n, n);
+    values.setZero(n);
+    return;
+  }
+  work /= scale;
+  Eigen::VectorXd sub(n), beta(n);
+  tridiagonalize(work, values, sub, beta);
+  accumulate_reflectors(work, beta, vectors);
+  // Deflate from the bottom: drop negligible off-diagonal entries, then run QR steps on
+  // the last unreduced block until it is diagonal.
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  constexpr double tiny = std::numeric_limits<double>::min();
+  Eigen::Index hi = n - 1;
+  long steps = 0;
+  PendingRotations previous, current;
+  const long max_steps = 30L * n;
+  while (hi > 0) {
+    for (Eigen::Index i = 0; i < hi; ++i)
+      if (std::abs(sub[i]) <= eps * (std::abs(values[i]) + std::abs(values[i + 1])) || std::abs(sub[i]) < tiny)
+        sub[i] = 0.0;
+    while (hi > 0 && sub[hi - 1] == 0.0) --hi;
+    if (hi == 0) break;
+    if (++steps > max_steps)
+      throw NumericalError("symmetric eigendecomposition did not converge (" + std::to_string(n) + " x " +
+                           std::to_string(n) + ")");
+    Eigen::Index lo = hi - 1;
+    while (lo > 0 && sub[lo - 1] != 0.0) --lo;
+    qr_step(values, sub, lo, hi, vectors, previous, current);
+  }
+  previous.apply_rest(vectors);
+  values *= scale;
+}
+
+}  // namespace pi2kcca

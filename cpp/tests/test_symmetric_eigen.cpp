@@ -1,0 +1,149 @@
+// symmetric_eigen (symmetric_eigen.hpp) and the joint covariance's clamp built on it
+// (clamp_joint_eigenvalues) against Eigen's SelfAdjointEigenSolver and clamp_eigenvalues,
+// an independent implementation: on random matrices, on pi2-coupled's masked blends
+// (indefinite, with clusters of near-equal eigenvalues around the floor), on exactly
+// repeated eigenvalues, and on the small and degenerate cases.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "pi2kcca/coupled_exploration.hpp"
+#include "pi2kcca/errors.hpp"
+#include "pi2kcca/exploration.hpp"
+#include "pi2kcca/pi2.hpp"
+#include "pi2kcca/symmetric_eigen.hpp"
+
+using namespace pi2kcca;
+
+namespace {
+
+Eigen::MatrixXd random_normal(int rows, int cols, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
+  return m;
+}
+
+// pi2-coupled's update u of a 6-joint, 10-basis covariance: the masked blend of the last
+// clamped Σ with a rank-10 estimate, as coupled_covariance_step forms it before the clamp.
+std::vector<Eigen::MatrixXd> masked_blends(bool cross, int updates) {
+  const int dofs = 6, k = 10, n = dofs * k;
+  std::mt19937_64 rng(cross ? 5 : 6);
+  const Eigen::MatrixXd mask = coupling_mask(dofs, k, 0, cross);
+  Eigen::MatrixXd sigma = 400.0 * Eigen::MatrixXd::Identity(n, n);
+  std::vector<Eigen::MatrixXd> out;
+  for (int u = 0; u < updates; ++u) {
+    const Eigen::MatrixXd eps = 20.0 * random_normal(n, 10, rng);
+    const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(10, 1.0, 10.0).normalized().cwiseAbs2();
+    const Eigen::MatrixXd blended = mask.cwiseProduct(0.5 * sigma + 0.5 * weighted_covariance(eps, w));
+    out.push_back(blended);
+    sigma = clamp_eigenvalues(blended, EigenvalueBounds{});
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
+  std::mt19937_64 rng(1);
+  std::vector<std::pair<std::string, Eigen::MatrixXd>> c;
+  for (int n : {1, 2, 3, 7, 60}) {
+    const Eigen::MatrixXd a = random_normal(n, n, rng);
+    c.emplace_back("random " + std::to_string(n), a + a.transpose());
+  }
+  const Eigen::MatrixXd low = random_normal(60, 3, rng);
+  // 57 equal eigenvalues: the first update of every coupled run (Σ₀ = σ²I) looks like this.
+  c.emplace_back("identity plus rank 3", Eigen::MatrixXd::Identity(60, 60) + low * low.transpose());
+  c.emplace_back("diagonal", Eigen::VectorXd::LinSpaced(20, -3.0, 5.0).asDiagonal().toDenseMatrix());
+  c.emplace_back("zero", Eigen::MatrixXd::Zero(5, 5));
+  Eigen::MatrixXd graded = Eigen::MatrixXd::Zero(30, 30);  // eigenvalues over 24 decades
+  for (int i = 0; i < 30; ++i) graded(i, i) = std::pow(10.0, -12.0 + 0.8 * i);
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(30, 30, rng)).householderQ();
+  c.emplace_back("graded", q * graded * q.transpose());
+  const std::vector<Eigen::MatrixXd> coupled = masked_blends(true, 12), block = masked_blends(false, 4);
+  for (size_t u = 0; u < coupled.size(); ++u) c.emplace_back("coupled update " + std::to_string(u), coupled[u]);
+  for (size_t u = 0; u < block.size(); ++u) c.emplace_back("block update " + std::to_string(u), block[u]);
+  return c;
+}
+
+}  // namespace
+
+TEST(SymmetricEigen, DecomposesLikeEigensSolver) {
+  for (const auto& [what, a] : cases()) {
+    const Eigen::Index n = a.rows();
+    Eigen::MatrixXd work = a, v;
+    Eigen::VectorXd lambda;
+    symmetric_eigen(work, v, lambda);
+    const double size = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+    EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-13) << what;
+    EXPECT_LT((v * lambda.asDiagonal() * v.transpose() - a).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
+    Eigen::VectorXd sorted = lambda;
+    std::sort(sorted.data(), sorted.data() + n);
+    const Eigen::VectorXd reference = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+    EXPECT_LT((sorted - reference).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
+  }
+}
+
+TEST(SymmetricEigen, ReadsOnlyTheLowerTriangle) {
+  std::mt19937_64 rng(2);
+  const Eigen::MatrixXd a = random_normal(9, 9, rng), sym = a + a.transpose();
+  Eigen::MatrixXd lower = sym;
+  lower.triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
+  Eigen::MatrixXd v1, v2, w1 = sym, w2 = lower;
+  Eigen::VectorXd l1, l2;
+  symmetric_eigen(w1, v1, l1);
+  symmetric_eigen(w2, v2, l2);
+  EXPECT_EQ(l1, l2);
+  EXPECT_EQ(v1, v2);
+}
+
+TEST(SymmetricEigen, RejectsNonSquareInput) {
+  Eigen::MatrixXd work(3, 2), v;
+  Eigen::VectorXd l;
+  EXPECT_THROW(symmetric_eigen(work, v, l), InvalidArgument);
+  Eigen::MatrixXd empty;
+  EXPECT_THROW(symmetric_eigen(empty, v, l), InvalidArgument);
+}
+
+// The same clamp as clamp_eigenvalues (Eigen's solver and a VΛ'Vᵀ rebuild) up to rounding,
+// with the default bounds and with floors and a ceiling that move many eigenvalues.
+TEST(JointClamp, MatchesClampEigenvalues) {
+  EigenvalueBounds wide, tight;
+  tight.relative_min = 0.05;
+  tight.absolute_min = 1e-3;
+  tight.absolute_max = 50.0;
+  int moved_cases = 0;
+  for (const auto& [what, a] : cases()) {
+    for (const EigenvalueBounds& b : {wide, tight}) {
+      const Eigen::MatrixXd ours = clamp_joint_eigenvalues(a, b), reference = clamp_eigenvalues(a, b);
+      // Rounding relative to the input's scale: both forms carry errors of ε‖Σ‖.
+      const double size = std::max(a.cwiseAbs().maxCoeff(), reference.cwiseAbs().maxCoeff());
+      EXPECT_LT((ours - reference).cwiseAbs().maxCoeff(), 1e-12 * size) << what;
+      EXPECT_EQ(ours, ours.transpose()) << what;
+      const Eigen::MatrixXd sym = 0.5 * (a + a.transpose());
+      if (ours != sym) ++moved_cases;
+    }
+  }
+  EXPECT_GT(moved_cases, 20);  // the clamp acted on most cases, so it was tested
+}
+
+// Where no eigenvalue is out of bounds the joint clamp returns the symmetrised input itself,
+// as clamp_eigenvalues does when its Cholesky certificate holds.
+TEST(JointClamp, LeavesAnInBoundsMatrixUnchanged) {
+  std::mt19937_64 rng(4);
+  const Eigen::MatrixXd a = random_normal(60, 80, rng), spd = a * a.transpose() / 80.0;
+  EigenvalueBounds b;
+  b.relative_min = 1e-4;
+  EXPECT_EQ(clamp_joint_eigenvalues(spd, b), 0.5 * (spd + spd.transpose()));
+  EXPECT_EQ(clamp_joint_eigenvalues(spd, b), clamp_eigenvalues(spd, b));
+}
+
+TEST(JointClamp, RejectsBadInput) {
+  const EigenvalueBounds b;
+  EXPECT_THROW(clamp_joint_eigenvalues(Eigen::MatrixXd(2, 3), b), InvalidArgument);
+  Eigen::MatrixXd nan = Eigen::MatrixXd::Identity(3, 3);
+  nan(1, 2) = std::nan("");
+  EXPECT_THROW(clamp_joint_eigenvalues(nan, b), InvalidArgument);
+}
