@@ -122,3 +122,26 @@ def test_guidance_plugin_from_a_config_equals_pi2_kcca(tmp_path):
     np.testing.assert_array_equal(a.cost, b.cost)
     np.testing.assert_array_equal(a.weights, b.weights)
     assert a.mode == b.mode
+
+
+def test_covariance_step_matches_numpy_at_the_ur5_size():
+    """6 joints × 10 basis functions, as pi2-coupled on the UR5, eight updates in a row:
+    each masked blend is indefinite, so the floor moves some eigenvalues; the step's own
+    60 × 60 eigensolver must agree with numpy's to rounding."""
+    dofs, k, rollouts = 6, 10, 10
+    rng = np.random.default_rng(23)
+    blocks = np.eye(dofs)
+    blocks[0, :] = blocks[:, 0] = 1.0
+    mask = np.kron(blocks, np.ones((k, k)))
+    np.testing.assert_array_equal(coupled.coupling_mask(dofs, k, 0, True), mask)
+    old = np.diag(rng.uniform(50.0, 200.0, size=dofs * k))
+    for _ in range(8):
+        eps = 10.0 * rng.normal(size=(rollouts, dofs * k))
+        weights = rng.dirichlet(np.ones(rollouts))
+        estimate = (eps.T * weights) @ eps
+        got = coupled.covariance_step(old, estimate, mask, 0.5)
+        expected = numpy_clamp(mask * (0.5 * old + 0.5 * estimate), 1e-3, 1e-10, 1e12)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+        lam = np.linalg.eigvalsh(mask * (0.5 * old + 0.5 * estimate))
+        assert lam.min() < 0.0  # the floor moved eigenvalues
+        old = got

@@ -51,9 +51,9 @@ Eigen::MatrixXd clamp_joint_eigenvalues(const Eigen::MatrixXd& covariance, const
                           std::to_string(covariance.rows()) + ", " + std::to_string(covariance.cols()) + ")");
   require_finite(covariance, "joint covariance");
   const Eigen::MatrixXd symmetric = 0.5 * (covariance + covariance.transpose());
-  Eigen::MatrixXd work = symmetric, vectors;
+  Eigen::MatrixXd vectors;
   Eigen::VectorXd lambda;
-  symmetric_eigen(work, vectors, lambda);
+  symmetric_eigen(symmetric, vectors, lambda);
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0), bounds.absolute_min);
   const double ceiling = std::max(bounds.absolute_max, floor);
   std::vector<Eigen::Index> moved;

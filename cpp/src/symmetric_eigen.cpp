@@ -11,20 +11,33 @@
 namespace pi2kcca {
 namespace {
 
-// A vector of m doubles in place; Eigen's dot products keep several partial sums, where a
-// plain loop waits on each addition.
+// A vector of m doubles in place.
 Eigen::Map<const Eigen::VectorXd> column(const double* data, Eigen::Index m) { return {data, m}; }
+
+// The column loops below start at a row index divisible by 4 (the first row the step
+// needs, rounded down) and run to the end of columns padded with zero rows to a multiple
+// of 4, with the vectors zero in the rows added: every loop's length is then a multiple
+// of 4, without the scalar remainder loops that at these lengths cost about as much as
+// the arithmetic.
+Eigen::Index aligned_start(Eigen::Index first) { return first & ~Eigen::Index(3); }
+
+// Σ_i a_i b_i over a length divisible by 4, in four partial sums (one vector register).
+double dot4(const double* __restrict a, const double* __restrict b, Eigen::Index length) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  for (Eigen::Index i = 0; i < length; i += 4)
+    for (int l = 0; l < 4; ++l) s[l] += a[i + l] * b[i + l];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
 
 // Householder reduction A = Q T Qᵀ (GVL 8.3.1). Step k reflects A(k+1:, k) onto α e₁ with
 // H = I − β v vᵀ and updates the trailing block as A ← A − v wᵀ − w vᵀ with p = β A v,
-// w = p − (β pᵀv / 2) v, on both triangles. v is kept in A(k+1:, k), β in `beta`. The
-// loops are plain column loops: at these sizes Eigen's per-expression set-up costs more
-// than the arithmetic.
+// w = p − (β pᵀv / 2) v, on both triangles (the rows added above the block are entries
+// above the diagonal that no later step reads). v is kept in A(k+1:, k), β in `beta`.
 void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
-  const Eigen::Index n = a.rows();
-  Eigen::VectorXd p(n), w(n);
+  const Eigen::Index n = a.cols(), rows = a.rows();
+  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows), p(rows), w = Eigen::VectorXd::Zero(rows);
   for (Eigen::Index k = 0; k + 2 < n; ++k) {
-    const Eigen::Index m = n - k - 1;
+    const Eigen::Index m = n - k - 1, start = aligned_start(k + 1);
     double* v = a.col(k).data() + k + 1;
     const double norm = std::sqrt(column(v, m).squaredNorm());
     if (norm == 0.0) {
@@ -38,21 +51,26 @@ void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& 
     beta[k] = b;
     v[0] -= alpha;
     sub[k] = alpha;
+    double* __restrict vp = vbuf.data();
+    double* __restrict pp = p.data();
+    double* __restrict wp = w.data();
+    for (Eigen::Index i = start; i <= k; ++i) vp[i] = wp[i] = 0.0;
+    for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
     // p = β A v, column by column.
-    double* pk = p.data();
-    for (Eigen::Index i = 0; i < m; ++i) pk[i] = 0.0;
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double* col = a.col(k + 1 + j).data() + k + 1;
-      const double vj = b * v[j];
-      for (Eigen::Index i = 0; i < m; ++i) pk[i] += col[i] * vj;
+    for (Eigen::Index i = start; i < rows; ++i) pp[i] = 0.0;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const double* __restrict col = a.col(j).data();
+      const double vj = b * vp[j];
+      for (Eigen::Index i = start; i < rows; i += 4)
+        for (int l = 0; l < 4; ++l) pp[i + l] += col[i + l] * vj;
     }
-    const double half = 0.5 * b * column(pk, m).dot(column(v, m));
-    double* wk = w.data();
-    for (Eigen::Index i = 0; i < m; ++i) wk[i] = pk[i] - half * v[i];
-    for (Eigen::Index j = 0; j < m; ++j) {
-      double* col = a.col(k + 1 + j).data() + k + 1;
-      const double wj = wk[j], vj = v[j];
-      for (Eigen::Index i = 0; i < m; ++i) col[i] -= wj * v[i] + vj * wk[i];
+    const double half = 0.5 * b * column(pp + k + 1, m).dot(column(v, m));
+    for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * vp[i];
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      double* __restrict col = a.col(j).data();
+      const double wj = wp[j], vj = vp[j];
+      for (Eigen::Index i = start; i < rows; i += 4)
+        for (int l = 0; l < 4; ++l) col[i + l] -= wj * vp[i + l] + vj * wp[i + l];
     }
   }
   diag = a.diagonal();
@@ -60,18 +78,22 @@ void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& 
 }
 
 // Q = H₀ H₁ … H_{n−3}, accumulated from the last reflector backwards so that each one
-// only touches the block it acts on: column j of the block gets −β (vᵀq_j) v.
+// only touches the block it acts on: column j of the block gets −β (vᵀq_j) v. Q is the
+// identity above the block, so the rows added there are zero and stay zero.
 void accumulate_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::MatrixXd& q) {
-  const Eigen::Index n = a.rows();
-  q.setIdentity(n, n);
+  const Eigen::Index n = a.cols(), rows = a.rows();
+  q.setIdentity(rows, n);
+  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows);
   for (Eigen::Index k = n - 3; k >= 0; --k) {
     if (beta[k] == 0.0) continue;
-    const Eigen::Index m = n - k - 1;
-    const double* v = a.col(k).data() + k + 1;
-    for (Eigen::Index j = 0; j < m; ++j) {
-      double* col = q.col(k + 1 + j).data() + k + 1;
-      const double y = beta[k] * column(v, m).dot(column(col, m));
-      for (Eigen::Index i = 0; i < m; ++i) col[i] -= y * v[i];
+    const Eigen::Index start = aligned_start(k + 1), length = rows - start;
+    double* __restrict vp = vbuf.data();
+    for (Eigen::Index i = start; i <= k; ++i) vp[i] = 0.0;
+    for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      double* __restrict col = q.col(j).data() + start;
+      const double y = beta[k] * dot4(vp + start, col, length);
+      for (Eigen::Index i = 0; i < length; ++i) col[i] -= y * vp[start + i];
     }
   }
 }
@@ -173,12 +195,13 @@ void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Ind
 
 }  // namespace
 
-void symmetric_eigen(Eigen::MatrixXd& work, Eigen::MatrixXd& vectors, Eigen::VectorXd& values) {
-  const Eigen::Index n = work.rows();
-  if (n == 0 || work.cols() != n)
-    throw InvalidArgument("symmetric_eigen needs a non-empty square matrix, got (" + std::to_string(work.rows()) +
-                          ", " + std::to_string(work.cols()) + ")");
-  work.triangularView<Eigen::StrictlyUpper>() = work.transpose();
+void symmetric_eigen(const Eigen::MatrixXd& symmetric, Eigen::MatrixXd& vectors, Eigen::VectorXd& values) {
+  const Eigen::Index n = symmetric.rows();
+  if (n == 0 || symmetric.cols() != n)
+    throw InvalidArgument("symmetric_eigen needs a non-empty square matrix, got (" +
+                          std::to_string(symmetric.rows()) + ", " + std::to_string(symmetric.cols()) + ")");
+  Eigen::MatrixXd work = Eigen::MatrixXd::Zero(aligned_start(n + 3), n);
+  work.topRows(n).triangularView<Eigen::Lower>() = symmetric;
   // Scaled to entries of at most 1, so that no square below over- or underflows.
   const double scale = work.cwiseAbs().maxCoeff();
   if (scale == 0.0) {
@@ -187,9 +210,12 @@ void symmetric_eigen(Eigen::MatrixXd& work, Eigen::MatrixXd& vectors, Eigen::Vec
     return;
   }
   work /= scale;
+  for (Eigen::Index j = 1; j < n; ++j)
+    for (Eigen::Index i = 0; i < j; ++i) work(i, j) = work(j, i);
   Eigen::VectorXd sub(n), beta(n);
   tridiagonalize(work, values, sub, beta);
-  accumulate_reflectors(work, beta, vectors);
+  Eigen::MatrixXd padded;
+  accumulate_reflectors(work, beta, padded);
   // Deflate from the bottom: drop negligible off-diagonal entries, then run QR steps on
   // the last unreduced block until it is diagonal.
   constexpr double eps = std::numeric_limits<double>::epsilon();
@@ -209,9 +235,10 @@ void symmetric_eigen(Eigen::MatrixXd& work, Eigen::MatrixXd& vectors, Eigen::Vec
                            std::to_string(n) + ")");
     Eigen::Index lo = hi - 1;
     while (lo > 0 && sub[lo - 1] != 0.0) --lo;
-    qr_step(values, sub, lo, hi, vectors, previous, current);
+    qr_step(values, sub, lo, hi, padded, previous, current);
   }
-  previous.apply_rest(vectors);
+  previous.apply_rest(padded);
+  vectors = padded.topRows(n);
   values *= scale;
 }
 

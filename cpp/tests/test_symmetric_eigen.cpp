@@ -73,9 +73,9 @@ std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
 TEST(SymmetricEigen, DecomposesLikeEigensSolver) {
   for (const auto& [what, a] : cases()) {
     const Eigen::Index n = a.rows();
-    Eigen::MatrixXd work = a, v;
+    Eigen::MatrixXd v;
     Eigen::VectorXd lambda;
-    symmetric_eigen(work, v, lambda);
+    symmetric_eigen(a, v, lambda);
     const double size = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
     EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-13) << what;
     EXPECT_LT((v * lambda.asDiagonal() * v.transpose() - a).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
@@ -91,20 +91,19 @@ TEST(SymmetricEigen, ReadsOnlyTheLowerTriangle) {
   const Eigen::MatrixXd a = random_normal(9, 9, rng), sym = a + a.transpose();
   Eigen::MatrixXd lower = sym;
   lower.triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
-  Eigen::MatrixXd v1, v2, w1 = sym, w2 = lower;
+  Eigen::MatrixXd v1, v2;
   Eigen::VectorXd l1, l2;
-  symmetric_eigen(w1, v1, l1);
-  symmetric_eigen(w2, v2, l2);
+  symmetric_eigen(sym, v1, l1);
+  symmetric_eigen(lower, v2, l2);
   EXPECT_EQ(l1, l2);
   EXPECT_EQ(v1, v2);
 }
 
 TEST(SymmetricEigen, RejectsNonSquareInput) {
-  Eigen::MatrixXd work(3, 2), v;
+  Eigen::MatrixXd v;
   Eigen::VectorXd l;
-  EXPECT_THROW(symmetric_eigen(work, v, l), InvalidArgument);
-  Eigen::MatrixXd empty;
-  EXPECT_THROW(symmetric_eigen(empty, v, l), InvalidArgument);
+  EXPECT_THROW(symmetric_eigen(Eigen::MatrixXd(3, 2), v, l), InvalidArgument);
+  EXPECT_THROW(symmetric_eigen(Eigen::MatrixXd(), v, l), InvalidArgument);
 }
 
 // The same clamp as clamp_eigenvalues (Eigen's solver and a VΛ'Vᵀ rebuild) up to rounding,

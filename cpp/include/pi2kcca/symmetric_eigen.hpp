@@ -11,10 +11,9 @@
 
 namespace pi2kcca {
 
-/// Σ = V diag(λ) Vᵀ for a symmetric Σ (only its lower triangle is read). `work` is Σ on
-/// entry and is overwritten; `vectors` receives V (orthonormal columns) and `values` λ,
-/// in no particular order. Throws InvalidArgument for a non-square or empty matrix and
+/// Σ = V diag(λ) Vᵀ for a symmetric Σ (only its lower triangle is read): `vectors`
+/// receives V (orthonormal columns) and `values` λ, in no particular order. Throws InvalidArgument for a non-square or empty matrix and
 /// NumericalError if the QR iteration does not converge (30 sweeps per eigenvalue).
-void symmetric_eigen(Eigen::MatrixXd& work, Eigen::MatrixXd& vectors, Eigen::VectorXd& values);
+void symmetric_eigen(const Eigen::MatrixXd& symmetric, Eigen::MatrixXd& vectors, Eigen::VectorXd& values);
 
 }  // namespace pi2kcca
