@@ -3,10 +3,9 @@
 // covariance (docs/design.md §6): Householder reduction to tridiagonal form on full
 // storage, then the implicit symmetric QR algorithm with Wilkinson shifts (Golub & Van
 // Loan, Matrix Computations, algorithms 8.3.1 and 8.3.3). The same method as Eigen's
-// SelfAdjointEigenSolver, written for the 60 × 60 case: its reduction updates both
-// triangles with plain column operations and its rotations cost one square root and one
-// division, where Eigen's spend most of their time in short self-adjoint products and in
-// the latency of a branchy Givens construction (about 3× faster at 60 × 60).
+// SelfAdjointEigenSolver, written for the latency of the 60 × 60 case (docs/design.md §6):
+// the reduction's loops carry no remainder, the QR chain holds one division per rotation
+// and no square root, and V's rotations run beside the next QR step's chain.
 #include <Eigen/Core>
 
 namespace pi2kcca {
