@@ -51,9 +51,8 @@ Eigen::MatrixXd clamp_joint_eigenvalues(const Eigen::MatrixXd& covariance, const
                           std::to_string(covariance.rows()) + ", " + std::to_string(covariance.cols()) + ")");
   require_finite(covariance, "joint covariance");
   const Eigen::MatrixXd symmetric = 0.5 * (covariance + covariance.transpose());
-  Eigen::MatrixXd vectors;
-  Eigen::VectorXd lambda;
-  symmetric_eigen(symmetric, vectors, lambda);
+  const SymmetricEigen eig(symmetric);
+  const Eigen::VectorXd& lambda = eig.values();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0), bounds.absolute_min);
   const double ceiling = std::max(bounds.absolute_max, floor);
   std::vector<Eigen::Index> moved;
@@ -61,11 +60,10 @@ Eigen::MatrixXd clamp_joint_eigenvalues(const Eigen::MatrixXd& covariance, const
     if (lambda[i] < floor || lambda[i] > ceiling) moved.push_back(i);
   if (moved.empty()) return symmetric;
   // VΛ'Vᵀ = Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the moved eigenvalues only.
-  const Eigen::Index n = symmetric.rows(), m = static_cast<Eigen::Index>(moved.size());
-  Eigen::MatrixXd v(n, m), scaled(n, m);
-  for (Eigen::Index j = 0; j < m; ++j) {
+  const Eigen::MatrixXd v = eig.vectors(moved);
+  Eigen::MatrixXd scaled(v.rows(), v.cols());
+  for (Eigen::Index j = 0; j < v.cols(); ++j) {
     const double l = lambda[moved[j]];
-    v.col(j) = vectors.col(moved[j]);
     scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * v.col(j);
   }
   Eigen::MatrixXd correction;

@@ -77,12 +77,10 @@ void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& 
   if (n >= 2) sub[n - 2] = a(n - 1, n - 2);
 }
 
-// Q = H₀ H₁ … H_{n−3}, accumulated from the last reflector backwards so that each one
-// only touches the block it acts on: column j of the block gets −β (vᵀq_j) v. Q is the
-// identity above the block, so the rows added there are zero and stay zero.
-void accumulate_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::MatrixXd& q) {
+// X ← Q X = H₀ H₁ … H_{n−3} X (the last reflector first), column by column: each column
+// gets −β (vᵀx) v from each reflector. X has the padded rows, zero.
+void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::MatrixXd& x) {
   const Eigen::Index n = a.cols(), rows = a.rows();
-  q.setIdentity(rows, n);
   Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows);
   for (Eigen::Index k = n - 3; k >= 0; --k) {
     if (beta[k] == 0.0) continue;
@@ -90,8 +88,8 @@ void accumulate_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta
     double* __restrict vp = vbuf.data();
     for (Eigen::Index i = start; i <= k; ++i) vp[i] = 0.0;
     for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
-    for (Eigen::Index j = k + 1; j < n; ++j) {
-      double* __restrict col = q.col(j).data() + start;
+    for (Eigen::Index j = 0; j < x.cols(); ++j) {
+      double* __restrict col = x.col(j).data() + start;
       const double y = beta[k] * dot4(vp + start, col, length);
       for (Eigen::Index i = 0; i < length; ++i) col[i] -= y * vp[start + i];
     }
@@ -195,29 +193,29 @@ void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Ind
 
 }  // namespace
 
-void symmetric_eigen(const Eigen::MatrixXd& symmetric, Eigen::MatrixXd& vectors, Eigen::VectorXd& values) {
-  const Eigen::Index n = symmetric.rows();
-  if (n == 0 || symmetric.cols() != n)
-    throw InvalidArgument("symmetric_eigen needs a non-empty square matrix, got (" +
+SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.rows()) {
+  if (n_ == 0 || symmetric.cols() != n_)
+    throw InvalidArgument("SymmetricEigen needs a non-empty square matrix, got (" +
                           std::to_string(symmetric.rows()) + ", " + std::to_string(symmetric.cols()) + ")");
-  Eigen::MatrixXd work = Eigen::MatrixXd::Zero(aligned_start(n + 3), n);
-  work.topRows(n).triangularView<Eigen::Lower>() = symmetric;
+  const Eigen::Index n = n_;
+  reduced_ = Eigen::MatrixXd::Zero(aligned_start(n + 3), n);
+  reduced_.topRows(n).triangularView<Eigen::Lower>() = symmetric;
+  beta_ = Eigen::VectorXd::Zero(n);
+  rotations_.setIdentity(reduced_.rows(), n);
   // Scaled to entries of at most 1, so that no square below over- or underflows.
-  const double scale = work.cwiseAbs().maxCoeff();
+  const double scale = reduced_.cwiseAbs().maxCoeff();
   if (scale == 0.0) {
-    vectors.setIdentity(n, n);
-    values.setZero(n);
+    values_.setZero(n);
     return;
   }
-  work /= scale;
+  reduced_ /= scale;
   for (Eigen::Index j = 1; j < n; ++j)
-    for (Eigen::Index i = 0; i < j; ++i) work(i, j) = work(j, i);
-  Eigen::VectorXd sub(n), beta(n);
-  tridiagonalize(work, values, sub, beta);
-  Eigen::MatrixXd padded;
-  accumulate_reflectors(work, beta, padded);
+    for (Eigen::Index i = 0; i < j; ++i) reduced_(i, j) = reduced_(j, i);
+  Eigen::VectorXd sub(n);
+  tridiagonalize(reduced_, values_, sub, beta_);
   // Deflate from the bottom: drop negligible off-diagonal entries, then run QR steps on
-  // the last unreduced block until it is diagonal.
+  // the last unreduced block until it is diagonal. The rotations accumulate into Z, the
+  // eigenvectors of T; V = QZ is formed only for the columns asked for (vectors()).
   constexpr double eps = std::numeric_limits<double>::epsilon();
   constexpr double tiny = std::numeric_limits<double>::min();
   Eigen::Index hi = n - 1;
@@ -226,7 +224,7 @@ void symmetric_eigen(const Eigen::MatrixXd& symmetric, Eigen::MatrixXd& vectors,
   const long max_steps = 30L * n;
   while (hi > 0) {
     for (Eigen::Index i = 0; i < hi; ++i)
-      if (std::abs(sub[i]) <= eps * (std::abs(values[i]) + std::abs(values[i + 1])) || std::abs(sub[i]) < tiny)
+      if (std::abs(sub[i]) <= eps * (std::abs(values_[i]) + std::abs(values_[i + 1])) || std::abs(sub[i]) < tiny)
         sub[i] = 0.0;
     while (hi > 0 && sub[hi - 1] == 0.0) --hi;
     if (hi == 0) break;
@@ -235,11 +233,22 @@ void symmetric_eigen(const Eigen::MatrixXd& symmetric, Eigen::MatrixXd& vectors,
                            std::to_string(n) + ")");
     Eigen::Index lo = hi - 1;
     while (lo > 0 && sub[lo - 1] != 0.0) --lo;
-    qr_step(values, sub, lo, hi, padded, previous, current);
+    qr_step(values_, sub, lo, hi, rotations_, previous, current);
   }
-  previous.apply_rest(padded);
-  vectors = padded.topRows(n);
-  values *= scale;
+  previous.apply_rest(rotations_);
+  values_ *= scale;
+}
+
+Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) const {
+  Eigen::MatrixXd x(rotations_.rows(), static_cast<Eigen::Index>(which.size()));
+  for (size_t j = 0; j < which.size(); ++j) {
+    if (which[j] < 0 || which[j] >= n_)
+      throw InvalidArgument("eigenvector index " + std::to_string(which[j]) + " is not in [0, " +
+                            std::to_string(n_) + ")");
+    x.col(static_cast<Eigen::Index>(j)) = rotations_.col(which[j]);
+  }
+  apply_reflectors(reduced_, beta_, x);
+  return x.topRows(n_);
 }
 
 }  // namespace pi2kcca

@@ -1,4 +1,4 @@
-// symmetric_eigen (symmetric_eigen.hpp) and the joint covariance's clamp built on it
+// SymmetricEigen (symmetric_eigen.hpp) and the joint covariance's clamp built on it
 // (clamp_joint_eigenvalues) against Eigen's SelfAdjointEigenSolver and clamp_eigenvalues,
 // an independent implementation: on random matrices, on pi2-coupled's masked blends
 // (indefinite, with clusters of near-equal eigenvalues around the floor), on exactly
@@ -20,6 +20,12 @@
 using namespace pi2kcca;
 
 namespace {
+
+std::vector<Eigen::Index> all_indices(Eigen::Index n) {
+  std::vector<Eigen::Index> all(n);
+  for (Eigen::Index i = 0; i < n; ++i) all[i] = i;
+  return all;
+}
 
 Eigen::MatrixXd random_normal(int rows, int cols, std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
@@ -73,9 +79,9 @@ std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
 TEST(SymmetricEigen, DecomposesLikeEigensSolver) {
   for (const auto& [what, a] : cases()) {
     const Eigen::Index n = a.rows();
-    Eigen::MatrixXd v;
-    Eigen::VectorXd lambda;
-    symmetric_eigen(a, v, lambda);
+    const SymmetricEigen eig(a);
+    const Eigen::VectorXd lambda = eig.values();
+    const Eigen::MatrixXd v = eig.vectors(all_indices(n));
     const double size = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
     EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-13) << what;
     EXPECT_LT((v * lambda.asDiagonal() * v.transpose() - a).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
@@ -83,6 +89,10 @@ TEST(SymmetricEigen, DecomposesLikeEigensSolver) {
     std::sort(sorted.data(), sorted.data() + n);
     const Eigen::VectorXd reference = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
     EXPECT_LT((sorted - reference).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
+    // A subset of V, in any order, is those columns of V, bit for bit.
+    const Eigen::MatrixXd some = eig.vectors({n - 1, 0});
+    EXPECT_EQ(some.col(0), v.col(n - 1)) << what;
+    EXPECT_EQ(some.col(1), v.col(0)) << what;
   }
 }
 
@@ -91,19 +101,17 @@ TEST(SymmetricEigen, ReadsOnlyTheLowerTriangle) {
   const Eigen::MatrixXd a = random_normal(9, 9, rng), sym = a + a.transpose();
   Eigen::MatrixXd lower = sym;
   lower.triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
-  Eigen::MatrixXd v1, v2;
-  Eigen::VectorXd l1, l2;
-  symmetric_eigen(sym, v1, l1);
-  symmetric_eigen(lower, v2, l2);
-  EXPECT_EQ(l1, l2);
-  EXPECT_EQ(v1, v2);
+  const SymmetricEigen e1(sym), e2(lower);
+  EXPECT_EQ(e1.values(), e2.values());
+  EXPECT_EQ(e1.vectors(all_indices(9)), e2.vectors(all_indices(9)));
 }
 
-TEST(SymmetricEigen, RejectsNonSquareInput) {
-  Eigen::MatrixXd v;
-  Eigen::VectorXd l;
-  EXPECT_THROW(symmetric_eigen(Eigen::MatrixXd(3, 2), v, l), InvalidArgument);
-  EXPECT_THROW(symmetric_eigen(Eigen::MatrixXd(), v, l), InvalidArgument);
+TEST(SymmetricEigen, RejectsBadInput) {
+  EXPECT_THROW(SymmetricEigen(Eigen::MatrixXd(3, 2)), InvalidArgument);
+  EXPECT_THROW(SymmetricEigen(Eigen::MatrixXd()), InvalidArgument);
+  const SymmetricEigen eig(Eigen::MatrixXd::Identity(3, 3));
+  EXPECT_THROW(eig.vectors({3}), InvalidArgument);
+  EXPECT_THROW(eig.vectors({-1}), InvalidArgument);
 }
 
 // The same clamp as clamp_eigenvalues (Eigen's solver and a VΛ'Vᵀ rebuild) up to rounding,

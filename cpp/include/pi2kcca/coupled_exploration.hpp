@@ -34,7 +34,7 @@ Eigen::MatrixXd coupling_mask(int dofs, int n_basis, int reference_joint, bool c
 Eigen::Map<const Eigen::MatrixXd> stacked_noise(const Eigen::MatrixXd& eps, int dofs);
 
 /// clamp_eigenvalues for the (D·K)² joint covariance, the same bounds and result up to
-/// rounding (docs/design.md §6): the eigenvalues from symmetric_eigen, and Σ changed only
+/// rounding (docs/design.md §6): the eigenvalues from SymmetricEigen, and Σ changed only
 /// by the moved ones, Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ (Σ itself, symmetrised, when none
 /// moves). Throws InvalidArgument for a non-square, empty or non-finite matrix.
 Eigen::MatrixXd clamp_joint_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
