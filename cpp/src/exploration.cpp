@@ -1,10 +1,10 @@
 #include "pi2kcca/exploration.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 
 #include "pi2kcca/checks.hpp"
+#include "symmetric_eigen.hpp"
 
 namespace pi2kcca {
 
@@ -35,15 +35,26 @@ Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const Eigen
         symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
     if (shifted.info() == Eigen::Success) return symmetric;
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric);
+  // One solver per thread, so that its buffers outlive the call (the learner clamps every
+  // DOF's covariance at every update).
+  thread_local detail::SymmetricEigen eig;
+  eig.compute(symmetric);
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
                                 bounds.absolute_min);
   const double ceiling = std::max(bounds.absolute_max, floor);
   const Eigen::VectorXd clamped = lambda.cwiseMax(floor).cwiseMin(ceiling);
+  // V diag(λ') Vᵀ, its lower triangle summed and mirrored, so the result is exactly symmetric.
   const Eigen::MatrixXd& v = eig.eigenvectors();
-  Eigen::MatrixXd rebuilt = v * clamped.asDiagonal() * v.transpose();
-  return 0.5 * (rebuilt + rebuilt.transpose());
+  const Eigen::Index n = v.rows();
+  Eigen::MatrixXd rebuilt(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    rebuilt.col(j).tail(n - j).setZero();
+    for (Eigen::Index k = 0; k < n; ++k)
+      rebuilt.col(j).tail(n - j) += (clamped[k] * v(j, k)) * v.col(k).tail(n - j);
+    rebuilt.row(j).tail(n - j - 1) = rebuilt.col(j).tail(n - j - 1).transpose();
+  }
+  return rebuilt;
 }
 
 void standard_normal(std::mt19937_64& rng, Eigen::Ref<Eigen::MatrixXd> z) {
