@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 
+#include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/pi2.hpp"
 
@@ -175,13 +176,16 @@ class Run {
       w.mixture.resize(w.projections.rows(), w.projections.cols());
       // Step by step, each a contiguous column (a rollout's rows of every step would be a
       // strided block per rollout).
-      for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
-        const double* __restrict noise = w.projections.col(n).data();
-        const double* __restrict mean = theta_mixture.col(n).data();
-        double* __restrict mixture = w.mixture.col(n).data();
-        for (Eigen::Index c = 0; c < w.mixture.rows(); c += dofs_)
-          for (int d = 0; d < dofs_; ++d) mixture[c + d] = noise[c + d] + mean[d];
-      }
+      detail::with_fixed_dofs(dofs_, [&](auto fixed) {
+        const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
+        for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
+          const double* __restrict noise = w.projections.col(n).data();
+          const double* __restrict mean = theta_mixture.col(n).data();
+          double* __restrict mixture = w.mixture.col(n).data();
+          for (Eigen::Index c = 0; c < w.mixture.rows(); c += dofs)
+            for (Eigen::Index d = 0; d < dofs; ++d) mixture[c + d] = noise[c + d] + mean[d];
+        }
+      });
     } else {
       sample_per_step(u, r_fresh, log);
     }

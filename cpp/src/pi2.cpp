@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 
 namespace pi2kcca {
@@ -96,22 +97,12 @@ Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixX
 
 namespace {
 
-// a·b + c, fused where the CPU has FMA: how GCC compiles `c += a * b` there, pinned so that
-// how a loop happens to be vectorised cannot change the sums' bits.
-inline double multiply_add(double a, double b, double c) {
-#ifdef FP_FAST_FMA
-  return std::fma(a, b, c);
-#else
-  return a * b + c;
-#endif
-}
-
 // c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} / (g_iᵀg_i) into c (D × steps, zero on entry), step by
 // step: a step's projections are one contiguous column, read once. With the DOF count a
 // compile-time constant (Dofs > 0) the D sums stay in registers; through memory each
 // addition would wait on the store of the one before. The sums are the same either way.
 template <int Dofs>
-void sum_over_rollouts_with(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
+void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
                             const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
   const Eigen::Index dofs = c.rows(), rollouts = probabilities.cols();
   for (Eigen::Index i = 0; i < c.cols(); ++i) {
@@ -120,27 +111,14 @@ void sum_over_rollouts_with(const Eigen::MatrixXd& probabilities, const Eigen::M
     if constexpr (Dofs > 0) {
       std::array<double, Dofs> sum{};
       for (Eigen::Index k = 0; k < rollouts; ++k)
-        for (int d = 0; d < Dofs; ++d) sum[d] = multiply_add(probabilities(i, k), projection[k * Dofs + d], sum[d]);
+        for (int d = 0; d < Dofs; ++d) sum[d] = detail::multiply_add(probabilities(i, k), projection[k * Dofs + d], sum[d]);
       std::copy(sum.begin(), sum.end(), c_i);
     } else {
       for (Eigen::Index k = 0; k < rollouts; ++k)
         for (Eigen::Index d = 0; d < dofs; ++d)
-          c_i[d] = multiply_add(probabilities(i, k), projection[k * dofs + d], c_i[d]);
+          c_i[d] = detail::multiply_add(probabilities(i, k), projection[k * dofs + d], c_i[d]);
     }
     for (Eigen::Index d = 0; d < dofs; ++d) c_i[d] /= gg[i];
-  }
-}
-
-// sum_over_rollouts for c.rows() DOFs: compiled for 1 … 8 DOFs (the robots' range), at run
-// time beyond.
-template <int Dofs = 1>
-void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
-                       const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
-  if constexpr (Dofs <= 8) {
-    if (c.rows() == Dofs) return sum_over_rollouts_with<Dofs>(probabilities, projections, gg, c);
-    return sum_over_rollouts<Dofs + 1>(probabilities, projections, gg, c);
-  } else {
-    sum_over_rollouts_with<0>(probabilities, projections, gg, c);
   }
 }
 
@@ -155,7 +133,9 @@ Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::Matrix
   // per step and DOF instead of one per rollout.
   const Eigen::VectorXd gg = grid.basis_t.colwise().squaredNorm().transpose();
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(dofs, steps);
-  sum_over_rollouts(probabilities, projections, gg, c);
+  detail::with_fixed_dofs(dofs, [&](auto fixed) {
+    sum_over_rollouts<decltype(fixed)::value>(probabilities, projections, gg, c);
+  });
   Eigen::MatrixXd delta;
   delta.noalias() = grid.averaging * c.transpose();
   return delta;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/robot.hpp"
 
@@ -124,27 +125,29 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
   // Plain loops over the step's channels (channel r·D + d): this runs once per time step
   // of every rollout, so it allocates nothing and writes contiguously.
   double* costs = by_step_.col(n).data();
-  for (int r = 0; r < rollouts_; ++r) {
-    const double* acc = acceleration + static_cast<Eigen::Index>(r) * dofs_;
-    double squares = 0.0;
-    for (int d = 0; d < dofs_; ++d) squares += acc[d] * acc[d];
-    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost).
-    costs[r] = acc_gain_ * squares;
-    acceleration_total_[r] += costs[r];
-  }
-  if (limit_gain_ > 0.0) {
+  detail::with_fixed_dofs(dofs_, [&](auto fixed) {
+    const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
+    for (int r = 0; r < rollouts_; ++r) {
+      const double* acc = acceleration + r * dofs;
+      double squares = 0.0;
+      for (Eigen::Index d = 0; d < dofs; ++d) squares = detail::multiply_add(acc[d], acc[d], squares);
+      // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost).
+      costs[r] = acc_gain_ * squares;
+      acceleration_total_[r] += costs[r];
+    }
+    if (limit_gain_ <= 0.0) return;
     for (int r = 0; r < rollouts_; ++r) {
       // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
-      const double* q = position + static_cast<Eigen::Index>(r) * dofs_;
+      const double* q = position + r * dofs;
       double outside = 0.0;
-      for (int d = 0; d < dofs_; ++d) {
+      for (Eigen::Index d = 0; d < dofs; ++d) {
         const double beyond = std::max({q[d] - task_.upper_[d], task_.lower_[d] - q[d], 0.0});
-        outside += beyond * beyond;
+        outside = detail::multiply_add(beyond, beyond, outside);
       }
       costs[r] += limit_gain_ * outside;
       limits_total_[r] += limit_gain_ * outside;
     }
-  }
+  });
   using Channels = Eigen::Map<const Eigen::MatrixXd>;  // D × R: a column per rollout
   const Channels pos(position, dofs_, rollouts_);
   for (; next_via_ < via_steps_.size() && via_steps_[next_via_].first == n; ++next_via_) {
