@@ -175,15 +175,20 @@ class Run {
       const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
       w.mixture.resize(w.projections.rows(), w.projections.cols());
       // Step by step, each a contiguous column (a rollout's rows of every step would be a
-      // strided block per rollout).
+      // strided block per rollout): the step's mean copied out once per rollout, then one
+      // vectorised sum over the channels (the D-periodic index would keep it scalar).
+      const Eigen::Index channels = w.mixture.rows();
+      Eigen::VectorXd mean_per_channel(channels);
       detail::with_fixed_dofs(dofs_, [&](auto fixed) {
         const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
         for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
           const double* __restrict noise = w.projections.col(n).data();
           const double* __restrict mean = theta_mixture.col(n).data();
           double* __restrict mixture = w.mixture.col(n).data();
-          for (Eigen::Index c = 0; c < w.mixture.rows(); c += dofs)
-            for (Eigen::Index d = 0; d < dofs; ++d) mixture[c + d] = noise[c + d] + mean[d];
+          double* __restrict repeated = mean_per_channel.data();
+          for (Eigen::Index c = 0; c < channels; c += dofs)
+            for (Eigen::Index d = 0; d < dofs; ++d) repeated[c + d] = mean[d];
+          for (Eigen::Index c = 0; c < channels; ++c) mixture[c] = noise[c] + repeated[c];
         }
       });
     } else {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
@@ -127,14 +128,24 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
   double* costs = by_step_.col(n).data();
   detail::with_fixed_dofs(dofs_, [&](auto fixed) {
     const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
-    for (int r = 0; r < rollouts_; ++r) {
-      const double* acc = acceleration + r * dofs;
-      double squares = 0.0;
-      for (Eigen::Index d = 0; d < dofs; ++d) squares = detail::multiply_add(acc[d], acc[d], squares);
-      // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost).
-      costs[r] = acc_gain_ * squares;
-      acceleration_total_[r] += costs[r];
-    }
+    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): each rollout's sum a chain of fused
+    // multiply-adds, four rollouts' chains interleaved so that they overlap.
+    constexpr int group = 4;
+    const auto acceleration_costs = [&](int first, auto count) {
+      double squares[decltype(count)::value] = {};
+      for (Eigen::Index d = 0; d < dofs; ++d)
+        for (int q = 0; q < count.value; ++q) {
+          const double a = acceleration[(first + q) * dofs + d];
+          squares[q] = detail::multiply_add(a, a, squares[q]);
+        }
+      for (int q = 0; q < count.value; ++q) {
+        costs[first + q] = acc_gain_ * squares[q];
+        acceleration_total_[first + q] += costs[first + q];
+      }
+    };
+    int r = 0;
+    for (; r + group <= rollouts_; r += group) acceleration_costs(r, std::integral_constant<int, group>{});
+    for (; r < rollouts_; ++r) acceleration_costs(r, std::integral_constant<int, 1>{});
     if (limit_gain_ <= 0.0) return;
     for (int r = 0; r < rollouts_; ++r) {
       // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
