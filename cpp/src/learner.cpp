@@ -60,8 +60,7 @@ class Run {
         dofs_(movement.n_dofs()),
         basis_(movement.n_basis()),
         exploration_(per_dof(options.sigma, movement.n_dofs()), movement.n_basis()),
-        theta_(movement.weights().transpose()),
-        gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
+        theta_(movement.weights().transpose()) {
     if (const Guidance g = o_.effective_guidance(); g != Guidance::none) {
       KccaGuidanceOptions k = o_.kcca;
       k.shuffle_reference = k.shuffle_reference || g == Guidance::kcca_shuffled;
@@ -255,13 +254,13 @@ class Run {
         Eigen::MatrixXd& a = w.coefficients[d];
         a.resize(grid_.n_steps(), r_total);
         for (int r = 0; r < r_total; ++r)
-          a.col(r) = w.projections.row(static_cast<Eigen::Index>(r) * dofs_ + d).transpose().cwiseQuotient(gg_);
+          a.col(r) = w.projections.row(static_cast<Eigen::Index>(r) * dofs_ + d).transpose().cwiseQuotient(grid_.basis_norms);
       } else {
         Eigen::MatrixXd& a = w.coefficients[d];
         a.resize(grid_.n_steps(), r_total);
         for (int n = 0; n < grid_.n_steps(); ++n)
           for (int r = 0; r < r_total; ++r)
-            a(n, r) = grid_.basis_t.col(n).dot(w.eps_steps[n].col(r * dofs_ + d)) / gg_[n];
+            a(n, r) = grid_.basis_t.col(n).dot(w.eps_steps[n].col(r * dofs_ + d)) / grid_.basis_norms[n];
       }
     }
   }
@@ -414,7 +413,6 @@ class Run {
   Eigen::MatrixXd mask_;                        // their pattern
   std::vector<Eigen::VectorXd> paths_;          // evolution path per covariance (per DOF, or one)
   Eigen::MatrixXd theta_;  // K × D
-  Eigen::VectorXd gg_;     // gᵀg per step
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
   std::vector<std::string> notes_;  // the movement's notes on one batch

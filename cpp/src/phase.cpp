@@ -62,6 +62,7 @@ PhaseGrid PhaseGrid::from_activations(double tau, double dt, Eigen::VectorXd tim
   // Each step's mixture is a weighted sum of the normalised basis; a term below 1e-16 of
   // the step's total (which is 1) is below the sum's rounding and is dropped.
   g.basis_t = (g.basis_t.array() < 1e-16).select(0.0, g.basis_t);
+  g.basis_norms = g.basis_t.colwise().squaredNorm().transpose();
   // (N−i)ψ_j(t_i), normalised per basis function j, times g_{i,j}.
   const Eigen::ArrayXd remaining = Eigen::ArrayXd::LinSpaced(steps, steps, 1);
   Eigen::MatrixXd w = (g.activations.array().colwise() * remaining).matrix();

@@ -58,7 +58,7 @@ Eigen::VectorXd remaining_steps(int n_steps) {
 
 Eigen::MatrixXd projection_coefficients(const PhaseGrid& grid, const Eigen::MatrixXd& eps) {
   // a = (Gᵀε) ./ (gᵀg) with G = basis_t (K × N): steps × R.
-  const Eigen::VectorXd gg = grid.basis_t.colwise().squaredNorm().transpose();
+  const Eigen::VectorXd& gg = grid.basis_norms;
   Eigen::MatrixXd a = grid.basis_t.transpose() * eps;
   a.array().colwise() /= gg.array();
   return a;
@@ -76,7 +76,7 @@ Eigen::MatrixXd control_costs(const PhaseGrid& grid, const Eigen::MatrixXd& thet
   const Eigen::Index rollouts = dofs > 0 ? coefficients.front().cols() : 0;
   Eigen::MatrixXd cost = Eigen::MatrixXd::Zero(steps, rollouts);
   if (r == 0.0) return cost;
-  const Eigen::ArrayXd gg = grid.basis_t.colwise().squaredNorm().transpose().array();
+  const Eigen::ArrayXd gg = grid.basis_norms.array();
   for (Eigen::Index d = 0; d < dofs; ++d) {
     require_shape(coefficients[d], steps, rollouts, "control cost coefficients");
     const Eigen::ArrayXd g_theta = (grid.basis_t.transpose() * theta.col(d)).array();
@@ -131,7 +131,7 @@ Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::Matrix
   require_shape(projections, rollouts * dofs, steps, "projections");
   // c_{i,d} = Σ_k P_{i,k} a_{i,k,d} = (Σ_k P_{i,k} g_iᵀε_{k,d}) / (g_iᵀg_i): one division
   // per step and DOF instead of one per rollout.
-  const Eigen::VectorXd gg = grid.basis_t.colwise().squaredNorm().transpose();
+  const Eigen::VectorXd& gg = grid.basis_norms;
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(dofs, steps);
   detail::with_fixed_dofs(dofs, [&](auto fixed) {
     sum_over_rollouts<decltype(fixed)::value>(probabilities, projections, gg, c);

@@ -113,7 +113,8 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
       goal_(goal),
       out_(out) {
   out.terms.setZero(rollouts, n_cost_terms);
-  by_step_.resize(rollouts, grid.n_steps());
+  out.per_step.resize(grid.n_steps(), rollouts);
+  step_costs_.resize(rollouts);
   acceleration_total_.setZero(rollouts);
   limits_total_.setZero(rollouts);
   for (const ViaPoint& via : task.via_points_) via_steps_.emplace_back(task.via_step(via, grid), &via);
@@ -124,8 +125,8 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
 void Task::CostStream::step(int n, const double* position, const double* velocity,
                             const double* acceleration) {
   // Plain loops over the step's channels (channel r·D + d): this runs once per time step
-  // of every rollout, so it allocates nothing and writes contiguously.
-  double* costs = by_step_.col(n).data();
+  // of every rollout, so it allocates nothing.
+  double* costs = step_costs_.data();
   detail::with_fixed_dofs(dofs_, [&](auto fixed) {
     const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
     // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): each rollout's sum a chain of fused
@@ -170,18 +171,20 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
       out_.terms(r, via_term) += c;
     }
   }
-  if (n < last_) return;
-  // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
-  const Channels vel(velocity, dofs_, rollouts_);
-  for (int r = 0; r < rollouts_; ++r) {
-    const double terminal = task_.weights_.goal * (pos.col(r) - goal_).squaredNorm() +
-                            task_.weights_.goal_velocity * vel.col(r).squaredNorm();
-    costs[r] += terminal;
-    out_.terms(r, goal_term) = terminal;
+  if (n == last_) {
+    // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
+    const Channels vel(velocity, dofs_, rollouts_);
+    for (int r = 0; r < rollouts_; ++r) {
+      const double terminal = task_.weights_.goal * (pos.col(r) - goal_).squaredNorm() +
+                              task_.weights_.goal_velocity * vel.col(r).squaredNorm();
+      costs[r] += terminal;
+      out_.terms(r, goal_term) = terminal;
+    }
+    out_.terms.col(acceleration_term) = acceleration_total_;
+    out_.terms.col(limits_term) = limits_total_;
   }
-  out_.terms.col(acceleration_term) = acceleration_total_;
-  out_.terms.col(limits_term) = limits_total_;
-  out_.per_step = by_step_.transpose();
+  // Row n of the steps × R costs, written as the step ends (no transposed copy at the end).
+  for (int r = 0; r < rollouts_; ++r) out_.per_step(n, r) = costs[r];
 }
 
 }  // namespace pi2kcca

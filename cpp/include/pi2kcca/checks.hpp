@@ -21,7 +21,9 @@ inline std::string show(double value) {
 /// Throws unless every entry of `m` is finite.
 template <typename Derived>
 void require_finite(const Eigen::DenseBase<Derived>& m, const std::string& what) {
-  if (!m.allFinite()) throw InvalidArgument(what + " contains NaN or inf");
+  // x·0 is 0 for every finite x and NaN for ±inf and NaN, so the sum is 0 exactly when all
+  // entries are finite: one vectorised reduction, where allFinite() compares entry by entry.
+  if (!((m.derived().array() * 0.0).sum() == 0.0)) throw InvalidArgument(what + " contains NaN or inf");
 }
 
 /// Throws unless `m` has the given shape; -1 accepts any size in that dimension.

@@ -29,6 +29,7 @@ struct PhaseGrid {
   Eigen::VectorXd phase;         ///< s(t_n) = exp(−α_s t_n/τ) (n_steps)
   Eigen::MatrixXd activations;   ///< ψ_i(s(t_n)), unnormalised (n_steps × K)
   Eigen::MatrixXd basis_t;       ///< ψ_i/Σψ, transposed (K × n_steps): the forcing regressors
+  Eigen::VectorXd basis_norms;   ///< g_nᵀg_n of each step's column of basis_t (n_steps): eq. 6's M's denominator
   /// PI²'s time averaging as one linear map (K × n_steps): entry (j, i) is
   /// (N−i)ψ_j(t_i)·g_{i,j} / Σ_i (N−i)ψ_j(t_i), so that δθ = averaging·c for the per-step
   /// projected updates δθ_{t_i} = c_i·g_i (see pi2_parameter_update).

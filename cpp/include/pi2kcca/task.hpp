@@ -89,7 +89,7 @@ class Task {
     CostBatch& out_;
     std::vector<std::pair<int, const ViaPoint*>> via_steps_;  // sorted by step
     size_t next_via_ = 0;
-    Eigen::MatrixXd by_step_;  // R × steps: a step's costs contiguous, transposed at the end
+    Eigen::VectorXd step_costs_;  // R: the current step's costs, copied into out's row at its end
     Eigen::VectorXd acceleration_total_, limits_total_;  // R each
   };
 
