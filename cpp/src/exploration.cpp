@@ -2,9 +2,10 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <vector>
 
 #include "pi2kcca/checks.hpp"
-#include "symmetric_eigen.hpp"
+#include "pi2kcca/symmetric_eigen.hpp"
 
 namespace pi2kcca {
 
@@ -35,26 +36,30 @@ Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const Eigen
         symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
     if (shifted.info() == Eigen::Success) return symmetric;
   }
-  // One solver per thread, so that its buffers outlive the call (the learner clamps every
-  // DOF's covariance at every update).
-  thread_local detail::SymmetricEigen eig;
-  eig.compute(symmetric);
-  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  // One set of buffers per thread, kept between calls (the learner clamps every DOF's
+  // covariance at every update).
+  thread_local Eigen::MatrixXd vectors;
+  thread_local Eigen::VectorXd lambda;
+  symmetric_eigen(symmetric, vectors, lambda);
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
                                 bounds.absolute_min);
   const double ceiling = std::max(bounds.absolute_max, floor);
-  const Eigen::VectorXd clamped = lambda.cwiseMax(floor).cwiseMin(ceiling);
-  // V diag(λ') Vᵀ, its lower triangle summed and mirrored, so the result is exactly symmetric.
-  const Eigen::MatrixXd& v = eig.eigenvectors();
-  const Eigen::Index n = v.rows();
-  Eigen::MatrixXd rebuilt(n, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    rebuilt.col(j).tail(n - j).setZero();
-    for (Eigen::Index k = 0; k < n; ++k)
-      rebuilt.col(j).tail(n - j) += (clamped[k] * v(j, k)) * v.col(k).tail(n - j);
-    rebuilt.row(j).tail(n - j - 1) = rebuilt.col(j).tail(n - j - 1).transpose();
+  std::vector<Eigen::Index> moved;
+  for (Eigen::Index i = 0; i < lambda.size(); ++i)
+    if (lambda[i] < floor || lambda[i] > ceiling) moved.push_back(i);
+  if (moved.empty()) return symmetric;
+  // VΛ'Vᵀ = Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the moved eigenvalues only: fewer products
+  // than the whole rebuild, and Σ's own entries where nothing moves.
+  const Eigen::Index n = symmetric.rows(), m = static_cast<Eigen::Index>(moved.size());
+  Eigen::MatrixXd v(n, m), scaled(n, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double l = lambda[moved[j]];
+    v.col(j) = vectors.col(moved[j]);
+    scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * v.col(j);
   }
-  return rebuilt;
+  Eigen::MatrixXd correction;
+  correction.noalias() = scaled * v.transpose();
+  return symmetric + 0.5 * (correction + correction.transpose());
 }
 
 void standard_normal(std::mt19937_64& rng, Eigen::Ref<Eigen::MatrixXd> z) {

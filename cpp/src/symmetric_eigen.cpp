@@ -1,171 +1,245 @@
-#include "symmetric_eigen.hpp"
+#include "pi2kcca/symmetric_eigen.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "pi2kcca/checks.hpp"
+#include "pi2kcca/errors.hpp"
 
-namespace pi2kcca::detail {
-
+namespace pi2kcca {
 namespace {
 
-// √(x² + z²); std::hypot's care against overflow and underflow only where the squares
-// would leave the double range (it costs as much as the rest of a rotation).
-double plane_norm(double x, double z) {
-  const double r = std::sqrt(x * x + z * z);
-  return r < 1e150 && r > 1e-150 ? r : std::hypot(x, z);
+// A vector of m doubles in place.
+Eigen::Map<const Eigen::VectorXd> column(const double* data, Eigen::Index m) { return {data, m}; }
+
+// The column loops below start at a row index divisible by 4 (the first row the step
+// needs, rounded down) and run to the end of columns padded with zero rows to a multiple
+// of 4, with the vectors zero in the rows added: every loop's length is then a multiple
+// of 4, without the scalar remainder loops that at these lengths cost about as much as
+// the arithmetic.
+Eigen::Index aligned_start(Eigen::Index first) { return first & ~Eigen::Index(3); }
+
+// Σ_i a_i b_i over a length divisible by 4, in four partial sums (one vector register).
+double dot4(const double* __restrict a, const double* __restrict b, Eigen::Index length) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  for (Eigen::Index i = 0; i < length; i += 4)
+    for (int l = 0; l < 4; ++l) s[l] += a[i + l] * b[i + l];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+// Householder reduction A = Q T Qᵀ (GVL 8.3.1). Step k reflects A(k+1:, k) onto α e₁ with
+// H = I − β v vᵀ and updates the trailing block as A ← A − v wᵀ − w vᵀ with p = β A v,
+// w = p − (β pᵀv / 2) v, on both triangles (the rows added above the block are entries
+// above the diagonal that no later step reads). v is kept in A(k+1:, k), β in `beta`.
+void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
+  const Eigen::Index n = a.cols(), rows = a.rows();
+  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows), p(rows), w = Eigen::VectorXd::Zero(rows);
+  for (Eigen::Index k = 0; k + 2 < n; ++k) {
+    const Eigen::Index m = n - k - 1, start = aligned_start(k + 1);
+    double* v = a.col(k).data() + k + 1;
+    const double norm = std::sqrt(column(v, m).squaredNorm());
+    if (norm == 0.0) {
+      beta[k] = 0.0;
+      sub[k] = 0.0;
+      continue;
+    }
+    const double alpha = v[0] > 0.0 ? -norm : norm;
+    // vᵀv = 2‖x‖(‖x‖ + |x₀|) for v = x − α e₁.
+    const double b = 1.0 / (norm * (norm + std::abs(v[0])));
+    beta[k] = b;
+    v[0] -= alpha;
+    sub[k] = alpha;
+    double* __restrict vp = vbuf.data();
+    double* __restrict pp = p.data();
+    double* __restrict wp = w.data();
+    for (Eigen::Index i = start; i <= k; ++i) vp[i] = wp[i] = 0.0;
+    for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
+    // p = β A v, column by column.
+    for (Eigen::Index i = start; i < rows; ++i) pp[i] = 0.0;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const double* __restrict col = a.col(j).data();
+      const double vj = b * vp[j];
+      for (Eigen::Index i = start; i < rows; i += 4)
+        for (int l = 0; l < 4; ++l) pp[i + l] += col[i + l] * vj;
+    }
+    const double half = 0.5 * b * column(pp + k + 1, m).dot(column(v, m));
+    for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * vp[i];
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      double* __restrict col = a.col(j).data();
+      const double wj = wp[j], vj = vp[j];
+      for (Eigen::Index i = start; i < rows; i += 4)
+        for (int l = 0; l < 4; ++l) col[i + l] -= wj * vp[i + l] + vj * wp[i + l];
+    }
+  }
+  diag = a.diagonal();
+  if (n >= 2) sub[n - 2] = a(n - 1, n - 2);
+}
+
+// Q = H₀ H₁ … H_{n−3}, accumulated from the last reflector backwards so that each one
+// only touches the block it acts on: column j of the block gets −β (vᵀq_j) v. Q is the
+// identity above the block, so the rows added there are zero and stay zero.
+void accumulate_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::MatrixXd& q) {
+  const Eigen::Index n = a.cols(), rows = a.rows();
+  q.setIdentity(rows, n);
+  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows);
+  for (Eigen::Index k = n - 3; k >= 0; --k) {
+    if (beta[k] == 0.0) continue;
+    const Eigen::Index start = aligned_start(k + 1), length = rows - start;
+    double* __restrict vp = vbuf.data();
+    for (Eigen::Index i = start; i <= k; ++i) vp[i] = 0.0;
+    for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      double* __restrict col = q.col(j).data() + start;
+      const double y = beta[k] * dot4(vp + start, col, length);
+      for (Eigen::Index i = 0; i < length; ++i) col[i] -= y * vp[start + i];
+    }
+  }
+}
+
+// V ← V G for the rotation G on columns (k, k+1), c = cos, s = sin as in qr_step.
+void rotate_columns(Eigen::MatrixXd& q, Eigen::Index k, double c, double s) {
+  double* qk = q.col(k).data();
+  double* qk1 = q.col(k + 1).data();
+  for (Eigen::Index i = 0; i < q.rows(); ++i) {
+    const double u = qk[i], t = qk1[i];
+    qk[i] = c * u - s * t;
+    qk1[i] = s * u + c * t;
+  }
+}
+
+// The rotations of one QR step, applied to V during the next step. A step's rotations
+// form a chain (each depends on the one before through a square root and a division);
+// V's columns only need them in order, so applying the previous step's while the next
+// one's chain is computed keeps the CPU busy during the chain's latency (applied at once,
+// the column updates wait for their rotation and stall the chain behind them). Same
+// rotations, same order: the same V, bit for bit.
+struct PendingRotations {
+  std::vector<Eigen::Index> column;
+  std::vector<double> cos, sin;
+  std::size_t next = 0;
+
+  void add(Eigen::Index k, double c, double s) {
+    column.push_back(k);
+    cos.push_back(c);
+    sin.push_back(s);
+  }
+  void apply_one(Eigen::MatrixXd& q) {
+    if (next < column.size()) {
+      rotate_columns(q, column[next], cos[next], sin[next]);
+      ++next;
+    }
+  }
+  void apply_rest(Eigen::MatrixXd& q) {
+    while (next < column.size()) apply_one(q);
+    column.clear();
+    cos.clear();
+    sin.clear();
+    next = 0;
+  }
+};
+
+// One implicit QR step with the Wilkinson shift on the unreduced block [lo, hi] of T
+// (GVL 8.3.2). A rotation G on (k, k+1) with c = x/r, s = −z/r zeroes the bulge z against
+// x (r = √(x² + z²)); T ← Gᵀ T G moves the bulge one row down. The steps form a chain, so
+// T's entries are updated from x², xz, z² and q = 1/r² (c² = x²q, cs = −xzq, s² = z²q)
+// and the next bulge's square from z² too: along the chain one division per rotation,
+// the square root only for V's c and s beside it. The step's rotations go to `current`;
+// `previous` (the step before's) is applied to q meanwhile, then in full.
+void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi, Eigen::MatrixXd& q,
+             PendingRotations& previous, PendingRotations& current) {
+  const double half_gap = 0.5 * (d[hi - 1] - d[hi]);
+  const double off = e[hi - 1];
+  double shift = d[hi];
+  if (half_gap == 0.0) {
+    shift -= std::abs(off);
+  } else {
+    const double root = std::hypot(half_gap, off);
+    const double denominator = half_gap + (half_gap > 0.0 ? root : -root);
+    // off² / denominator without underflowing off².
+    shift -= off * (off / denominator);
+  }
+  double x = d[lo] - shift, z = e[lo], z2 = z * z;
+  for (Eigen::Index k = lo; k < hi && z != 0.0; ++k) {
+    // x, z scaled by a power of two where their squares would underflow (c, s, c², cs
+    // and s² do not change; r does, hence `unscale`).
+    double unscale = 1.0;
+    if (std::abs(x) + std::abs(z) < 1e-140) {
+      x *= 0x1p500;
+      z *= 0x1p500;
+      z2 = z * z;
+      unscale = 0x1p-500;
+    }
+    const double x2 = x * x, xz = x * z, r2 = x2 + z2;
+    const double inv_r2 = 1.0 / r2, r = std::sqrt(r2), inv_r = r * inv_r2;
+    const double c = x * inv_r, s = -z * inv_r;
+    const double dk = d[k], dk1 = d[k + 1], ek = e[k];
+    d[k] = inv_r2 * (x2 * dk + 2.0 * xz * ek + z2 * dk1);
+    d[k + 1] = inv_r2 * (z2 * dk - 2.0 * xz * ek + x2 * dk1);
+    e[k] = inv_r2 * ((x2 - z2) * ek - xz * (dk - dk1));
+    if (k > lo) e[k - 1] = r * unscale;
+    if (k + 1 < hi) {
+      const double ek1 = e[k + 1];
+      z = -s * ek1;
+      z2 = (z2 * inv_r2) * (ek1 * ek1);
+      e[k + 1] = c * ek1;
+    }
+    x = e[k];
+    current.add(k, c, s);
+    previous.apply_one(q);
+  }
+  previous.apply_rest(q);
+  std::swap(previous, current);
 }
 
 }  // namespace
 
-void SymmetricEigen::compute(const Eigen::MatrixXd& a) {
-  if (a.rows() == 0 || a.rows() != a.cols())
-    throw InvalidArgument("eigendecomposition needs a non-empty square matrix, got (" + std::to_string(a.rows()) +
-                          ", " + std::to_string(a.cols()) + ")");
-  require_finite(a, "symmetric matrix");
-  // Scaled by a power of two (exact) to a largest entry in [0.5, 1), so that no sum of
-  // squares below overflows or underflows whatever the input's magnitude.
-  double largest = 0.0;
-  for (Eigen::Index j = 0; j < a.cols(); ++j) largest = std::max(largest, a.col(j).tail(a.rows() - j).cwiseAbs().maxCoeff());
-  int exponent = 0;
-  if (largest > 0.0) std::frexp(largest, &exponent);
-  tridiagonalize(a, std::ldexp(1.0, -exponent));
-  accumulate_reflectors();
-  diagonalize();
-  values_ *= std::ldexp(1.0, exponent);
-}
-
-// A = Q T Qᵀ with Q = H_0 ⋯ H_{n−3}: reflector k zeroes column k below its sub-diagonal
-// and is applied to the trailing block as the rank-2 update B − v wᵀ − w vᵀ with
-// p = βBv, w = p − (β pᵀv / 2) v (Golub & Van Loan §8.3.1).
-void SymmetricEigen::tridiagonalize(const Eigen::MatrixXd& a, double scale) {
-  const Eigen::Index n = a.rows();
-  work_ = a.triangularView<Eigen::Lower>();
-  work_ *= scale;
-  work_.triangularView<Eigen::StrictlyUpper>() = work_.transpose();
-  betas_.setZero(n);
-  values_.resize(n);
-  offdiag_.setZero(n > 1 ? n - 1 : 0);
-  scratch_.resize(n);
-  for (Eigen::Index k = 0; k + 2 < n; ++k) {
-    const Eigen::Index m = n - k - 1;
-    double* __restrict v = work_.col(k).data() + k + 1;
-    double tail = 0.0;
-    for (Eigen::Index i = 1; i < m; ++i) tail += v[i] * v[i];
-    values_[k] = work_(k, k);
-    if (tail == 0.0) {  // already tridiagonal in this column
-      offdiag_[k] = v[0];
-      continue;
-    }
-    const double norm = std::sqrt(v[0] * v[0] + tail);
-    // α = −sign(x₀)‖x‖, so that v₀ = x₀ − α adds magnitudes instead of cancelling.
-    const double alpha = v[0] > 0.0 ? -norm : norm;
-    v[0] -= alpha;
-    const double beta = 2.0 / (v[0] * v[0] + tail);
-    betas_[k] = beta;
-    offdiag_[k] = alpha;
-    double* __restrict p = scratch_.data();
-    for (Eigen::Index i = 0; i < m; ++i) p[i] = 0.0;
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double* __restrict b = work_.col(k + 1 + j).data() + k + 1;
-      const double vj = v[j];
-      for (Eigen::Index i = 0; i < m; ++i) p[i] += b[i] * vj;
-    }
-    double pv = 0.0;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      p[i] *= beta;
-      pv += p[i] * v[i];
-    }
-    const double half = 0.5 * beta * pv;
-    for (Eigen::Index i = 0; i < m; ++i) p[i] -= half * v[i];  // p is now w
-    for (Eigen::Index j = 0; j < m; ++j) {
-      double* __restrict b = work_.col(k + 1 + j).data() + k + 1;
-      const double vj = v[j], wj = p[j];
-      for (Eigen::Index i = 0; i < m; ++i) b[i] -= v[i] * wj + p[i] * vj;
-    }
+void symmetric_eigen(const Eigen::MatrixXd& symmetric, Eigen::MatrixXd& vectors, Eigen::VectorXd& values) {
+  const Eigen::Index n = symmetric.rows();
+  if (n == 0 || symmetric.cols() != n)
+    throw InvalidArgument("symmetric_eigen needs a non-empty square matrix, got (" +
+                          std::to_string(symmetric.rows()) + ", " + std::to_string(symmetric.cols()) + ")");
+  Eigen::MatrixXd work = Eigen::MatrixXd::Zero(aligned_start(n + 3), n);
+  work.topRows(n).triangularView<Eigen::Lower>() = symmetric;
+  // Scaled to entries of at most 1, so that no square below over- or underflows.
+  const double scale = work.cwiseAbs().maxCoeff();
+  if (scale == 0.0) {
+    vectors.setIdentity(n, n);
+    values.setZero(n);
+    return;
   }
-  if (n >= 2) {
-    values_[n - 2] = work_(n - 2, n - 2);
-    offdiag_[n - 2] = work_(n - 1, n - 2);
-  }
-  values_[n - 1] = work_(n - 1, n - 1);
-}
-
-// Q = H_0 ⋯ H_{n−3}, applied to the identity from the last reflector back, so that each
-// touches only the trailing block it acts on.
-void SymmetricEigen::accumulate_reflectors() {
-  const Eigen::Index n = work_.rows();
-  vectors_.setIdentity(n, n);
-  for (Eigen::Index k = n - 3; k >= 0; --k) {
-    const double beta = betas_[k];
-    if (beta == 0.0) continue;
-    const Eigen::Index m = n - k - 1;
-    const double* __restrict v = work_.col(k).data() + k + 1;
-    for (Eigen::Index j = k + 1; j < n; ++j) {
-      double* __restrict q = vectors_.col(j).data() + k + 1;
-      double dot = 0.0;
-      for (Eigen::Index i = 0; i < m; ++i) dot += v[i] * q[i];
-      const double t = beta * dot;
-      for (Eigen::Index i = 0; i < m; ++i) q[i] -= t * v[i];
-    }
-  }
-}
-
-// Implicit symmetric QR steps with Wilkinson's shift on the unreduced blocks of T, each
-// rotation also applied to the columns of Q (Golub & Van Loan algorithm 8.3.3).
-void SymmetricEigen::diagonalize() {
-  const Eigen::Index n = values_.size();
-  double* __restrict d = values_.data();
-  double* __restrict e = offdiag_.data();
+  work /= scale;
+  for (Eigen::Index j = 1; j < n; ++j)
+    for (Eigen::Index i = 0; i < j; ++i) work(i, j) = work(j, i);
+  Eigen::VectorXd sub(n), beta(n);
+  tridiagonalize(work, values, sub, beta);
+  Eigen::MatrixXd padded;
+  accumulate_reflectors(work, beta, padded);
+  // Deflate from the bottom: drop negligible off-diagonal entries, then run QR steps on
+  // the last unreduced block until it is diagonal.
   constexpr double eps = std::numeric_limits<double>::epsilon();
   constexpr double tiny = std::numeric_limits<double>::min();
-  const auto negligible = [&](Eigen::Index i) {
-    return std::abs(e[i]) <= eps * (std::abs(d[i]) + std::abs(d[i + 1])) || std::abs(e[i]) < tiny;
-  };
-  const long max_steps = 30 * static_cast<long>(n);
+  Eigen::Index hi = n - 1;
   long steps = 0;
-  for (Eigen::Index high = n - 1; high > 0;) {
-    if (negligible(high - 1)) {
-      e[high - 1] = 0.0;
-      --high;
-      continue;
-    }
-    Eigen::Index low = high - 1;
-    while (low > 0 && !negligible(low - 1)) --low;
+  PendingRotations previous, current;
+  const long max_steps = 30L * n;
+  while (hi > 0) {
+    for (Eigen::Index i = 0; i < hi; ++i)
+      if (std::abs(sub[i]) <= eps * (std::abs(values[i]) + std::abs(values[i + 1])) || std::abs(sub[i]) < tiny)
+        sub[i] = 0.0;
+    while (hi > 0 && sub[hi - 1] == 0.0) --hi;
+    if (hi == 0) break;
     if (++steps > max_steps)
-      throw NumericalError("symmetric eigendecomposition did not converge in " + std::to_string(max_steps) +
-                           " QR steps");
-    // Wilkinson's shift: the eigenvalue of the trailing 2 × 2 block nearer its last entry.
-    const double delta = 0.5 * (d[high - 1] - d[high]);
-    const double b = e[high - 1];
-    const double mu = d[high] - b * b / (delta + std::copysign(plane_norm(delta, b), delta));
-    double x = d[low] - mu, z = e[low];
-    for (Eigen::Index k = low; k < high; ++k) {
-      // G = [c s; −s c] in the plane (k, k+1) with Gᵀ(x, z) = (r, 0).
-      const double r = plane_norm(x, z);
-      const double inverse = r > 0.0 ? 1.0 / r : 0.0;
-      const double c = r > 0.0 ? x * inverse : 1.0, s = -z * inverse;
-      if (k > low) e[k - 1] = r;
-      const double dk = d[k], ek = e[k], dk1 = d[k + 1];
-      d[k] = c * c * dk - 2.0 * c * s * ek + s * s * dk1;
-      d[k + 1] = s * s * dk + 2.0 * c * s * ek + c * c * dk1;
-      e[k] = c * s * (dk - dk1) + (c * c - s * s) * ek;
-      if (k + 1 < high) {  // the rotation pushes the bulge one row down
-        z = -s * e[k + 1];
-        e[k + 1] *= c;
-        x = e[k];
-      }
-      double* __restrict qk = vectors_.col(k).data();
-      double* __restrict qk1 = vectors_.col(k + 1).data();
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double left = qk[i], right = qk1[i];
-        qk[i] = c * left - s * right;
-        qk1[i] = s * left + c * right;
-      }
-    }
+      throw NumericalError("symmetric eigendecomposition did not converge (" + std::to_string(n) + " x " +
+                           std::to_string(n) + ")");
+    Eigen::Index lo = hi - 1;
+    while (lo > 0 && sub[lo - 1] != 0.0) --lo;
+    qr_step(values, sub, lo, hi, padded, previous, current);
   }
+  previous.apply_rest(padded);
+  vectors = padded.topRows(n);
+  values *= scale;
 }
 
-}  // namespace pi2kcca::detail
+}  // namespace pi2kcca

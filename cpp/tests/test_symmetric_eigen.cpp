@@ -1,109 +1,177 @@
-// The clamp's eigendecomposition against Eigen's SelfAdjointEigenSolver (an independent
-// implementation): eigenvalues, A = VΛVᵀ and VᵀV = I on the covariances' sizes and on
-// the hard cases of the QR iteration (repeated, zero and widely spread eigenvalues,
-// already diagonal or tridiagonal input, extreme scales).
+// symmetric_eigen (symmetric_eigen.hpp) and the eigenvalue clamp built on it
+// (clamp_eigenvalues) against Eigen's SelfAdjointEigenSolver and a clamp written here on
+// it, an independent implementation: on random matrices, on pi2-coupled's masked blends
+// (indefinite, with clusters of near-equal eigenvalues around the floor), on exactly
+// repeated eigenvalues, and on the small and degenerate cases.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "pi2kcca/coupled_exploration.hpp"
 #include "pi2kcca/errors.hpp"
-#include "symmetric_eigen.hpp"
+#include "pi2kcca/exploration.hpp"
+#include "pi2kcca/pi2.hpp"
+#include "pi2kcca/symmetric_eigen.hpp"
 
-using pi2kcca::detail::SymmetricEigen;
+using namespace pi2kcca;
 
 namespace {
 
-Eigen::MatrixXd random_orthogonal(int n, std::mt19937_64& rng) {
+Eigen::MatrixXd random_normal(int rows, int cols, std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
-  Eigen::MatrixXd a(n, n);
-  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = normal(rng);
-  return Eigen::HouseholderQR<Eigen::MatrixXd>(a).householderQ();
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
+  return m;
 }
 
-// Q diag(λ) Qᵀ for a random orthogonal Q.
-Eigen::MatrixXd with_spectrum(const Eigen::VectorXd& lambda, std::mt19937_64& rng) {
-  const Eigen::MatrixXd q = random_orthogonal(static_cast<int>(lambda.size()), rng);
-  return q * lambda.asDiagonal() * q.transpose();
+// pi2-coupled's update u of a 6-joint, 10-basis covariance: the masked blend of the last
+// clamped Σ with a rank-10 estimate, as coupled_covariance_step forms it before the clamp.
+std::vector<Eigen::MatrixXd> masked_blends(bool cross, int updates) {
+  const int dofs = 6, k = 10, n = dofs * k;
+  std::mt19937_64 rng(cross ? 5 : 6);
+  const Eigen::MatrixXd mask = coupling_mask(dofs, k, 0, cross);
+  Eigen::MatrixXd sigma = 400.0 * Eigen::MatrixXd::Identity(n, n);
+  std::vector<Eigen::MatrixXd> out;
+  for (int u = 0; u < updates; ++u) {
+    const Eigen::MatrixXd eps = 20.0 * random_normal(n, 10, rng);
+    const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(10, 1.0, 10.0).normalized().cwiseAbs2();
+    const Eigen::MatrixXd blended = mask.cwiseProduct(0.5 * sigma + 0.5 * weighted_covariance(eps, w));
+    out.push_back(blended);
+    sigma = clamp_eigenvalues(blended, EigenvalueBounds{});
+  }
+  return out;
 }
 
-void expect_decomposes(const Eigen::MatrixXd& a, const std::string& what) {
-  const Eigen::Index n = a.rows();
-  SymmetricEigen eig;
-  eig.compute(a);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> reference(a);
-  Eigen::VectorXd sorted = eig.eigenvalues();
-  std::sort(sorted.data(), sorted.data() + n);
-  const double scale = std::max(n * a.cwiseAbs().maxCoeff(), std::numeric_limits<double>::denorm_min());
-  const double tol = 50.0 * n * std::numeric_limits<double>::epsilon();
-  EXPECT_LE((sorted - reference.eigenvalues()).cwiseAbs().maxCoeff(), tol * scale) << what;
-  const Eigen::MatrixXd& v = eig.eigenvectors();
-  EXPECT_LE((v * eig.eigenvalues().asDiagonal() * v.transpose() - a).cwiseAbs().maxCoeff(), tol * scale) << what;
-  EXPECT_LE((v.transpose() * v - Eigen::MatrixXd::Identity(n, n)).norm(), tol) << what;
+std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
+  std::mt19937_64 rng(1);
+  std::vector<std::pair<std::string, Eigen::MatrixXd>> c;
+  for (int n : {1, 2, 3, 7, 60}) {
+    const Eigen::MatrixXd a = random_normal(n, n, rng);
+    c.emplace_back("random " + std::to_string(n), a + a.transpose());
+  }
+  const Eigen::MatrixXd low = random_normal(60, 3, rng);
+  // 57 equal eigenvalues: the first update of every coupled run (Σ₀ = σ²I) looks like this.
+  c.emplace_back("identity plus rank 3", Eigen::MatrixXd::Identity(60, 60) + low * low.transpose());
+  c.emplace_back("diagonal", Eigen::VectorXd::LinSpaced(20, -3.0, 5.0).asDiagonal().toDenseMatrix());
+  c.emplace_back("zero", Eigen::MatrixXd::Zero(5, 5));
+  Eigen::MatrixXd graded = Eigen::MatrixXd::Zero(30, 30);  // eigenvalues over 24 decades
+  for (int i = 0; i < 30; ++i) graded(i, i) = std::pow(10.0, -12.0 + 0.8 * i);
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(30, 30, rng)).householderQ();
+  c.emplace_back("graded", q * graded * q.transpose());
+  const std::vector<Eigen::MatrixXd> coupled = masked_blends(true, 12), block = masked_blends(false, 4);
+  for (size_t u = 0; u < coupled.size(); ++u) c.emplace_back("coupled update " + std::to_string(u), coupled[u]);
+  for (size_t u = 0; u < block.size(); ++u) c.emplace_back("block update " + std::to_string(u), block[u]);
+  return c;
 }
 
 }  // namespace
 
-TEST(SymmetricEigen, MatchesEigenOnSpreadSpectraOfTheCovariancesSizes) {
-  std::mt19937_64 rng(11);
-  for (int n : {1, 2, 3, 4, 7, 10, 16, 30, 60})
-    for (int trial = 0; trial < 20; ++trial) {
-      // log-uniform eigenvalues over 12 decades, like a covariance whose unexplored
-      // directions have decayed
-      Eigen::VectorXd lambda(n);
-      std::uniform_real_distribution<double> decades(-10.0, 2.0);
-      for (int i = 0; i < n; ++i) lambda[i] = std::pow(10.0, decades(rng));
-      expect_decomposes(with_spectrum(lambda, rng), "n = " + std::to_string(n));
-    }
-}
-
-TEST(SymmetricEigen, HandlesRepeatedZeroAndNegativeEigenvalues) {
-  std::mt19937_64 rng(12);
-  for (int n : {2, 5, 10, 60}) {
-    Eigen::VectorXd clustered = Eigen::VectorXd::Constant(n, 1e-4);
-    clustered.head(n / 2).setLinSpaced(n / 2, 1.0, 3.0);
-    expect_decomposes(with_spectrum(clustered, rng), "clustered");
-    expect_decomposes(with_spectrum(Eigen::VectorXd::Constant(n, 2.5), rng), "all equal");
-    Eigen::VectorXd rank_one = Eigen::VectorXd::Zero(n);
-    rank_one[0] = 7.0;
-    expect_decomposes(with_spectrum(rank_one, rng), "rank one");
-    expect_decomposes(with_spectrum(Eigen::VectorXd::LinSpaced(n, -3.0, 4.0), rng), "indefinite");
-    expect_decomposes(Eigen::MatrixXd::Zero(n, n), "zero");
-    expect_decomposes(Eigen::VectorXd::LinSpaced(n, 5.0, -1.0).asDiagonal().toDenseMatrix(), "diagonal");
-  }
-}
-
-TEST(SymmetricEigen, HandlesTridiagonalInputAndExtremeScales) {
-  std::mt19937_64 rng(13);
-  for (int n : {3, 10, 60}) {
-    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(n, n);
-    for (int i = 0; i < n; ++i) t(i, i) = 2.0;
-    for (int i = 0; i + 1 < n; ++i) t(i + 1, i) = t(i, i + 1) = -1.0;
-    expect_decomposes(t, "second-difference matrix");
-    const Eigen::MatrixXd a = with_spectrum(Eigen::VectorXd::LinSpaced(n, 1.0, 9.0), rng);
-    for (double scale : {1e-200, 1e-20, 1e20, 1e200}) expect_decomposes(scale * a, "scaled");
+TEST(SymmetricEigen, DecomposesLikeEigensSolver) {
+  for (const auto& [what, a] : cases()) {
+    const Eigen::Index n = a.rows();
+    Eigen::MatrixXd v;
+    Eigen::VectorXd lambda;
+    symmetric_eigen(a, v, lambda);
+    const double size = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+    EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-13) << what;
+    EXPECT_LT((v * lambda.asDiagonal() * v.transpose() - a).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
+    Eigen::VectorXd sorted = lambda;
+    std::sort(sorted.data(), sorted.data() + n);
+    const Eigen::VectorXd reference = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+    EXPECT_LT((sorted - reference).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
   }
 }
 
 TEST(SymmetricEigen, ReadsOnlyTheLowerTriangle) {
-  std::mt19937_64 rng(14);
-  const Eigen::MatrixXd a = with_spectrum(Eigen::VectorXd::LinSpaced(6, 1.0, 6.0), rng);
-  Eigen::MatrixXd garbled = a;
-  garbled.triangularView<Eigen::StrictlyUpper>().setConstant(1e30);
-  SymmetricEigen from_full, from_lower;
-  from_full.compute(a);
-  from_lower.compute(garbled);
-  EXPECT_EQ(from_full.eigenvalues(), from_lower.eigenvalues());
+  std::mt19937_64 rng(2);
+  const Eigen::MatrixXd a = random_normal(9, 9, rng), sym = a + a.transpose();
+  Eigen::MatrixXd lower = sym;
+  lower.triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
+  Eigen::MatrixXd v1, v2;
+  Eigen::VectorXd l1, l2;
+  symmetric_eigen(sym, v1, l1);
+  symmetric_eigen(lower, v2, l2);
+  EXPECT_EQ(l1, l2);
+  EXPECT_EQ(v1, v2);
 }
 
-TEST(SymmetricEigen, RejectsNonSquareAndNonFiniteInput) {
-  SymmetricEigen eig;
-  EXPECT_THROW(eig.compute(Eigen::MatrixXd::Zero(2, 3)), pi2kcca::InvalidArgument);
-  EXPECT_THROW(eig.compute(Eigen::MatrixXd()), pi2kcca::InvalidArgument);
+TEST(SymmetricEigen, RejectsNonSquareInput) {
+  Eigen::MatrixXd v;
+  Eigen::VectorXd l;
+  EXPECT_THROW(symmetric_eigen(Eigen::MatrixXd(3, 2), v, l), InvalidArgument);
+  EXPECT_THROW(symmetric_eigen(Eigen::MatrixXd(), v, l), InvalidArgument);
+}
+
+// VΛ'Vᵀ with Eigen's solver, the clamp written out.
+Eigen::MatrixXd reference_clamp(const Eigen::MatrixXd& a, const EigenvalueBounds& b) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (a + a.transpose()));
+  const Eigen::VectorXd& l = eig.eigenvalues();
+  const double floor = std::max(b.relative_min * std::max(l.maxCoeff(), 0.0), b.absolute_min);
+  const double ceiling = std::max(b.absolute_max, floor);
+  return eig.eigenvectors() * l.cwiseMax(floor).cwiseMin(ceiling).asDiagonal() * eig.eigenvectors().transpose();
+}
+
+// The clamp up to rounding, with the default bounds and with floors and a ceiling that move
+// many eigenvalues, on 1 × 1 to the joint covariance's 60 × 60.
+TEST(EigenvalueClamp, MatchesTheClampOfEigensDecomposition) {
+  EigenvalueBounds wide, tight;
+  tight.relative_min = 0.05;
+  tight.absolute_min = 1e-3;
+  tight.absolute_max = 50.0;
+  int moved_cases = 0;
+  for (const auto& [what, a] : cases()) {
+    for (const EigenvalueBounds& b : {wide, tight}) {
+      const Eigen::MatrixXd ours = clamp_eigenvalues(a, b), reference = reference_clamp(a, b);
+      // Rounding relative to the input's scale: both forms carry errors of ε‖Σ‖.
+      const double size = std::max(a.cwiseAbs().maxCoeff(), reference.cwiseAbs().maxCoeff());
+      EXPECT_LT((ours - reference).cwiseAbs().maxCoeff(), 1e-12 * size) << what;
+      EXPECT_EQ(ours, ours.transpose()) << what;
+      const Eigen::MatrixXd sym = 0.5 * (a + a.transpose());
+      if (ours != sym) ++moved_cases;
+    }
+  }
+  EXPECT_GT(moved_cases, 20);  // the clamp acted on most cases, so it was tested
+}
+
+// Where no eigenvalue is out of bounds the clamp returns the symmetrised input itself,
+// whether the Cholesky certificate proves it (a wide floor) or the decomposition does.
+TEST(EigenvalueClamp, LeavesAnInBoundsMatrixUnchanged) {
+  std::mt19937_64 rng(4);
+  const Eigen::MatrixXd a = random_normal(60, 80, rng), spd = a * a.transpose() / 80.0;
+  const Eigen::MatrixXd sym = 0.5 * (spd + spd.transpose());
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues()[0];
+  EigenvalueBounds certified, decomposed;
+  certified.relative_min = 1e-6;  // below λ_min / trace: the certificate holds
+  decomposed.relative_min = 0.5 * smallest / sym.trace() + 0.5 * smallest / sym.norm();
+  decomposed.absolute_min = 1e-12;
+  EXPECT_EQ(clamp_eigenvalues(spd, certified), sym);
+  EXPECT_EQ(clamp_eigenvalues(spd, decomposed), sym);
+}
+
+TEST(EigenvalueClamp, RejectsBadInput) {
+  const EigenvalueBounds b;
+  EXPECT_THROW(clamp_eigenvalues(Eigen::MatrixXd(2, 3), b), InvalidArgument);
   Eigen::MatrixXd nan = Eigen::MatrixXd::Identity(3, 3);
-  nan(1, 0) = std::nan("");
-  EXPECT_THROW(eig.compute(nan), pi2kcca::InvalidArgument);
+  nan(1, 2) = std::nan("");
+  EXPECT_THROW(clamp_eigenvalues(nan, b), InvalidArgument);
+}
+
+// Far from 1 the sums of squares of the reduction and the QR step would leave the double
+// range if the solver did not scale its input.
+TEST(SymmetricEigen, DecomposesAtExtremeScales) {
+  std::mt19937_64 rng(7);
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(10, 10, rng)).householderQ();
+  const Eigen::MatrixXd a = q * Eigen::VectorXd::LinSpaced(10, 1.0, 9.0).asDiagonal() * q.transpose();
+  for (double scale : {1e-200, 1e-20, 1e20, 1e200}) {
+    Eigen::MatrixXd v;
+    Eigen::VectorXd l;
+    symmetric_eigen(scale * a, v, l);
+    std::sort(l.data(), l.data() + l.size());
+    EXPECT_LT((l / scale - Eigen::VectorXd::LinSpaced(10, 1.0, 9.0)).cwiseAbs().maxCoeff(), 1e-13) << scale;
+    EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(10, 10)).cwiseAbs().maxCoeff(), 1e-13) << scale;
+  }
 }
