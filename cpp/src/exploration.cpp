@@ -36,11 +36,8 @@ Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const Eigen
         symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
     if (shifted.info() == Eigen::Success) return symmetric;
   }
-  // One set of buffers per thread, kept between calls (the learner clamps every DOF's
-  // covariance at every update).
-  thread_local Eigen::MatrixXd vectors;
-  thread_local Eigen::VectorXd lambda;
-  symmetric_eigen(symmetric, vectors, lambda);
+  const SymmetricEigen eig(symmetric);
+  const Eigen::VectorXd& lambda = eig.values();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
                                 bounds.absolute_min);
   const double ceiling = std::max(bounds.absolute_max, floor);
@@ -48,13 +45,12 @@ Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const Eigen
   for (Eigen::Index i = 0; i < lambda.size(); ++i)
     if (lambda[i] < floor || lambda[i] > ceiling) moved.push_back(i);
   if (moved.empty()) return symmetric;
-  // VΛ'Vᵀ = Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the moved eigenvalues only: fewer products
-  // than the whole rebuild, and Σ's own entries where nothing moves.
-  const Eigen::Index n = symmetric.rows(), m = static_cast<Eigen::Index>(moved.size());
-  Eigen::MatrixXd v(n, m), scaled(n, m);
-  for (Eigen::Index j = 0; j < m; ++j) {
+  // VΛ'Vᵀ = Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the moved eigenvalues only, whose
+  // eigenvectors alone are formed: fewer products than the whole rebuild.
+  const Eigen::MatrixXd v = eig.vectors(moved);
+  Eigen::MatrixXd scaled(v.rows(), v.cols());
+  for (Eigen::Index j = 0; j < v.cols(); ++j) {
     const double l = lambda[moved[j]];
-    v.col(j) = vectors.col(moved[j]);
     scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * v.col(j);
   }
   Eigen::MatrixXd correction;
