@@ -212,6 +212,7 @@ double median_distance(const Eigen::MatrixXd& squared_distances) {
 
 double median_heuristic_width(const Eigen::MatrixXd& x) {
   require_two_samples(x.rows());
+  require_finite(x, "the median heuristic's samples");  // NaN has no place in a sort
   if (x.cols() == 1)
     return median_of_middle(middle_of_sorted_differences(std::vector<double>(x.data(), x.data() + x.rows())));
   return median_distance(pairwise_squared_distances(x, x));
@@ -223,12 +224,50 @@ void check_kernel_width(double width, const std::string& what) {
                           "], got " + show(width));
 }
 
-Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width) {
+namespace {
+
+// −1/(2 width²), the factor of the squared distance in the kernel's exponent.
+double exponent_scale(double width) {
   check_kernel_width(width, "kernel width (the samples' values are too small or too large)");
-  const double scale = -0.5 / (width * width);
+  return -0.5 / (width * width);
+}
+
+}  // namespace
+
+Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width) {
+  const double scale = exponent_scale(width);
   // In place: n × n temporaries cost page faults.
   squared_distances.array() = (scale * squared_distances.array()).exp();
   return squared_distances;
+}
+
+void gaussian_gram_of_values(const Eigen::Ref<const Eigen::VectorXd>& x, double width, Eigen::ArrayXd& packed,
+                             Eigen::MatrixXd& gram) {
+  const double scale = exponent_scale(width);
+  const Eigen::Index n = x.size();
+  // The upper triangle, column by column, in one contiguous run that starts at a 64-byte
+  // boundary and is padded to whole 64-byte blocks: Eigen's vectorised exponential then
+  // serves every entry. (Eigen rounds an unaligned head or a tail with the scalar exp,
+  // which differs in the last bit; the library's Eigen alignment is 16 bytes.)
+  constexpr Eigen::Index kBlockDoubles = 64 / sizeof(double);
+  const Eigen::Index upper = n * (n + 1) / 2;
+  const Eigen::Index padded = (upper + kBlockDoubles - 1) / kBlockDoubles * kBlockDoubles;
+  packed.resize(padded + kBlockDoubles);
+  const auto address = reinterpret_cast<std::uintptr_t>(packed.data());
+  const auto skip = static_cast<Eigen::Index>((64 - address % 64) % 64 / sizeof(double));
+  Eigen::Map<Eigen::ArrayXd> run(packed.data() + skip, padded);
+  for (Eigen::Index j = 0, at = 0; j < n; at += ++j)
+    run.segment(at, j + 1) = scale * (x.head(j + 1).array() - x(j)).square();
+  run.tail(padded - upper).setZero();
+  run = run.exp();
+  gram.resize(n, n);
+  for (Eigen::Index j = 0, at = 0; j < n; at += ++j) gram.col(j).head(j + 1) = run.segment(at, j + 1).matrix();
+  // The lower triangle by blocks, so that the transposed reads stay in cache.
+  constexpr Eigen::Index kBlock = 16;
+  for (Eigen::Index jb = 0; jb < n; jb += kBlock)
+    for (Eigen::Index ib = jb; ib < n; ib += kBlock)
+      for (Eigen::Index j = jb; j < std::min(n, jb + kBlock); ++j)
+        for (Eigen::Index i = std::max(ib, j + 1); i < std::min(n, ib + kBlock); ++i) gram(i, j) = gram(j, i);
 }
 
 Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double width) {

@@ -24,9 +24,9 @@ void pairwise_squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 
 /// Median heuristic: σ = the median of the n(n−1)/2 pairwise Euclidean distances between
 /// distinct rows of `x` (for an even count, the mean of the two middle values, as
-/// numpy.median). Throws InvalidArgument when that median is 0 (most pairs coincide).
-/// One-dimensional samples (one column) are sorted and their pairwise differences selected
-/// from without the n × n matrix, with the same result bit for bit.
+/// numpy.median). Throws InvalidArgument when that median is 0 (most pairs coincide) or x
+/// holds NaN or inf. One-dimensional samples (one column) are sorted and their pairwise
+/// differences selected from without the n × n matrix, with the same result bit for bit.
 double median_heuristic_width(const Eigen::MatrixXd& x);
 
 /// The same from the symmetric matrix of squared distances within one set of samples.
@@ -39,6 +39,15 @@ Eigen::MatrixXd gaussian_kernel(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
 
 /// The same from precomputed squared distances (pass an rvalue to reuse its storage).
 Eigen::MatrixXd gaussian_of_squared_distances(Eigen::MatrixXd squared_distances, double width);
+
+/// K(x, x) for one-dimensional samples x (n values) into `gram`: gaussian_kernel(x, x, width)
+/// with each exponential evaluated once for the pairs (i, j) and (j, i), every one by
+/// Eigen's vectorised exp, so that gram is exactly symmetric and costs half the
+/// exponentials (gaussian_kernel's entries may differ in the last bit, where its one pass
+/// meets an unaligned start or a tail). `packed` is scratch of about n(n + 1)/2 values
+/// (its storage reused when it has that size).
+void gaussian_gram_of_values(const Eigen::Ref<const Eigen::VectorXd>& x, double width, Eigen::ArrayXd& packed,
+                             Eigen::MatrixXd& gram);
 
 /// What centring needs from the training Gram matrix K (n × n, symmetric).
 struct KernelCentring {
