@@ -1,10 +1,11 @@
 #include "pi2kcca/exploration.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <vector>
 
 #include "pi2kcca/checks.hpp"
+#include "pi2kcca/symmetric_eigen.hpp"
 
 namespace pi2kcca {
 
@@ -35,15 +36,26 @@ Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const Eigen
         symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
     if (shifted.info() == Eigen::Success) return symmetric;
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric);
-  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  const SymmetricEigen eig(symmetric);
+  const Eigen::VectorXd& lambda = eig.values();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
                                 bounds.absolute_min);
   const double ceiling = std::max(bounds.absolute_max, floor);
-  const Eigen::VectorXd clamped = lambda.cwiseMax(floor).cwiseMin(ceiling);
-  const Eigen::MatrixXd& v = eig.eigenvectors();
-  Eigen::MatrixXd rebuilt = v * clamped.asDiagonal() * v.transpose();
-  return 0.5 * (rebuilt + rebuilt.transpose());
+  std::vector<Eigen::Index> moved;
+  for (Eigen::Index i = 0; i < lambda.size(); ++i)
+    if (lambda[i] < floor || lambda[i] > ceiling) moved.push_back(i);
+  if (moved.empty()) return symmetric;
+  // VΛ'Vᵀ = Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the moved eigenvalues only, whose
+  // eigenvectors alone are formed: fewer products than the whole rebuild.
+  const Eigen::MatrixXd v = eig.vectors(moved);
+  Eigen::MatrixXd scaled(v.rows(), v.cols());
+  for (Eigen::Index j = 0; j < v.cols(); ++j) {
+    const double l = lambda[moved[j]];
+    scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * v.col(j);
+  }
+  Eigen::MatrixXd correction;
+  correction.noalias() = scaled * v.transpose();
+  return symmetric + 0.5 * (correction + correction.transpose());
 }
 
 void standard_normal(std::mt19937_64& rng, Eigen::Ref<Eigen::MatrixXd> z) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 
+#include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/pi2.hpp"
 
@@ -59,8 +60,7 @@ class Run {
         dofs_(movement.n_dofs()),
         basis_(movement.n_basis()),
         exploration_(per_dof(options.sigma, movement.n_dofs()), movement.n_basis()),
-        theta_(movement.weights().transpose()),
-        gg_(grid_.basis_t.colwise().squaredNorm().transpose()) {
+        theta_(movement.weights().transpose()) {
     if (const Guidance g = o_.effective_guidance(); g != Guidance::none) {
       KccaGuidanceOptions k = o_.kcca;
       k.shuffle_reference = k.shuffle_reference || g == Guidance::kcca_shuffled;
@@ -174,14 +174,22 @@ class Run {
       const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
       w.mixture.resize(w.projections.rows(), w.projections.cols());
       // Step by step, each a contiguous column (a rollout's rows of every step would be a
-      // strided block per rollout).
-      for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
-        const double* __restrict noise = w.projections.col(n).data();
-        const double* __restrict mean = theta_mixture.col(n).data();
-        double* __restrict mixture = w.mixture.col(n).data();
-        for (Eigen::Index c = 0; c < w.mixture.rows(); c += dofs_)
-          for (int d = 0; d < dofs_; ++d) mixture[c + d] = noise[c + d] + mean[d];
-      }
+      // strided block per rollout): the step's mean copied out once per rollout, then one
+      // vectorised sum over the channels (the D-periodic index would keep it scalar).
+      const Eigen::Index channels = w.mixture.rows();
+      Eigen::VectorXd mean_per_channel(channels);
+      detail::with_fixed_dofs(dofs_, [&](auto fixed) {
+        const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
+        for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
+          const double* __restrict noise = w.projections.col(n).data();
+          const double* __restrict mean = theta_mixture.col(n).data();
+          double* __restrict mixture = w.mixture.col(n).data();
+          double* __restrict repeated = mean_per_channel.data();
+          for (Eigen::Index c = 0; c < channels; c += dofs)
+            for (Eigen::Index d = 0; d < dofs; ++d) repeated[c + d] = mean[d];
+          for (Eigen::Index c = 0; c < channels; ++c) mixture[c] = noise[c] + repeated[c];
+        }
+      });
     } else {
       sample_per_step(u, r_fresh, log);
     }
@@ -246,13 +254,13 @@ class Run {
         Eigen::MatrixXd& a = w.coefficients[d];
         a.resize(grid_.n_steps(), r_total);
         for (int r = 0; r < r_total; ++r)
-          a.col(r) = w.projections.row(static_cast<Eigen::Index>(r) * dofs_ + d).transpose().cwiseQuotient(gg_);
+          a.col(r) = w.projections.row(static_cast<Eigen::Index>(r) * dofs_ + d).transpose().cwiseQuotient(grid_.basis_norms);
       } else {
         Eigen::MatrixXd& a = w.coefficients[d];
         a.resize(grid_.n_steps(), r_total);
         for (int n = 0; n < grid_.n_steps(); ++n)
           for (int r = 0; r < r_total; ++r)
-            a(n, r) = grid_.basis_t.col(n).dot(w.eps_steps[n].col(r * dofs_ + d)) / gg_[n];
+            a(n, r) = grid_.basis_t.col(n).dot(w.eps_steps[n].col(r * dofs_ + d)) / grid_.basis_norms[n];
       }
     }
   }
@@ -405,7 +413,6 @@ class Run {
   Eigen::MatrixXd mask_;                        // their pattern
   std::vector<Eigen::VectorXd> paths_;          // evolution path per covariance (per DOF, or one)
   Eigen::MatrixXd theta_;  // K × D
-  Eigen::VectorXd gg_;     // gᵀg per step
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
   std::vector<std::string> notes_;  // the movement's notes on one batch

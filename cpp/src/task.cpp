@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
+#include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/robot.hpp"
 
@@ -111,7 +113,8 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
       goal_(goal),
       out_(out) {
   out.terms.setZero(rollouts, n_cost_terms);
-  by_step_.resize(rollouts, grid.n_steps());
+  out.per_step.resize(grid.n_steps(), rollouts);
+  step_costs_.resize(rollouts);
   acceleration_total_.setZero(rollouts);
   limits_total_.setZero(rollouts);
   for (const ViaPoint& via : task.via_points_) via_steps_.emplace_back(task.via_step(via, grid), &via);
@@ -122,29 +125,41 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
 void Task::CostStream::step(int n, const double* position, const double* velocity,
                             const double* acceleration) {
   // Plain loops over the step's channels (channel r·D + d): this runs once per time step
-  // of every rollout, so it allocates nothing and writes contiguously.
-  double* costs = by_step_.col(n).data();
-  for (int r = 0; r < rollouts_; ++r) {
-    const double* acc = acceleration + static_cast<Eigen::Index>(r) * dofs_;
-    double squares = 0.0;
-    for (int d = 0; d < dofs_; ++d) squares += acc[d] * acc[d];
-    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost).
-    costs[r] = acc_gain_ * squares;
-    acceleration_total_[r] += costs[r];
-  }
-  if (limit_gain_ > 0.0) {
+  // of every rollout, so it allocates nothing.
+  double* costs = step_costs_.data();
+  detail::with_fixed_dofs(dofs_, [&](auto fixed) {
+    const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
+    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): each rollout's sum a chain of fused
+    // multiply-adds, four rollouts' chains interleaved so that they overlap.
+    constexpr int group = 4;
+    const auto acceleration_costs = [&](int first, auto count) {
+      double squares[decltype(count)::value] = {};
+      for (Eigen::Index d = 0; d < dofs; ++d)
+        for (int q = 0; q < count.value; ++q) {
+          const double a = acceleration[(first + q) * dofs + d];
+          squares[q] = detail::multiply_add(a, a, squares[q]);
+        }
+      for (int q = 0; q < count.value; ++q) {
+        costs[first + q] = acc_gain_ * squares[q];
+        acceleration_total_[first + q] += costs[first + q];
+      }
+    };
+    int r = 0;
+    for (; r + group <= rollouts_; r += group) acceleration_costs(r, std::integral_constant<int, group>{});
+    for (; r < rollouts_; ++r) acceleration_costs(r, std::integral_constant<int, 1>{});
+    if (limit_gain_ <= 0.0) return;
     for (int r = 0; r < rollouts_; ++r) {
       // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
-      const double* q = position + static_cast<Eigen::Index>(r) * dofs_;
+      const double* q = position + r * dofs;
       double outside = 0.0;
-      for (int d = 0; d < dofs_; ++d) {
+      for (Eigen::Index d = 0; d < dofs; ++d) {
         const double beyond = std::max({q[d] - task_.upper_[d], task_.lower_[d] - q[d], 0.0});
-        outside += beyond * beyond;
+        outside = detail::multiply_add(beyond, beyond, outside);
       }
       costs[r] += limit_gain_ * outside;
       limits_total_[r] += limit_gain_ * outside;
     }
-  }
+  });
   using Channels = Eigen::Map<const Eigen::MatrixXd>;  // D × R: a column per rollout
   const Channels pos(position, dofs_, rollouts_);
   for (; next_via_ < via_steps_.size() && via_steps_[next_via_].first == n; ++next_via_) {
@@ -156,18 +171,20 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
       out_.terms(r, via_term) += c;
     }
   }
-  if (n < last_) return;
-  // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
-  const Channels vel(velocity, dofs_, rollouts_);
-  for (int r = 0; r < rollouts_; ++r) {
-    const double terminal = task_.weights_.goal * (pos.col(r) - goal_).squaredNorm() +
-                            task_.weights_.goal_velocity * vel.col(r).squaredNorm();
-    costs[r] += terminal;
-    out_.terms(r, goal_term) = terminal;
+  if (n == last_) {
+    // Terminal cost φ_N = w_goal·‖y_N − g‖² + w_goal_vel·‖ẏ_N‖², charged at the last step.
+    const Channels vel(velocity, dofs_, rollouts_);
+    for (int r = 0; r < rollouts_; ++r) {
+      const double terminal = task_.weights_.goal * (pos.col(r) - goal_).squaredNorm() +
+                              task_.weights_.goal_velocity * vel.col(r).squaredNorm();
+      costs[r] += terminal;
+      out_.terms(r, goal_term) = terminal;
+    }
+    out_.terms.col(acceleration_term) = acceleration_total_;
+    out_.terms.col(limits_term) = limits_total_;
   }
-  out_.terms.col(acceleration_term) = acceleration_total_;
-  out_.terms.col(limits_term) = limits_total_;
-  out_.per_step = by_step_.transpose();
+  // Row n of the steps × R costs, written as the step ends (no transposed copy at the end).
+  for (int r = 0; r < rollouts_; ++r) out_.per_step(n, r) = costs[r];
 }
 
 }  // namespace pi2kcca

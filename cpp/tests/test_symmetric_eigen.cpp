@@ -1,6 +1,6 @@
-// SymmetricEigen (symmetric_eigen.hpp) and the joint covariance's clamp built on it
-// (clamp_joint_eigenvalues) against Eigen's SelfAdjointEigenSolver and clamp_eigenvalues,
-// an independent implementation: on random matrices, on pi2-coupled's masked blends
+// SymmetricEigen (symmetric_eigen.hpp) and the eigenvalue clamp built on it
+// (clamp_eigenvalues) against Eigen's SelfAdjointEigenSolver and a clamp written here on
+// it, an independent implementation: on random matrices, on pi2-coupled's masked blends
 // (indefinite, with clusters of near-equal eigenvalues around the floor), on exactly
 // repeated eigenvalues, and on the small and degenerate cases.
 #include <gtest/gtest.h>
@@ -114,9 +114,18 @@ TEST(SymmetricEigen, RejectsBadInput) {
   EXPECT_THROW(eig.vectors({-1}), InvalidArgument);
 }
 
-// The same clamp as clamp_eigenvalues (Eigen's solver and a VΛ'Vᵀ rebuild) up to rounding,
-// with the default bounds and with floors and a ceiling that move many eigenvalues.
-TEST(JointClamp, MatchesClampEigenvalues) {
+// VΛ'Vᵀ with Eigen's solver, the clamp written out.
+Eigen::MatrixXd reference_clamp(const Eigen::MatrixXd& a, const EigenvalueBounds& b) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (a + a.transpose()));
+  const Eigen::VectorXd& l = eig.eigenvalues();
+  const double floor = std::max(b.relative_min * std::max(l.maxCoeff(), 0.0), b.absolute_min);
+  const double ceiling = std::max(b.absolute_max, floor);
+  return eig.eigenvectors() * l.cwiseMax(floor).cwiseMin(ceiling).asDiagonal() * eig.eigenvectors().transpose();
+}
+
+// The clamp up to rounding, with the default bounds and with floors and a ceiling that move
+// many eigenvalues, on 1 × 1 to the joint covariance's 60 × 60.
+TEST(EigenvalueClamp, MatchesTheClampOfEigensDecomposition) {
   EigenvalueBounds wide, tight;
   tight.relative_min = 0.05;
   tight.absolute_min = 1e-3;
@@ -124,7 +133,7 @@ TEST(JointClamp, MatchesClampEigenvalues) {
   int moved_cases = 0;
   for (const auto& [what, a] : cases()) {
     for (const EigenvalueBounds& b : {wide, tight}) {
-      const Eigen::MatrixXd ours = clamp_joint_eigenvalues(a, b), reference = clamp_eigenvalues(a, b);
+      const Eigen::MatrixXd ours = clamp_eigenvalues(a, b), reference = reference_clamp(a, b);
       // Rounding relative to the input's scale: both forms carry errors of ε‖Σ‖.
       const double size = std::max(a.cwiseAbs().maxCoeff(), reference.cwiseAbs().maxCoeff());
       EXPECT_LT((ours - reference).cwiseAbs().maxCoeff(), 1e-12 * size) << what;
@@ -136,21 +145,41 @@ TEST(JointClamp, MatchesClampEigenvalues) {
   EXPECT_GT(moved_cases, 20);  // the clamp acted on most cases, so it was tested
 }
 
-// Where no eigenvalue is out of bounds the joint clamp returns the symmetrised input itself,
-// as clamp_eigenvalues does when its Cholesky certificate holds.
-TEST(JointClamp, LeavesAnInBoundsMatrixUnchanged) {
+// Where no eigenvalue is out of bounds the clamp returns the symmetrised input itself,
+// whether the Cholesky certificate proves it (a wide floor) or the decomposition does.
+TEST(EigenvalueClamp, LeavesAnInBoundsMatrixUnchanged) {
   std::mt19937_64 rng(4);
   const Eigen::MatrixXd a = random_normal(60, 80, rng), spd = a * a.transpose() / 80.0;
-  EigenvalueBounds b;
-  b.relative_min = 1e-4;
-  EXPECT_EQ(clamp_joint_eigenvalues(spd, b), 0.5 * (spd + spd.transpose()));
-  EXPECT_EQ(clamp_joint_eigenvalues(spd, b), clamp_eigenvalues(spd, b));
+  const Eigen::MatrixXd sym = 0.5 * (spd + spd.transpose());
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues()[0];
+  EigenvalueBounds certified, decomposed;
+  certified.relative_min = 1e-6;  // below λ_min / trace: the certificate holds
+  decomposed.relative_min = 0.5 * smallest / sym.trace() + 0.5 * smallest / sym.norm();
+  decomposed.absolute_min = 1e-12;
+  EXPECT_EQ(clamp_eigenvalues(spd, certified), sym);
+  EXPECT_EQ(clamp_eigenvalues(spd, decomposed), sym);
 }
 
-TEST(JointClamp, RejectsBadInput) {
+TEST(EigenvalueClamp, RejectsBadInput) {
   const EigenvalueBounds b;
-  EXPECT_THROW(clamp_joint_eigenvalues(Eigen::MatrixXd(2, 3), b), InvalidArgument);
+  EXPECT_THROW(clamp_eigenvalues(Eigen::MatrixXd(2, 3), b), InvalidArgument);
   Eigen::MatrixXd nan = Eigen::MatrixXd::Identity(3, 3);
   nan(1, 2) = std::nan("");
-  EXPECT_THROW(clamp_joint_eigenvalues(nan, b), InvalidArgument);
+  EXPECT_THROW(clamp_eigenvalues(nan, b), InvalidArgument);
+}
+
+// Far from 1 the sums of squares of the reduction and the QR step would leave the double
+// range if the solver did not scale its input.
+TEST(SymmetricEigen, DecomposesAtExtremeScales) {
+  std::mt19937_64 rng(7);
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(10, 10, rng)).householderQ();
+  const Eigen::MatrixXd a = q * Eigen::VectorXd::LinSpaced(10, 1.0, 9.0).asDiagonal() * q.transpose();
+  for (double scale : {1e-200, 1e-20, 1e20, 1e200}) {
+    const SymmetricEigen eig(scale * a);
+    Eigen::VectorXd l = eig.values();
+    const Eigen::MatrixXd v = eig.vectors({0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+    std::sort(l.data(), l.data() + l.size());
+    EXPECT_LT((l / scale - Eigen::VectorXd::LinSpaced(10, 1.0, 9.0)).cwiseAbs().maxCoeff(), 1e-13) << scale;
+    EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(10, 10)).cwiseAbs().maxCoeff(), 1e-13) << scale;
+  }
 }

@@ -19,8 +19,9 @@ struct EigenvalueBounds {
   void validate() const;
 };
 
-/// Σ rebuilt as VΛVᵀ with its eigenvalues clamped to `bounds` (input symmetrised first);
-/// Σ itself when a Cholesky test proves that no eigenvalue is out of bounds.
+/// Σ with its eigenvalues clamped to `bounds` (input symmetrised first): VΛ'Vᵀ, formed as
+/// Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the eigenvalues that move (symmetric_eigen); Σ itself
+/// when none moves, proved without the eigendecomposition where a Cholesky test can.
 Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
 
 /// What the learner and the guidance need of an exploration distribution over the D × K
