@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 
 #include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
@@ -103,7 +102,7 @@ namespace {
 // addition would wait on the store of the one before. The sums are the same either way.
 template <int Dofs>
 void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
-                            const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
+                       const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
   const Eigen::Index dofs = c.rows(), rollouts = probabilities.cols();
   for (Eigen::Index i = 0; i < c.cols(); ++i) {
     const double* __restrict projection = projections.col(i).data();
