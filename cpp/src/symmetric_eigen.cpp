@@ -3,10 +3,10 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "pi2kcca/errors.hpp"
+#include "tridiagonal_eigenvectors.hpp"
 
 namespace pi2kcca {
 namespace {
@@ -96,57 +96,14 @@ void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eig
   }
 }
 
-// V ← V G for the rotation G on columns (k, k+1), c = cos, s = sin as in qr_step.
-void rotate_columns(Eigen::MatrixXd& q, Eigen::Index k, double c, double s) {
-  double* qk = q.col(k).data();
-  double* qk1 = q.col(k + 1).data();
-  for (Eigen::Index i = 0; i < q.rows(); ++i) {
-    const double u = qk[i], t = qk1[i];
-    qk[i] = c * u - s * t;
-    qk1[i] = s * u + c * t;
-  }
-}
-
-// The rotations of one QR step, applied to V during the next step. A step's rotations
-// form a chain (each depends on the one before through a square root and a division);
-// V's columns only need them in order, so applying the previous step's while the next
-// one's chain is computed keeps the CPU busy during the chain's latency (applied at once,
-// the column updates wait for their rotation and stall the chain behind them). Same
-// rotations, same order: the same V, bit for bit.
-struct PendingRotations {
-  std::vector<Eigen::Index> column;
-  std::vector<double> cos, sin;
-  std::size_t next = 0;
-
-  void add(Eigen::Index k, double c, double s) {
-    column.push_back(k);
-    cos.push_back(c);
-    sin.push_back(s);
-  }
-  void apply_one(Eigen::MatrixXd& q) {
-    if (next < column.size()) {
-      rotate_columns(q, column[next], cos[next], sin[next]);
-      ++next;
-    }
-  }
-  void apply_rest(Eigen::MatrixXd& q) {
-    while (next < column.size()) apply_one(q);
-    column.clear();
-    cos.clear();
-    sin.clear();
-    next = 0;
-  }
-};
-
 // One implicit QR step with the Wilkinson shift on the unreduced block [lo, hi] of T
-// (GVL 8.3.2). A rotation G on (k, k+1) with c = x/r, s = −z/r zeroes the bulge z against
-// x (r = √(x² + z²)); T ← Gᵀ T G moves the bulge one row down. The steps form a chain, so
-// T's entries are updated from x², xz, z² and q = 1/r² (c² = x²q, cs = −xzq, s² = z²q)
-// and the next bulge's square from z² too: along the chain one division per rotation,
-// the square root only for V's c and s beside it. The step's rotations go to `current`;
-// `previous` (the step before's) is applied to q meanwhile, then in full.
-void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi, Eigen::MatrixXd& q,
-             PendingRotations& previous, PendingRotations& current) {
+// (GVL 8.3.2), eigenvalues only. A rotation G on (k, k+1) with c = x/r, s = −z/r zeroes the
+// bulge z against x (r = √(x² + z²)); T ← Gᵀ T G moves the bulge one row down. The steps
+// form a chain, so T's entries are updated from x², xz, z² and q = 1/r² (c² = x²q,
+// cs = −xzq, s² = z²q) and the next bulge's square from z² too: along the chain one
+// division per rotation, the square root (for the next bulge and the new off-diagonal
+// entry) beside it.
+void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi) {
   const double half_gap = 0.5 * (d[hi - 1] - d[hi]);
   const double off = e[hi - 1];
   double shift = d[hi];
@@ -171,7 +128,6 @@ void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Ind
     }
     const double x2 = x * x, xz = x * z, r2 = x2 + z2;
     const double inv_r2 = 1.0 / r2, r = std::sqrt(r2), inv_r = r * inv_r2;
-    const double c = x * inv_r, s = -z * inv_r;
     const double dk = d[k], dk1 = d[k + 1], ek = e[k];
     d[k] = inv_r2 * (x2 * dk + 2.0 * xz * ek + z2 * dk1);
     d[k + 1] = inv_r2 * (z2 * dk - 2.0 * xz * ek + x2 * dk1);
@@ -179,16 +135,12 @@ void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Ind
     if (k > lo) e[k - 1] = r * unscale;
     if (k + 1 < hi) {
       const double ek1 = e[k + 1];
-      z = -s * ek1;
+      z = z * inv_r * ek1;
       z2 = (z2 * inv_r2) * (ek1 * ek1);
-      e[k + 1] = c * ek1;
+      e[k + 1] = x * inv_r * ek1;
     }
     x = e[k];
-    current.add(k, c, s);
-    previous.apply_one(q);
   }
-  previous.apply_rest(q);
-  std::swap(previous, current);
 }
 
 }  // namespace
@@ -201,31 +153,32 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
   reduced_ = Eigen::MatrixXd::Zero(aligned_start(n + 3), n);
   reduced_.topRows(n).triangularView<Eigen::Lower>() = symmetric;
   beta_ = Eigen::VectorXd::Zero(n);
-  rotations_.setIdentity(reduced_.rows(), n);
   // Scaled to entries of at most 1, so that no square below over- or underflows.
-  const double scale = reduced_.cwiseAbs().maxCoeff();
-  if (scale == 0.0) {
+  scale_ = reduced_.cwiseAbs().maxCoeff();
+  if (scale_ == 0.0) {
     values_.setZero(n);
     return;
   }
-  reduced_ /= scale;
+  reduced_ /= scale_;
   for (Eigen::Index j = 1; j < n; ++j)
     for (Eigen::Index i = 0; i < j; ++i) reduced_(i, j) = reduced_(j, i);
-  Eigen::VectorXd sub(n);
-  tridiagonalize(reduced_, values_, sub, beta_);
+  off_diagonal_.resize(n);
+  tridiagonalize(reduced_, diagonal_, off_diagonal_, beta_);
+  off_diagonal_.conservativeResize(n - 1);
   // Deflate from the bottom: drop negligible off-diagonal entries, then run QR steps on
-  // the last unreduced block until it is diagonal. The rotations accumulate into Z, the
-  // eigenvectors of T; V = QZ is formed only for the columns asked for (vectors()).
+  // the last unreduced block until it is diagonal. T itself is kept for vectors().
+  tridiagonal_values_ = diagonal_;
+  Eigen::VectorXd sub(n);
+  sub << off_diagonal_, 0.0;
   constexpr double eps = std::numeric_limits<double>::epsilon();
   constexpr double tiny = std::numeric_limits<double>::min();
   Eigen::Index hi = n - 1;
   long steps = 0;
-  PendingRotations previous, current;
   const long max_steps = 30L * n;
+  Eigen::VectorXd& d = tridiagonal_values_;
   while (hi > 0) {
     for (Eigen::Index i = 0; i < hi; ++i)
-      if (std::abs(sub[i]) <= eps * (std::abs(values_[i]) + std::abs(values_[i + 1])) || std::abs(sub[i]) < tiny)
-        sub[i] = 0.0;
+      if (std::abs(sub[i]) <= eps * (std::abs(d[i]) + std::abs(d[i + 1])) || std::abs(sub[i]) < tiny) sub[i] = 0.0;
     while (hi > 0 && sub[hi - 1] == 0.0) --hi;
     if (hi == 0) break;
     if (++steps > max_steps)
@@ -233,20 +186,26 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
                            std::to_string(n) + ")");
     Eigen::Index lo = hi - 1;
     while (lo > 0 && sub[lo - 1] != 0.0) --lo;
-    qr_step(values_, sub, lo, hi, rotations_, previous, current);
+    qr_step(d, sub, lo, hi);
   }
-  previous.apply_rest(rotations_);
-  values_ *= scale;
+  values_ = scale_ * tridiagonal_values_;
 }
 
 Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) const {
-  Eigen::MatrixXd x(rotations_.rows(), static_cast<Eigen::Index>(which.size()));
+  std::vector<double> wanted(which.size());
   for (size_t j = 0; j < which.size(); ++j) {
     if (which[j] < 0 || which[j] >= n_)
       throw InvalidArgument("eigenvector index " + std::to_string(which[j]) + " is not in [0, " +
                             std::to_string(n_) + ")");
-    x.col(static_cast<Eigen::Index>(j)) = rotations_.col(which[j]);
+    if (scale_ != 0.0) wanted[j] = tridiagonal_values_[which[j]];
   }
+  const Eigen::Index k = static_cast<Eigen::Index>(which.size());
+  if (scale_ == 0.0) {  // Σ = 0: the unit vectors
+    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n_, k);
+    for (Eigen::Index j = 0; j < k; ++j) unit(which[j], j) = 1.0;
+    return unit;
+  }
+  Eigen::MatrixXd x = tridiagonal_eigenvectors(diagonal_, off_diagonal_, wanted, reduced_.rows());
   apply_reflectors(reduced_, beta_, x);
   return x.topRows(n_);
 }

@@ -52,6 +52,19 @@ std::vector<Eigen::MatrixXd> masked_blends(bool cross, int updates) {
   return out;
 }
 
+// The columns that `eig` gives for `which`: orthonormal, each with ‖Av − λv‖ ≤ 10⁻¹³‖A‖.
+void expect_eigenvectors(const Eigen::MatrixXd& a, const SymmetricEigen& eig, const std::vector<Eigen::Index>& which,
+                         const std::string& what) {
+  const Eigen::MatrixXd v = eig.vectors(which);
+  const Eigen::Index k = static_cast<Eigen::Index>(which.size());
+  ASSERT_EQ(v.rows(), a.rows()) << what;
+  ASSERT_EQ(v.cols(), k) << what;
+  const double size = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+  EXPECT_LT((v.transpose() * v - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff(), 1e-13) << what;
+  for (Eigen::Index j = 0; j < k; ++j)
+    EXPECT_LT((a * v.col(j) - eig.values()[which[j]] * v.col(j)).norm(), 1e-13 * size) << what << ", column " << j;
+}
+
 std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
   std::mt19937_64 rng(1);
   std::vector<std::pair<std::string, Eigen::MatrixXd>> c;
@@ -68,6 +81,19 @@ std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
   for (int i = 0; i < 30; ++i) graded(i, i) = std::pow(10.0, -12.0 + 0.8 * i);
   const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(30, 30, rng)).householderQ();
   c.emplace_back("graded", q * graded * q.transpose());
+  // Repeated eigenvalues whose tridiagonal form splits into blocks with equal eigenvalues.
+  c.emplace_back("repeated diagonal",
+                 (Eigen::VectorXd(9) << 2, -1, 2, 2, 0, -1, 2, 0, 5).finished().asDiagonal().toDenseMatrix());
+  const Eigen::MatrixXd b = random_normal(6, 6, rng);
+  Eigen::MatrixXd twin = Eigen::MatrixXd::Zero(18, 18);
+  for (int i = 0; i < 3; ++i) twin.block(6 * i, 6 * i, 6, 6) = b + b.transpose();
+  c.emplace_back("three equal blocks", twin);
+  // A cluster of 8 eigenvalues 10⁻¹¹ apart (relative) and another of 5 at 10⁻¹⁴, in a dense basis.
+  Eigen::VectorXd spectrum = Eigen::VectorXd::LinSpaced(40, -3.0, 7.0);
+  for (int i = 0; i < 8; ++i) spectrum[10 + i] = 1.0 + 1e-11 * i;
+  for (int i = 0; i < 5; ++i) spectrum[30 + i] = -2.0 + 1e-14 * i;
+  const Eigen::MatrixXd q40 = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(40, 40, rng)).householderQ();
+  c.emplace_back("clusters", q40 * spectrum.asDiagonal() * q40.transpose());
   const std::vector<Eigen::MatrixXd> coupled = masked_blends(true, 12), block = masked_blends(false, 4);
   for (size_t u = 0; u < coupled.size(); ++u) c.emplace_back("coupled update " + std::to_string(u), coupled[u]);
   for (size_t u = 0; u < block.size(); ++u) c.emplace_back("block update " + std::to_string(u), block[u]);
@@ -89,10 +115,22 @@ TEST(SymmetricEigen, DecomposesLikeEigensSolver) {
     std::sort(sorted.data(), sorted.data() + n);
     const Eigen::VectorXd reference = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues();
     EXPECT_LT((sorted - reference).cwiseAbs().maxCoeff(), 1e-13 * size) << what;
-    // A subset of V, in any order, is those columns of V, bit for bit.
-    const Eigen::MatrixXd some = eig.vectors({n - 1, 0});
-    EXPECT_EQ(some.col(0), v.col(n - 1)) << what;
-    EXPECT_EQ(some.col(1), v.col(0)) << what;
+    // Any subset, in any order: orthonormal eigenvectors of the eigenvalues asked for.
+    std::vector<Eigen::Index> some;
+    for (Eigen::Index i = n - 1; i >= 0; i -= 3) some.push_back(i);
+    expect_eigenvectors(a, eig, some, what);
+  }
+}
+
+// Eigenvectors of the lowest third of the eigenvalues (the clamp's kind of request), where
+// equal and clustered eigenvalues are asked for together and apart from their neighbours.
+TEST(SymmetricEigen, GivesEigenvectorsOfEqualAndClusteredEigenvalues) {
+  for (const auto& [what, a] : cases()) {
+    const SymmetricEigen eig(a);
+    std::vector<Eigen::Index> order = all_indices(a.rows());
+    std::sort(order.begin(), order.end(), [&](Eigen::Index p, Eigen::Index q) { return eig.values()[p] < eig.values()[q]; });
+    for (Eigen::Index m : {std::max<Eigen::Index>(a.rows() / 3, 1), a.rows() / 2 + 1})
+      expect_eigenvectors(a, eig, std::vector<Eigen::Index>(order.begin(), order.begin() + m), what);
   }
 }
 
@@ -143,6 +181,22 @@ TEST(EigenvalueClamp, MatchesTheClampOfEigensDecomposition) {
     }
   }
   EXPECT_GT(moved_cases, 20);  // the clamp acted on most cases, so it was tested
+}
+
+// A floor inside a cluster of eigenvalues 10⁻¹⁰ apart: four below it move, four above stay.
+TEST(EigenvalueClamp, SplitsAClusterAtTheFloor) {
+  std::mt19937_64 rng(8);
+  Eigen::VectorXd spectrum = Eigen::VectorXd::LinSpaced(30, -4.0, 10.0);
+  for (int i = 0; i < 9; ++i) spectrum[12 + i] = 1.0 + 1e-10 * (i - 4);
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(30, 30, rng)).householderQ();
+  const Eigen::MatrixXd a = q * spectrum.asDiagonal() * q.transpose();
+  EigenvalueBounds b;
+  b.relative_min = 0.1;  // floor 0.1 · 10 = 1
+  const Eigen::MatrixXd ours = clamp_eigenvalues(a, b), reference = reference_clamp(a, b);
+  EXPECT_LT((ours - reference).cwiseAbs().maxCoeff(), 1e-12 * 10.0);
+  const Eigen::VectorXd clamped = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ours).eigenvalues();
+  EXPECT_NEAR(clamped[0], 1.0, 1e-12);
+  EXPECT_NEAR(clamped[29], 10.0, 1e-12);
 }
 
 // Where no eigenvalue is out of bounds the clamp returns the symmetrised input itself,
