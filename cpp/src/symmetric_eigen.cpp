@@ -96,51 +96,98 @@ void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eig
   }
 }
 
-// One implicit QR step with the Wilkinson shift on the unreduced block [lo, hi] of T
-// (GVL 8.3.2), eigenvalues only. A rotation G on (k, k+1) with c = x/r, s = −z/r zeroes the
-// bulge z against x (r = √(x² + z²)); T ← Gᵀ T G moves the bulge one row down. The steps
-// form a chain, so T's entries are updated from x², xz, z² and q = 1/r² (c² = x²q,
-// cs = −xzq, s² = z²q) and the next bulge's square from z² too: along the chain one
-// division per rotation, the square root (for the next bulge and the new off-diagonal
-// entry) beside it.
-void qr_step(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi) {
+// A QR step's bulge being chased down the unreduced block [lo, hi] of T (GVL 8.3.2,
+// eigenvalues only): the next rotation, on (k, k+1), turns the bulge z against x. It also
+// carries d[k] and e[k], which the rotation before wrote, so that its chain of dependent
+// operations never waits for a store to be read back.
+struct Bulge {
+  Eigen::Index k;
+  double x, z, z2, dk, ek;
+};
+
+Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Index lo, double shift) {
+  return {lo, d[lo] - shift, e[lo], e[lo] * e[lo], d[lo], e[lo]};
+}
+
+// One rotation G on (k, k+1) with c = x/r, s = −z/r (r = √(x² + z²)): T ← Gᵀ T G moves the
+// bulge one row down. The rotations form a chain, so T's entries are updated from x², xz,
+// z² and q = 1/r² (c² = x²q, cs = −xzq, s² = z²q) and the next bulge's square from z²
+// too: along the chain one division per rotation, the square root (for the next bulge and
+// the new off-diagonal entry) beside it. False once the step is done. Inlined, so that two
+// steps' chains interleave in qr_steps.
+[[gnu::always_inline]] inline bool chase(double* __restrict d, double* __restrict e, Eigen::Index lo, Eigen::Index hi,
+                                         Bulge& b) {
+  const Eigen::Index k = b.k;
+  if (k >= hi || b.z == 0.0) return false;
+  double x = b.x, z = b.z, z2 = b.z2;
+  // x, z scaled by a power of two where their squares would underflow (c, s, c², cs and
+  // s² do not change; r does, hence `unscale`).
+  double unscale = 1.0;
+  if (std::abs(x) + std::abs(z) < 1e-140) {
+    x *= 0x1p500;
+    z *= 0x1p500;
+    z2 = z * z;
+    unscale = 0x1p-500;
+  }
+  const double x2 = x * x, xz = x * z, r2 = x2 + z2;
+  const double inv_r2 = 1.0 / r2, r = std::sqrt(r2), inv_r = r * inv_r2;
+  const double dk = b.dk, dk1 = d[k + 1], ek = b.ek;
+  const double new_dk1 = inv_r2 * (z2 * dk - 2.0 * xz * ek + x2 * dk1);
+  const double new_ek = inv_r2 * ((x2 - z2) * ek - xz * (dk - dk1));
+  d[k] = inv_r2 * (x2 * dk + 2.0 * xz * ek + z2 * dk1);
+  d[k + 1] = new_dk1;
+  e[k] = new_ek;
+  if (k > lo) e[k - 1] = r * unscale;
+  if (k + 1 < hi) {
+    const double ek1 = e[k + 1];
+    b.z = z * inv_r * ek1;
+    b.z2 = (z2 * inv_r2) * (ek1 * ek1);
+    b.ek = x * inv_r * ek1;
+    e[k + 1] = b.ek;
+  }
+  b.x = new_ek;
+  b.dk = new_dk1;
+  b.k = k + 1;
+  return true;
+}
+
+// Implicit QR steps on the unreduced block [lo, hi]; returns how many. One step has the
+// Wilkinson shift (the eigenvalue of T's trailing 2 × 2 nearer d[hi]). On blocks of four
+// or more rows, a second step with the 2 × 2's other eigenvalue follows three rows behind
+// the first: the two chains of dependent divisions are independent there (each rotation
+// touches rows k − 1 … k + 2 only, and the second step finds the rows it turns final), so
+// they run side by side, at about the time of one. Both eigenvalues of the 2 × 2 deflate
+// the block's last two rows together, as a Francis double step does.
+int qr_steps(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi) {
   const double half_gap = 0.5 * (d[hi - 1] - d[hi]);
   const double off = e[hi - 1];
-  double shift = d[hi];
+  double near = d[hi], far = d[hi - 1];
   if (half_gap == 0.0) {
-    shift -= std::abs(off);
+    near -= std::abs(off);
+    far += std::abs(off);
   } else {
     const double root = std::hypot(half_gap, off);
     const double denominator = half_gap + (half_gap > 0.0 ? root : -root);
     // off² / denominator without underflowing off².
-    shift -= off * (off / denominator);
+    const double pull = off * (off / denominator);
+    near -= pull;
+    far += pull;
   }
-  double x = d[lo] - shift, z = e[lo], z2 = z * z;
-  for (Eigen::Index k = lo; k < hi && z != 0.0; ++k) {
-    // x, z scaled by a power of two where their squares would underflow (c, s, c², cs
-    // and s² do not change; r does, hence `unscale`).
-    double unscale = 1.0;
-    if (std::abs(x) + std::abs(z) < 1e-140) {
-      x *= 0x1p500;
-      z *= 0x1p500;
-      z2 = z * z;
-      unscale = 0x1p-500;
+  double* dp = d.data();
+  double* ep = e.data();
+  Bulge first = start_step(d, e, lo, near);
+  if (hi - lo < 3) {
+    while (chase(dp, ep, lo, hi, first)) {
     }
-    const double x2 = x * x, xz = x * z, r2 = x2 + z2;
-    const double inv_r2 = 1.0 / r2, r = std::sqrt(r2), inv_r = r * inv_r2;
-    const double dk = d[k], dk1 = d[k + 1], ek = e[k];
-    d[k] = inv_r2 * (x2 * dk + 2.0 * xz * ek + z2 * dk1);
-    d[k + 1] = inv_r2 * (z2 * dk - 2.0 * xz * ek + x2 * dk1);
-    e[k] = inv_r2 * ((x2 - z2) * ek - xz * (dk - dk1));
-    if (k > lo) e[k - 1] = r * unscale;
-    if (k + 1 < hi) {
-      const double ek1 = e[k + 1];
-      z = z * inv_r * ek1;
-      z2 = (z2 * inv_r2) * (ek1 * ek1);
-      e[k + 1] = x * inv_r * ek1;
-    }
-    x = e[k];
+    return 1;
   }
+  for (int i = 0; i < 3; ++i) chase(dp, ep, lo, hi, first);
+  Bulge second = start_step(d, e, lo, far);
+  for (bool busy = true; busy;) {
+    const bool ahead = chase(dp, ep, lo, hi, first);
+    busy = chase(dp, ep, lo, hi, second) || ahead;
+  }
+  return 2;
 }
 
 }  // namespace
@@ -181,12 +228,12 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
       if (std::abs(sub[i]) <= eps * (std::abs(d[i]) + std::abs(d[i + 1])) || std::abs(sub[i]) < tiny) sub[i] = 0.0;
     while (hi > 0 && sub[hi - 1] == 0.0) --hi;
     if (hi == 0) break;
-    if (++steps > max_steps)
+    if (steps > max_steps)
       throw NumericalError("symmetric eigendecomposition did not converge (" + std::to_string(n) + " x " +
                            std::to_string(n) + ")");
     Eigen::Index lo = hi - 1;
     while (lo > 0 && sub[lo - 1] != 0.0) --lo;
-    qr_step(d, sub, lo, hi);
+    steps += qr_steps(d, sub, lo, hi);
   }
   values_ = scale_ * tridiagonal_values_;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "pi2kcca/errors.hpp"
 
@@ -101,15 +102,16 @@ double start_entry(std::uint64_t index) {
 }
 
 // Each column of z (unit vectors) made orthogonal to the columns before it in its group
-// (modified Gram–Schmidt, repeated once where it cancelled more than half of the column)
-// and normalised.
+// and normalised: modified Gram–Schmidt, repeated once where it cancelled more than 1 % of
+// the column (vectors of one eigenspace, which start as independent random vectors of it;
+// the columns of well-separated eigenvalues lose only about ε‖T‖/gap and pass once).
 void orthonormalize(Eigen::MatrixXd& z, Eigen::Index first, Eigen::Index end) {
   for (Eigen::Index j = first + 1; j < end; ++j) {
     for (int pass = 0; pass < 2; ++pass) {
       for (Eigen::Index i = first; i < j; ++i) z.col(j) -= z.col(i).dot(z.col(j)) * z.col(i);
       const double norm = z.col(j).norm();
       z.col(j) /= norm;
-      if (norm > 0.5) break;
+      if (norm > 0.99) break;
     }
   }
 }
@@ -135,16 +137,27 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
   constexpr double eps = std::numeric_limits<double>::epsilon();
   const ShiftedFactors f = factor(diagonal, off_diagonal, shifts, eps * norm);
 
-  Eigen::MatrixXd x(k, n);
+  // Eigenvectors of eigenvalues closer than 10⁻³‖T‖ lose orthogonality of about ε‖T‖/gap
+  // to each other: within such runs of neighbours they are orthogonalised after every
+  // solve (as LAPACK's dstein does), so that the solve after it removes what the
+  // orthogonalisation amplified of the other eigenvectors' components.
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> groups;
+  for (Eigen::Index first = 0, j = 1; j <= k; ++j)
+    if (j == k || shifts[j] - shifts[j - 1] > 1e-3 * norm) {
+      if (j - first > 1) groups.emplace_back(first, j);
+      first = j;
+    }
+  Eigen::MatrixXd x(k, n), z(n, k);
   for (Eigen::Index j = 0; j < k; ++j)
     for (Eigen::Index i = 0; i < n; ++i) x(j, i) = start_entry(static_cast<std::uint64_t>(j * n + i));
-  // From a start x of ∞-norm 1, the iterate y = (T − μI)⁻¹x has residual
-  // ‖(T − μI) y/‖y‖‖ ≤ ‖x‖₂/‖y‖₂ ≤ √n/‖y‖∞: converged once ‖y‖∞ ≥ √n/(64·n·ε·‖T‖). Two
-  // more solves after that refine the direction to the accuracy of μ (as LAPACK's dstein).
+  // From a start x of ∞-norm at most 1 and 2-norm at most √n, the iterate y = (T − μI)⁻¹x
+  // has residual ‖(T − μI) y/‖y‖‖ ≤ ‖x‖₂/‖y‖₂ ≤ √n/‖y‖∞: converged once
+  // ‖y‖∞ ≥ √n/(64·n·ε·‖T‖). Two more solves after that refine the direction to the
+  // accuracy of μ (as dstein).
   const double needed = std::sqrt(static_cast<double>(n)) / (64.0 * static_cast<double>(n) * eps * norm);
   constexpr int max_solves = 8;
   int after_convergence = 0;
-  for (int solves = 0; after_convergence < 3; ++solves) {
+  for (int solves = 0; after_convergence < 2; ++solves) {
     if (solves == max_solves)
       throw NumericalError("inverse iteration for " + std::to_string(k) + " eigenvectors of a " +
                            std::to_string(n) + " x " + std::to_string(n) + " tridiagonal did not converge");
@@ -154,17 +167,15 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
       throw NumericalError("inverse iteration overflowed (" + std::to_string(n) + " x " + std::to_string(n) + ")");
     if (after_convergence > 0 || growth.minCoeff() >= needed) ++after_convergence;
     x = growth.cwiseInverse().asDiagonal() * x;
-  }
-  Eigen::MatrixXd z = x.transpose();
-  z.colwise().normalize();
-  // Eigenvectors of eigenvalues closer than 10⁻³‖T‖ lose orthogonality of about ε‖T‖/gap
-  // to each other; within such runs of neighbours they are orthogonalised.
-  Eigen::Index group = 0;
-  for (Eigen::Index j = 1; j <= k; ++j)
-    if (j == k || shifts[j] - shifts[j - 1] > 1e-3 * norm) {
-      orthonormalize(z, group, j);
-      group = j;
+    if (!groups.empty()) {
+      z = x.transpose();
+      z.colwise().normalize();
+      for (const auto& [first, end] : groups) orthonormalize(z, first, end);
+      x = z.transpose();
     }
+  }
+  z = x.transpose();
+  z.colwise().normalize();
   for (Eigen::Index j = 0; j < k; ++j) out.col(order[j]).head(n) = z.col(j);
   return out;
 }
