@@ -39,7 +39,9 @@ Eigen::MatrixXd coupled_covariance_step(const Eigen::MatrixXd& covariance, const
   require_shape(estimate, covariance.rows(), covariance.cols(), "covariance estimate");
   require_shape(mask, covariance.rows(), covariance.cols(), "coupling mask");
   const Eigen::MatrixXd blended = blend_covariance(covariance, estimate, eta, path_options, path);
-  return clamp_eigenvalues(mask.cwiseProduct(blended), bounds);
+  // The masked blend is seldom positive definite (on the UR5 never: the clamp binds at
+  // every update), so clamp_eigenvalues' Cholesky test would only cost.
+  return clamp_eigenvalues_by_decomposition(mask.cwiseProduct(blended), bounds);
 }
 
 CoupledExploration::CoupledExploration(const Eigen::VectorXd& sigma, int n_basis)

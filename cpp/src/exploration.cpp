@@ -18,24 +18,19 @@ void EigenvalueBounds::validate() const {
     throw InvalidArgument("cma.max_eigenvalue must be > cma.min_eigenvalue");
 }
 
-Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
+namespace {
+
+// The covariance checked and symmetrised, as both clamps take it.
+Eigen::MatrixXd symmetrised(const Eigen::MatrixXd& covariance) {
   if (covariance.rows() == 0 || covariance.rows() != covariance.cols())
     throw InvalidArgument("covariance must be a non-empty square matrix, got (" +
                           std::to_string(covariance.rows()) + ", " +
                           std::to_string(covariance.cols()) + ")");
   require_finite(covariance, "covariance");
-  const Eigen::MatrixXd symmetric = 0.5 * (covariance + covariance.transpose());
-  // Often no eigenvalue is out of bounds and Σ is returned as it is, proved without the
-  // eigendecomposition (the costly part): if Σ − f·I has a Cholesky factor with
-  // f = max(relative_min·trace, absolute_min), every λ > f > 0, so λ_max ≤ trace, the floor
-  // max(relative_min·λ_max, absolute_min) ≤ f < λ_min, and trace ≤ absolute_max bounds λ_max.
-  const double trace = symmetric.trace();
-  if (trace <= bounds.absolute_max) {
-    const double sure_floor = std::max(bounds.relative_min * trace, bounds.absolute_min);
-    const Eigen::LLT<Eigen::MatrixXd> shifted(
-        symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
-    if (shifted.info() == Eigen::Success) return symmetric;
-  }
+  return 0.5 * (covariance + covariance.transpose());
+}
+
+Eigen::MatrixXd clamp_symmetric(const Eigen::MatrixXd& symmetric, const EigenvalueBounds& bounds) {
   const SymmetricEigen eig(symmetric);
   const Eigen::VectorXd& lambda = eig.values();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
@@ -56,6 +51,28 @@ Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const Eigen
   Eigen::MatrixXd correction;
   correction.noalias() = scaled * v.transpose();
   return symmetric + 0.5 * (correction + correction.transpose());
+}
+
+}  // namespace
+
+Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
+  const Eigen::MatrixXd symmetric = symmetrised(covariance);
+  // Often no eigenvalue is out of bounds and Σ is returned as it is, proved without the
+  // eigendecomposition (the costly part): if Σ − f·I has a Cholesky factor with
+  // f = max(relative_min·trace, absolute_min), every λ > f > 0, so λ_max ≤ trace, the floor
+  // max(relative_min·λ_max, absolute_min) ≤ f < λ_min, and trace ≤ absolute_max bounds λ_max.
+  const double trace = symmetric.trace();
+  if (trace <= bounds.absolute_max) {
+    const double sure_floor = std::max(bounds.relative_min * trace, bounds.absolute_min);
+    const Eigen::LLT<Eigen::MatrixXd> shifted(
+        symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
+    if (shifted.info() == Eigen::Success) return symmetric;
+  }
+  return clamp_symmetric(symmetric, bounds);
+}
+
+Eigen::MatrixXd clamp_eigenvalues_by_decomposition(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
+  return clamp_symmetric(symmetrised(covariance), bounds);
 }
 
 void standard_normal(std::mt19937_64& rng, Eigen::Ref<Eigen::MatrixXd> z) {

@@ -31,7 +31,8 @@ double guarded(double pivot, double tiny) { return std::abs(pivot) < tiny ? std:
 ShiftedFactors factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const Eigen::VectorXd& shifts, double tiny) {
   const Eigen::Index n = d.size(), k = shifts.size();
   ShiftedFactors f;
-  for (Eigen::MatrixXd* m : {&f.inverse_pivot, &f.upper1, &f.upper2, &f.multiplier, &f.swapped}) m->setZero(k, n);
+  // Column n − 1 of all but inverse_pivot is never read.
+  for (Eigen::MatrixXd* m : {&f.inverse_pivot, &f.upper1, &f.upper2, &f.multiplier, &f.swapped}) m->resize(k, n);
   // The row being eliminated: its diagonal entry a and the one right of it, c.
   Eigen::VectorXd a = d[0] - shifts.array(), c = Eigen::VectorXd::Constant(k, n > 1 ? e[0] : 0.0);
   double* __restrict ap = a.data();
@@ -91,14 +92,23 @@ void solve(const ShiftedFactors& f, Eigen::MatrixXd& x) {
   }
 }
 
-// A fixed pseudo-random start in [−1, 1) (splitmix64): different for every shift, so that
-// equal eigenvalues of a split T get independent vectors of their eigenspace.
-double start_entry(std::uint64_t index) {
-  std::uint64_t z = (index + 1) * 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1p-52 - 1.0;
+// Fixed pseudo-random starts in [−1, 1) (splitmix64), entry i of shift j at j·n + i of a
+// table computed once: different for every shift, so that equal eigenvalues of a split T
+// get independent vectors of their eigenspace. The table's length is prime, so two shifts'
+// starts coincide only for shifts 4099 apart.
+double start_entry(Eigen::Index index) {
+  static const std::vector<double> table = [] {
+    std::vector<double> t(4099);
+    for (std::uint64_t i = 0; i < t.size(); ++i) {
+      std::uint64_t z = (i + 1) * 0x9e3779b97f4a7c15ULL;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      z ^= z >> 31;
+      t[i] = static_cast<double>(z >> 11) * 0x1p-52 - 1.0;
+    }
+    return t;
+  }();
+  return table[static_cast<std::size_t>(index) % table.size()];
 }
 
 // Each column of z (unit vectors) made orthogonal to the columns before it in its group
@@ -149,7 +159,7 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
     }
   Eigen::MatrixXd x(k, n), z(n, k);
   for (Eigen::Index j = 0; j < k; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) x(j, i) = start_entry(static_cast<std::uint64_t>(j * n + i));
+    for (Eigen::Index i = 0; i < n; ++i) x(j, i) = start_entry(j * n + i);
   // From a start x of ∞-norm at most 1 and 2-norm at most √n, the iterate y = (T − μI)⁻¹x
   // has residual ‖(T − μI) y/‖y‖‖ ≤ ‖x‖₂/‖y‖₂ ≤ √n/‖y‖∞: converged once
   // ‖y‖∞ ≥ √n/(64·n·ε·‖T‖). Two more solves after that refine the direction to the

@@ -176,6 +176,7 @@ TEST(EigenvalueClamp, MatchesTheClampOfEigensDecomposition) {
       const double size = std::max(a.cwiseAbs().maxCoeff(), reference.cwiseAbs().maxCoeff());
       EXPECT_LT((ours - reference).cwiseAbs().maxCoeff(), 1e-12 * size) << what;
       EXPECT_EQ(ours, ours.transpose()) << what;
+      EXPECT_EQ(clamp_eigenvalues_by_decomposition(a, b), ours) << what;
       const Eigen::MatrixXd sym = 0.5 * (a + a.transpose());
       if (ours != sym) ++moved_cases;
     }
@@ -212,11 +213,14 @@ TEST(EigenvalueClamp, LeavesAnInBoundsMatrixUnchanged) {
   decomposed.absolute_min = 1e-12;
   EXPECT_EQ(clamp_eigenvalues(spd, certified), sym);
   EXPECT_EQ(clamp_eigenvalues(spd, decomposed), sym);
+  // Without the certificate, the decomposition proves the same and returns the same.
+  EXPECT_EQ(clamp_eigenvalues_by_decomposition(spd, certified), sym);
 }
 
 TEST(EigenvalueClamp, RejectsBadInput) {
   const EigenvalueBounds b;
   EXPECT_THROW(clamp_eigenvalues(Eigen::MatrixXd(2, 3), b), InvalidArgument);
+  EXPECT_THROW(clamp_eigenvalues_by_decomposition(Eigen::MatrixXd(2, 3), b), InvalidArgument);
   Eigen::MatrixXd nan = Eigen::MatrixXd::Identity(3, 3);
   nan(1, 2) = std::nan("");
   EXPECT_THROW(clamp_eigenvalues(nan, b), InvalidArgument);
