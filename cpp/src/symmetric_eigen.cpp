@@ -1,8 +1,10 @@
 #include "pi2kcca/symmetric_eigen.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pi2kcca/errors.hpp"
@@ -21,66 +23,167 @@ Eigen::Map<const Eigen::VectorXd> column(const double* data, Eigen::Index m) { r
 // the arithmetic.
 Eigen::Index aligned_start(Eigen::Index first) { return first & ~Eigen::Index(3); }
 
-// Σ_i a_i b_i over a length divisible by 4, in four partial sums (one vector register).
-double dot4(const double* __restrict a, const double* __restrict b, Eigen::Index length) {
-  double s[4] = {0.0, 0.0, 0.0, 0.0};
-  for (Eigen::Index i = 0; i < length; i += 4)
-    for (int l = 0; l < 4; ++l) s[l] += a[i + l] * b[i + l];
-  return (s[0] + s[1]) + (s[2] + s[3]);
+// Step k's Householder reflector H = I − β v vᵀ, which maps A(k+1:, k) onto α e₁
+// (sub[k] = α): v is kept in A(k+1:, k) and copied into `v` (zero from aligned_start(k + 1)
+// to row k). Returns β, 0 for a zero column (H = I, v = 0).
+double reflector(Eigen::MatrixXd& a, Eigen::Index k, Eigen::VectorXd& sub, double* __restrict v) {
+  const Eigen::Index n = a.cols(), m = n - k - 1;
+  double* x = a.col(k).data() + k + 1;
+  for (Eigen::Index i = aligned_start(k + 1); i <= k; ++i) v[i] = 0.0;
+  const double norm = std::sqrt(column(x, m).squaredNorm());
+  if (norm == 0.0) {
+    sub[k] = 0.0;
+    for (Eigen::Index i = k + 1; i < n; ++i) v[i] = 0.0;
+    return 0.0;
+  }
+  const double alpha = x[0] > 0.0 ? -norm : norm;
+  // vᵀv = 2‖x‖(‖x‖ + |x₀|) for v = x − α e₁.
+  const double b = 1.0 / (norm * (norm + std::abs(x[0])));
+  x[0] -= alpha;
+  sub[k] = alpha;
+  for (Eigen::Index i = k + 1; i < n; ++i) v[i] = a(i, k);
+  return b;
+}
+
+// Four doubles in one vector register (GCC's and Clang's vector extension; the compiler
+// picks the instructions), loaded and stored unaligned.
+using Packet = double __attribute__((vector_size(32)));
+Packet load(const double* p) {
+  Packet x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+void store(double* p, Packet x) { std::memcpy(p, &x, sizeof x); }
+
+// Rows [i0, i0 + 4P) of columns [first, end): A ← A − v wᵀ − w vᵀ (this step's update), and
+// of the updated entries p = Σ_j A(:, j) s_j (s = β v of the next step), with those rows
+// of v, w and p in registers: each entry is loaded and stored once for both (two sums of
+// alternate columns, so that the additions into p do not wait on each other).
+template <int P>
+void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index i0, Eigen::Index first, Eigen::Index end,
+                         const double* __restrict v, const double* __restrict w, const double* __restrict s,
+                         double* __restrict p) {
+  Packet vr[P], wr[P], sum0[P], sum1[P];
+  for (int q = 0; q < P; ++q) {
+    vr[q] = load(v + i0 + 4 * q);
+    wr[q] = load(w + i0 + 4 * q);
+    sum0[q] = sum1[q] = Packet{};
+  }
+  Eigen::Index j = first;
+  for (; j + 1 < end; j += 2) {
+    double* c0 = a.col(j).data() + i0;
+    double* c1 = a.col(j + 1).data() + i0;
+    const double w0 = w[j], v0 = v[j], s0 = s[j], w1 = w[j + 1], v1 = v[j + 1], s1 = s[j + 1];
+    for (int q = 0; q < P; ++q) {
+      const Packet x0 = load(c0 + 4 * q) - (w0 * vr[q] + v0 * wr[q]);
+      const Packet x1 = load(c1 + 4 * q) - (w1 * vr[q] + v1 * wr[q]);
+      store(c0 + 4 * q, x0);
+      store(c1 + 4 * q, x1);
+      sum0[q] += x0 * s0;
+      sum1[q] += x1 * s1;
+    }
+  }
+  if (j < end) {
+    double* c0 = a.col(j).data() + i0;
+    const double w0 = w[j], v0 = v[j], s0 = s[j];
+    for (int q = 0; q < P; ++q) {
+      const Packet x0 = load(c0 + 4 * q) - (w0 * vr[q] + v0 * wr[q]);
+      store(c0 + 4 * q, x0);
+      sum0[q] += x0 * s0;
+    }
+  }
+  for (int q = 0; q < P; ++q) store(p + i0 + 4 * q, sum0[q] + sum1[q]);
+}
+
+// update_and_multiply over rows [start, rows) (a multiple of 4 long) in blocks of 8.
+void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index start, Eigen::Index first, Eigen::Index end,
+                         const double* v, const double* w, const double* s, double* p) {
+  Eigen::Index i0 = start;
+  for (; i0 + 8 <= a.rows(); i0 += 8) update_and_multiply<2>(a, i0, first, end, v, w, s, p);
+  if (i0 < a.rows()) update_and_multiply<1>(a, i0, first, end, v, w, s, p);
 }
 
 // Householder reduction A = Q T Qᵀ (GVL 8.3.1). Step k reflects A(k+1:, k) onto α e₁ with
 // H = I − β v vᵀ and updates the trailing block as A ← A − v wᵀ − w vᵀ with p = β A v,
 // w = p − (β pᵀv / 2) v, on both triangles (the rows added above the block are entries
-// above the diagonal that no later step reads). v is kept in A(k+1:, k), β in `beta`.
+// above the diagonal that no later step reads). v is kept in A(k+1:, k), β in `beta`. The
+// update of step k and the product p of step k + 1 are one pass over the trailing columns:
+// column k + 1 is updated first and gives step k + 1's reflector, the others are updated
+// and multiplied by it while in registers.
 void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
   const Eigen::Index n = a.cols(), rows = a.rows();
-  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows), p(rows), w = Eigen::VectorXd::Zero(rows);
+  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows), next_buf = Eigen::VectorXd::Zero(rows);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(rows), s = Eigen::VectorXd::Zero(rows), p = Eigen::VectorXd::Zero(rows);
+  double* v = vbuf.data();
+  double* next = next_buf.data();
+  if (n < 3) {
+    diag = a.diagonal();
+    if (n == 2) sub[0] = a(1, 0);
+    return;
+  }
+  // Step 0's product alone (v = w = 0: the update changes nothing).
+  double b = reflector(a, 0, sub, next);
+  for (Eigen::Index j = 1; j < n; ++j) s[j] = b * next[j];
+  update_and_multiply(a, 0, 1, n, v, w.data(), s.data(), p.data());
   for (Eigen::Index k = 0; k + 2 < n; ++k) {
-    const Eigen::Index m = n - k - 1, start = aligned_start(k + 1);
-    double* v = a.col(k).data() + k + 1;
-    const double norm = std::sqrt(column(v, m).squaredNorm());
-    if (norm == 0.0) {
-      beta[k] = 0.0;
-      sub[k] = 0.0;
-      continue;
-    }
-    const double alpha = v[0] > 0.0 ? -norm : norm;
-    // vᵀv = 2‖x‖(‖x‖ + |x₀|) for v = x − α e₁.
-    const double b = 1.0 / (norm * (norm + std::abs(v[0])));
+    std::swap(v, next);
     beta[k] = b;
-    v[0] -= alpha;
-    sub[k] = alpha;
-    double* __restrict vp = vbuf.data();
-    double* __restrict pp = p.data();
+    const Eigen::Index start = aligned_start(k + 1);
     double* __restrict wp = w.data();
-    for (Eigen::Index i = start; i <= k; ++i) vp[i] = wp[i] = 0.0;
-    for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
-    // p = β A v, column by column.
-    for (Eigen::Index i = start; i < rows; ++i) pp[i] = 0.0;
-    for (Eigen::Index j = k + 1; j < n; ++j) {
-      const double* __restrict col = a.col(j).data();
-      const double vj = b * vp[j];
-      for (Eigen::Index i = start; i < rows; i += 4)
-        for (int l = 0; l < 4; ++l) pp[i + l] += col[i + l] * vj;
+    const double* __restrict pp = p.data();
+    for (Eigen::Index i = start; i <= k; ++i) wp[i] = 0.0;
+    const double half = 0.5 * b * column(pp + k + 1, n - k - 1).dot(column(v + k + 1, n - k - 1));
+    for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * v[i];
+    // Column k + 1 first: it gives the next step's reflector.
+    double* __restrict col = a.col(k + 1).data();
+    const double wj = wp[k + 1], vj = v[k + 1];
+    for (Eigen::Index i = start; i < rows; i += 4)
+      for (int l = 0; l < 4; ++l) col[i + l] -= wj * v[i + l] + vj * wp[i + l];
+    if (k + 3 < n) {
+      b = reflector(a, k + 1, sub, next);
+      for (Eigen::Index j = k + 2; j < n; ++j) s[j] = b * next[j];
+    } else {
+      for (Eigen::Index j = k + 2; j < n; ++j) s[j] = 0.0;
     }
-    const double half = 0.5 * b * column(pp + k + 1, m).dot(column(v, m));
-    for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * vp[i];
-    for (Eigen::Index j = k + 1; j < n; ++j) {
-      double* __restrict col = a.col(j).data();
-      const double wj = wp[j], vj = vp[j];
-      for (Eigen::Index i = start; i < rows; i += 4)
-        for (int l = 0; l < 4; ++l) col[i + l] -= wj * vp[i + l] + vj * wp[i + l];
-    }
+    update_and_multiply(a, start, k + 2, n, v, wp, s.data(), p.data());
   }
   diag = a.diagonal();
-  if (n >= 2) sub[n - 2] = a(n - 1, n - 2);
+  sub[n - 2] = a(n - 1, n - 2);
 }
 
-// X ← Q X = H₀ H₁ … H_{n−3} X (the last reflector first), column by column: each column
-// gets −β (vᵀx) v from each reflector. X has the padded rows, zero.
+double horizontal_sum(Packet x) { return (x[0] + x[1]) + (x[2] + x[3]); }
+
+// c ← c − β (vᵀc) v for C columns c at once (v loaded once for them), over a length
+// divisible by 4; two partial sums per column, so that the additions do not wait on each
+// other.
+template <int C>
+void reflect(const double* v, double beta, double* const (&c)[C], Eigen::Index length) {
+  Packet sum0[C], sum1[C];
+  for (int q = 0; q < C; ++q) sum0[q] = sum1[q] = Packet{};
+  Eigen::Index i = 0;
+  for (; i + 8 <= length; i += 8) {
+    const Packet v0 = load(v + i), v1 = load(v + i + 4);
+    for (int q = 0; q < C; ++q) {
+      sum0[q] += v0 * load(c[q] + i);
+      sum1[q] += v1 * load(c[q] + i + 4);
+    }
+  }
+  if (i < length) {
+    const Packet v0 = load(v + i);
+    for (int q = 0; q < C; ++q) sum0[q] += v0 * load(c[q] + i);
+  }
+  double y[C];
+  for (int q = 0; q < C; ++q) y[q] = beta * horizontal_sum(sum0[q] + sum1[q]);
+  for (i = 0; i < length; i += 4) {
+    const Packet v0 = load(v + i);
+    for (int q = 0; q < C; ++q) store(c[q] + i, load(c[q] + i) - y[q] * v0);
+  }
+}
+
+// X ← Q X = H₀ H₁ … H_{n−3} X (the last reflector first), two columns at a time: each
+// column gets −β (vᵀx) v from each reflector. X has the padded rows, zero.
 void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::MatrixXd& x) {
-  const Eigen::Index n = a.cols(), rows = a.rows();
+  const Eigen::Index n = a.cols(), rows = a.rows(), k_cols = x.cols();
   Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows);
   for (Eigen::Index k = n - 3; k >= 0; --k) {
     if (beta[k] == 0.0) continue;
@@ -88,10 +191,14 @@ void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eig
     double* __restrict vp = vbuf.data();
     for (Eigen::Index i = start; i <= k; ++i) vp[i] = 0.0;
     for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
-    for (Eigen::Index j = 0; j < x.cols(); ++j) {
-      double* __restrict col = x.col(j).data() + start;
-      const double y = beta[k] * dot4(vp + start, col, length);
-      for (Eigen::Index i = 0; i < length; ++i) col[i] -= y * vp[start + i];
+    Eigen::Index j = 0;
+    for (; j + 1 < k_cols; j += 2) {
+      double* const pair[2] = {x.col(j).data() + start, x.col(j + 1).data() + start};
+      reflect<2>(vp + start, beta[k], pair, length);
+    }
+    if (j < k_cols) {
+      double* const one[1] = {x.col(j).data() + start};
+      reflect<1>(vp + start, beta[k], one, length);
     }
   }
 }
