@@ -30,7 +30,6 @@ struct Workspace {
   std::vector<Eigen::MatrixXd> eps_steps;   // per-step noise: one K × (R·D) per step
   Eigen::MatrixXd projections;              // (R·D) × steps: g_iᵀε, per-rollout noise
   Eigen::MatrixXd mixture;                  // (R·D) × steps: the forcing mixture g_iᵀ(θ + ε)
-  TrajectoryBatch trajectories;
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
   Eigen::MatrixXd control;                    // control cost per step, steps × R
@@ -108,9 +107,8 @@ class Run {
   // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
   void record_mean(History& h, int u) {
     notes_.clear();
-    movement_.joint_rollout(grid_, theta_, mean_.trajectories, notes_);
+    movement_.noise_free_costs(grid_, theta_, mean_.costs, notes_);
     log_notes(u, h.log);
-    movement_.trajectory_costs(grid_, mean_.trajectories, mean_.costs);
     // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step
     // (and the costs' control column is already 0 without a control cost).
     if (const double r = task_.weights().control; r != 0.0) {

@@ -101,6 +101,13 @@ void TaskSpaceMovement::joint_rollout(const PhaseGrid& grid, const Eigen::Matrix
   follow(grid, poses, 0, out, "the noise-free rollout", notes);
 }
 
+void TaskSpaceMovement::noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
+                                         std::vector<std::string>& notes) const {
+  TrajectoryBatch joints;
+  joint_rollout(grid, theta, joints, notes);
+  trajectory_costs(grid, joints, out);
+}
+
 void TaskSpaceMovement::trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const {
   task_.evaluate(joints, grid, joint_goal_, out);
   add_via_poses(grid, joints, out);

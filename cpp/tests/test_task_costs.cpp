@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pi2kcca/movement.hpp"
 #include "pi2kcca/task.hpp"
 
 using namespace pi2kcca;
@@ -214,4 +215,30 @@ TEST(TaskCosts, TermsAddUpToPerStepCosts) {
     EXPECT_NEAR(out.total()[r], by_terms, 1e-12);
     for (int t : {acceleration_term, via_term, goal_term, limits_term}) EXPECT_GT(out.terms(r, t), 0.0);
   }
+}
+
+// The learning curve's cost J_u of a joint-space movement, streamed with no trajectory kept,
+// is the cost of its rollout stored and then evaluated, bit for bit, every term.
+TEST(TaskCosts, NoiseFreeCostsOfAJointMovementAreItsStoredRolloutsCosts) {
+  const double step = 0.002;
+  const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, step), step);
+  ViaPoint via;
+  via.time = 0.2;
+  via.target = vec({0.4, 0.0});
+  via.space = ViaSpace::joint;
+  via.weight = 5.0;
+  const Task task({via}, only(0.01, 100.0, 1.0, 1.0), {}, vec({-0.1, -0.1}), vec({0.8, 0.25}));
+  const JointMovement movement(dmp, task);
+  const PhaseGrid grid = dmp.grid(step);
+  const Eigen::MatrixXd theta = dmp.weights().transpose() + 30.0 * Eigen::MatrixXd::Random(dmp.n_basis(), 2);
+  CostBatch streamed, stored;
+  std::vector<std::string> notes;
+  movement.noise_free_costs(grid, theta, streamed, notes);
+  TrajectoryBatch rollout;
+  dmp.rollout_batch(grid, theta, rollout);
+  task.evaluate(rollout, grid, dmp.goal(), stored);
+  EXPECT_TRUE((streamed.per_step.array() == stored.per_step.array()).all());
+  EXPECT_TRUE((streamed.terms.array() == stored.terms.array()).all());
+  for (const int term : {acceleration_term, via_term, goal_term, limits_term}) EXPECT_GT(stored.terms(0, term), 0.0);
+  EXPECT_TRUE(notes.empty());
 }

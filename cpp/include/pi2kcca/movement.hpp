@@ -40,8 +40,10 @@ class Movement {
   /// notes as for evaluate.
   virtual void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                              std::vector<std::string>& notes) const = 0;
-  /// State costs of a joint_rollout's trajectory, as evaluate gives them.
-  virtual void trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const = 0;
+  /// State costs of the noise-free rollout of θ (the trajectory joint_rollout gives), as
+  /// evaluate gives them; notes as for evaluate. The learning curve's cost J_u.
+  virtual void noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
+                                std::vector<std::string>& notes) const = 0;
 };
 
 /// A joint-space DMP with a Task on its joints: the DMP's rollouts are the joint trajectories.
@@ -60,7 +62,8 @@ class JointMovement final : public Movement {
                 std::vector<std::string>& notes) const override;
   void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                      std::vector<std::string>& notes) const override;
-  void trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const override;
+  void noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
+                        std::vector<std::string>& notes) const override;
 
  private:
   Dmp dmp_;

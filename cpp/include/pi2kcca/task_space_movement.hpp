@@ -55,9 +55,12 @@ class TaskSpaceMovement final : public Movement {
                 std::vector<std::string>& notes) const override;
   void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                      std::vector<std::string>& notes) const override;
-  void trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const override;
+  void noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
+                        std::vector<std::string>& notes) const override;
 
  private:
+  // State costs of the rollouts' joint trajectories: the task's, then the via poses'.
+  void trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const;
   // Joints of rollout r of `poses` into rows r·J … of `joints`; a note on `label` if some
   // steps were held.
   void follow(const PhaseGrid& grid, const PoseBatch& poses, int r, TrajectoryBatch& joints,
