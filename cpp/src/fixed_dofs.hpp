@@ -3,6 +3,7 @@
 // rollout; with D a run-time value they neither unroll nor keep their D partial results in
 // registers. `with_fixed_dofs` compiles such a loop for the robots' DOF counts (1 … 8) and
 // once more for any other count (docs/design.md §6).
+#include <Eigen/Core>
 #include <cmath>
 #include <type_traits>
 
@@ -29,5 +30,10 @@ inline double multiply_add(double a, double b, double c) {
   return a * b + c;
 #endif
 }
+
+/// Eigen's widest packet of doubles on this CPU (1 lane without SIMD) for loops whose DOF
+/// or basis count is a compile-time constant: whole packets, then single doubles.
+using Packet = Eigen::internal::packet_traits<double>::type;
+inline constexpr int kLanes = Eigen::internal::packet_traits<double>::size;
 
 }  // namespace pi2kcca::detail

@@ -70,6 +70,7 @@ PhaseGrid PhaseGrid::from_activations(double tau, double dt, Eigen::VectorXd tim
   const Eigen::ArrayXd totals = w.colwise().sum().array();
   w.array().rowwise() *= (totals > 0.0).select(totals.inverse(), 0.0).transpose();
   g.averaging = (w.array() * g.basis_t.transpose().array()).matrix().transpose();
+  g.projected_averaging = (g.averaging.array().rowwise() / g.basis_norms.array().transpose()).matrix();
   return g;
 }
 

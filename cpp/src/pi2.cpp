@@ -2,21 +2,38 @@
 
 #include <algorithm>
 #include <array>
+#include <vector>
 
+#include "exp_nonpositive.hpp"
 #include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 
 namespace pi2kcca {
 
+namespace {
+
+// S_i = S_{i+1} + cost_i for `Rollouts` rollouts from `first`, their sums carried together
+// in registers step by step: one sum after the other would wait on each addition's
+// latency, while the rollouts' additions are independent (the same additions, in the same
+// order per rollout).
+template <int Rollouts>
+void sum_to_go(const Eigen::MatrixXd& costs, Eigen::Index first, Eigen::MatrixXd& s) {
+  const Eigen::Index steps = costs.rows();
+  std::array<double, Rollouts> sum{};
+  for (Eigen::Index i = steps - 1; i >= 0; --i)
+    for (int k = 0; k < Rollouts; ++k) s(i, first + k) = sum[k] += costs(i, first + k);
+}
+
+}  // namespace
+
 Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
   Eigen::MatrixXd s(per_step_costs.rows(), per_step_costs.cols());
-  const Eigen::Index n = per_step_costs.rows(), rollouts = per_step_costs.cols();
-  // S_i = S_{i+1} + cost_i, every rollout's sum carried together step by step: one sum
-  // after the other would wait on each addition's latency, while the rollouts' additions
-  // are independent (the same additions, in the same order per rollout).
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(rollouts);
-  for (Eigen::Index i = n - 1; i >= 0; --i)
-    for (Eigen::Index k = 0; k < rollouts; ++k) s(i, k) = sum[k] += per_step_costs(i, k);
+  const Eigen::Index rollouts = per_step_costs.cols();
+  Eigen::Index k = 0;
+  for (; k + 8 <= rollouts; k += 8) sum_to_go<8>(per_step_costs, k, s);
+  if (k + 4 <= rollouts) sum_to_go<4>(per_step_costs, k, s), k += 4;
+  if (k + 2 <= rollouts) sum_to_go<2>(per_step_costs, k, s), k += 2;
+  if (k < rollouts) sum_to_go<1>(per_step_costs, k, s);
   return s;
 }
 
@@ -37,11 +54,10 @@ Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) 
   const Eigen::ArrayXd range = hi - lo;
   const Eigen::ArrayXd scale = (range > 0.0).select(-h / range, 0.0);
   Eigen::MatrixXd p(steps, rollouts);
-  Eigen::ArrayXd total = Eigen::ArrayXd::Zero(steps);
-  for (Eigen::Index k = 0; k < rollouts; ++k) {
-    p.col(k) = ((cost_to_go.col(k).array() - lo) * scale).exp().matrix();
-    total += p.col(k).array();
-  }
+  for (Eigen::Index k = 0; k < rollouts; ++k) p.col(k) = ((cost_to_go.col(k).array() - lo) * scale).matrix();
+  detail::exp_nonpositive(p.data(), p.size());
+  Eigen::ArrayXd total = p.col(0).array();
+  for (Eigen::Index k = 1; k < rollouts; ++k) total += p.col(k).array();
   const Eigen::ArrayXd inverse = total.inverse();
   for (Eigen::Index k = 0; k < rollouts; ++k) p.col(k).array() *= inverse;
   return p;
@@ -96,29 +112,121 @@ Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixX
 
 namespace {
 
-// c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} / (g_iᵀg_i) into c (D × steps, zero on entry), step by
-// step: a step's projections are one contiguous column, read once. With the DOF count a
-// compile-time constant (Dofs > 0) the D sums stay in registers; through memory each
-// addition would wait on the store of the one before. The sums are the same either way.
+using detail::Packet;
+using detail::kLanes;
+
+// Vectors of length n as whole packets at these starts: 0, kLanes, 2·kLanes, …, and for a
+// remainder one last packet ending at n (overlapping the one before, whose lanes it then
+// computes again, to the same bits). n ≥ kLanes.
+std::vector<Eigen::Index> packet_starts(Eigen::Index n) {
+  std::vector<Eigen::Index> starts;
+  for (Eigen::Index j = 0; j + kLanes <= n; j += kLanes) starts.push_back(j);
+  if (n % kLanes != 0) starts.push_back(n - kLanes);
+  return starts;
+}
+
+// c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} for the `Steps` steps from `first` (Dofs ≥ kLanes): the
+// step's D sums in packets of DOFs (packet_starts), the steps' chains of fused
+// multiply-adds over k side by side (one step's chain alone would wait on each
+// multiply-add's latency).
+template <int Dofs, int Steps>
+void sum_steps(const double* __restrict p, Eigen::Index steps, Eigen::Index rollouts,
+               const Eigen::MatrixXd& projections, Eigen::Index first, double* __restrict c) {
+  constexpr int packets = (Dofs + kLanes - 1) / kLanes;
+  const auto start = [](int j) { return std::min(j * kLanes, Dofs - kLanes); };
+  Packet sum[Steps][packets];  // (a plain array: std::array would drop the packets' alignment attribute)
+  for (auto& step : sum)
+    for (Packet& x : step) x = Eigen::internal::pset1<Packet>(0.0);
+  for (Eigen::Index k = 0; k < rollouts; ++k)
+    for (int s = 0; s < Steps; ++s) {
+      const Packet w = Eigen::internal::pset1<Packet>(p[k * steps + first + s]);
+      const double* __restrict channel = projections.col(first + s).data() + k * Dofs;
+      for (int j = 0; j < packets; ++j)
+        sum[s][j] = Eigen::internal::pmadd(w, Eigen::internal::ploadu<Packet>(channel + start(j)), sum[s][j]);
+    }
+  for (int s = 0; s < Steps; ++s)
+    for (int j = 0; j < packets; ++j) Eigen::internal::pstoreu(c + (first + s) * Dofs + start(j), sum[s][j]);
+}
+
+// c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} into c (steps × D, a step's D entries contiguous): a
+// step's projections are one contiguous column. With the DOF count a
+// compile-time constant (Dofs > 0) the sums stay in registers; through memory each
+// addition would wait on the store of the one before. Every sum is the same chain of
+// fused multiply-adds over k whichever register lane holds it, so the bits do not depend
+// on the CPU's vector width.
 template <int Dofs>
 void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
-                       const Eigen::VectorXd& gg, Eigen::MatrixXd& c) {
-  const Eigen::Index dofs = c.rows(), rollouts = probabilities.cols();
-  for (Eigen::Index i = 0; i < c.cols(); ++i) {
-    const double* __restrict projection = projections.col(i).data();
-    double* __restrict c_i = c.col(i).data();
-    if constexpr (Dofs > 0) {
-      std::array<double, Dofs> sum{};
-      for (Eigen::Index k = 0; k < rollouts; ++k)
-        for (int d = 0; d < Dofs; ++d) sum[d] = detail::multiply_add(probabilities(i, k), projection[k * Dofs + d], sum[d]);
-      std::copy(sum.begin(), sum.end(), c_i);
-    } else {
-      for (Eigen::Index k = 0; k < rollouts; ++k)
-        for (Eigen::Index d = 0; d < dofs; ++d)
-          c_i[d] = detail::multiply_add(probabilities(i, k), projection[k * dofs + d], c_i[d]);
+                       double* __restrict c, Eigen::Index dofs) {
+  const Eigen::Index steps = probabilities.rows(), rollouts = probabilities.cols();
+  const double* __restrict p = probabilities.data();
+  if constexpr (Dofs >= kLanes) {
+    Eigen::Index i = 0;
+    for (; i + 4 <= steps; i += 4) sum_steps<Dofs, 4>(p, steps, rollouts, projections, i, c);
+    for (; i < steps; ++i) sum_steps<Dofs, 1>(p, steps, rollouts, projections, i, c);
+  } else {
+    for (Eigen::Index i = 0; i < steps; ++i) {
+      const double* __restrict projection = projections.col(i).data();
+      double* __restrict c_i = c + i * dofs;
+      if constexpr (Dofs > 0) {
+        std::array<double, Dofs> sum{};
+        for (Eigen::Index k = 0; k < rollouts; ++k)
+          for (int d = 0; d < Dofs; ++d) sum[d] = detail::multiply_add(p[k * steps + i], projection[k * Dofs + d], sum[d]);
+        std::copy(sum.begin(), sum.end(), c_i);
+      } else {
+        for (Eigen::Index d = 0; d < dofs; ++d) c_i[d] = 0.0;
+        for (Eigen::Index k = 0; k < rollouts; ++k)
+          for (Eigen::Index d = 0; d < dofs; ++d)
+            c_i[d] = detail::multiply_add(p[k * steps + i], projection[k * dofs + d], c_i[d]);
+      }
     }
-    for (Eigen::Index d = 0; d < dofs; ++d) c_i[d] /= gg[i];
   }
+}
+
+// δθ_{j,d} = Σ_i averaging(j, i) c_{i,d} for the `Groups` packets of basis functions that
+// start at `starts`: one sweep over the steps with Groups·Dofs independent chains of fused
+// multiply-adds in registers (one chain alone would wait on each multiply-add's latency).
+template <int Dofs, int Groups>
+void average_packets(const Eigen::MatrixXd& averaging, const double* __restrict c, const Eigen::Index* starts,
+                     Eigen::MatrixXd& delta) {
+  const Eigen::Index basis = averaging.rows(), steps = averaging.cols();
+  const double* __restrict a = averaging.data();
+  Packet sum[Groups][Dofs];
+  for (auto& group : sum)
+    for (Packet& s : group) s = Eigen::internal::pset1<Packet>(0.0);
+  for (Eigen::Index i = 0; i < steps; ++i)
+    for (int g = 0; g < Groups; ++g) {
+      const Packet column = Eigen::internal::ploadu<Packet>(a + i * basis + starts[g]);
+      for (int d = 0; d < Dofs; ++d)
+        sum[g][d] = Eigen::internal::pmadd(column, Eigen::internal::pset1<Packet>(c[i * Dofs + d]), sum[g][d]);
+    }
+  for (int g = 0; g < Groups; ++g)
+    for (int d = 0; d < Dofs; ++d) Eigen::internal::pstoreu(&delta(starts[g], d), sum[g][d]);
+}
+
+// δθ_{j,d} = Σ_i averaging(j, i) c_{i,d} (eq. 6's time average), each sum one chain of
+// fused multiply-adds in i: in packets of basis functions two at a time where the DOF
+// count is a compile-time constant and the basis has a packet's length, else one by one
+// (the same chains, the same bits).
+template <int Dofs>
+void average_over_time(const Eigen::MatrixXd& averaging, const double* __restrict c, Eigen::Index dofs,
+                       Eigen::MatrixXd& delta) {
+  const Eigen::Index basis = averaging.rows(), steps = averaging.cols();
+  if constexpr (Dofs > 0 && Dofs * 2 <= 12) {
+    if (basis >= kLanes) {
+      const std::vector<Eigen::Index> starts = packet_starts(basis);
+      std::size_t g = 0;
+      for (; g + 2 <= starts.size(); g += 2) average_packets<Dofs, 2>(averaging, c, &starts[g], delta);
+      if (g < starts.size()) average_packets<Dofs, 1>(averaging, c, &starts[g], delta);
+      return;
+    }
+  }
+  const double* __restrict a = averaging.data();
+  for (Eigen::Index j = 0; j < basis; ++j)
+    for (Eigen::Index d = 0; d < dofs; ++d) {
+      double sum = 0.0;
+      for (Eigen::Index i = 0; i < steps; ++i) sum = detail::multiply_add(a[i * basis + j], c[i * dofs + d], sum);
+      delta(j, d) = sum;
+    }
 }
 
 }  // namespace
@@ -130,13 +238,14 @@ Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::Matrix
   require_shape(projections, rollouts * dofs, steps, "projections");
   // c_{i,d} = Σ_k P_{i,k} a_{i,k,d} = (Σ_k P_{i,k} g_iᵀε_{k,d}) / (g_iᵀg_i): one division
   // per step and DOF instead of one per rollout.
-  const Eigen::VectorXd& gg = grid.basis_norms;
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(dofs, steps);
+  thread_local std::vector<double> c;
+  c.resize(static_cast<std::size_t>(steps) * dofs);
+  Eigen::MatrixXd delta(grid.n_basis(), dofs);
   detail::with_fixed_dofs(dofs, [&](auto fixed) {
-    sum_over_rollouts<decltype(fixed)::value>(probabilities, projections, gg, c);
+    constexpr int Dofs = decltype(fixed)::value;
+    sum_over_rollouts<Dofs>(probabilities, projections, c.data(), dofs);
+    average_over_time<Dofs>(grid.projected_averaging, c.data(), dofs, delta);
   });
-  Eigen::MatrixXd delta;
-  delta.noalias() = grid.averaging * c.transpose();
   return delta;
 }
 

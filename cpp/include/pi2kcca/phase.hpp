@@ -34,6 +34,9 @@ struct PhaseGrid {
   /// (N−i)ψ_j(t_i)·g_{i,j} / Σ_i (N−i)ψ_j(t_i), so that δθ = averaging·c for the per-step
   /// projected updates δθ_{t_i} = c_i·g_i (see pi2_parameter_update).
   Eigen::MatrixXd averaging;
+  /// averaging(j, i)/(g_iᵀg_i) (K × n_steps): the map of the projections' weighted sums
+  /// Σ_k P_{i,k} g_iᵀε_k to δθ, eq. 6's division by gᵀg folded in once per grid.
+  Eigen::MatrixXd projected_averaging;
 
   /// Grid of `n_steps` steps of `dt` for duration scale `tau`.
   static PhaseGrid make(const BasisFunctions& basis, double alpha_s, double tau, double dt,

@@ -1,0 +1,57 @@
+#include "exp_nonpositive.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace pi2kcca::detail {
+namespace {
+
+// Adding 1.5·2^52 rounds a double of magnitude below 2^51 to an integer k and leaves k in
+// the low bits of the sum's significand.
+constexpr double kShift = 0x1.8p52;
+
+// 2^k (−1022 ≤ k ≤ 1023) from shifted = k + kShift: the low bits of shifted hold k, which
+// plus the exponent bias, moved into the exponent field, is 2^k.
+double power_of_two(double shifted) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &shifted, sizeof bits);
+  bits = (bits + 1023) << 52;
+  double power;
+  std::memcpy(&power, &bits, sizeof power);
+  return power;
+}
+
+}  // namespace
+
+void exp_nonpositive(double* values, Eigen::Index n) {
+  // Below −746, e^x is below half the smallest subnormal and rounds to 0, which the
+  // clamped value gives as well. (A loop of its own: with a branch in it, the loop below
+  // with its std::fma calls would not be vectorised.)
+  constexpr double kLowest = -746.0;
+  for (Eigen::Index i = 0; i < n; ++i) values[i] = values[i] < kLowest ? kLowest : values[i];
+  // e^x = 2^k e^r with k = round(x/ln 2) and r = x − k ln 2 (|r| ≤ ln 2 / 2), ln 2 in
+  // two parts so that k ln 2 is subtracted without rounding (Cody & Waite); e^r by its
+  // Taylor polynomial of degree 13 (remainder below 10⁻¹⁷ relative), each step a fused
+  // multiply-add. 2^k as 2^(k−j)·2^j with j = round(k/2), both factors normal down to
+  // k = −1076, so that results in the subnormal range are rounded once, at the end.
+  constexpr double kLog2e = 0x1.71547652b82fep+0;
+  constexpr double kLn2High = 0x1.62e42feep-1, kLn2Low = 0x1.a39ef35793c76p-33;
+  constexpr double kInverseFactorials[] = {
+      0x1.6124613a86d09p-33, 0x1.1eed8eff8d898p-29, 0x1.ae64567f544e4p-26, 0x1.27e4fb7789f5cp-22,
+      0x1.71de3a556c734p-19, 0x1.a01a01a01a01ap-16, 0x1.a01a01a01a01ap-13, 0x1.6c16c16c16c17p-10,
+      0x1.1111111111111p-7,  0x1.5555555555555p-5,  0x1.5555555555555p-3,  0.5,
+      1.0,                   1.0};  // 1/13!, 1/12!, …, 1/1!, 1/0!
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double x = values[i];
+    const double k = std::fma(x, kLog2e, kShift) - kShift;
+    const double r = std::fma(-k, kLn2Low, std::fma(-k, kLn2High, x));
+    double p = kInverseFactorials[0];
+    for (int j = 1; j < 14; ++j) p = std::fma(p, r, kInverseFactorials[j]);
+    const double half = std::fma(k, 0.5, kShift);
+    const double rest = (k - (half - kShift)) + kShift;
+    values[i] = p * power_of_two(half) * power_of_two(rest);
+  }
+}
+
+}  // namespace pi2kcca::detail

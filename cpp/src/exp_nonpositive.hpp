@@ -1,0 +1,13 @@
+#pragma once
+// e^x over an array of non-positive x in one vectorised loop: the exponentials of PI²'s
+// path probabilities (eq. 5), all in [e^−h, 1] (docs/design.md §6).
+#include <Eigen/Core>
+
+namespace pi2kcca::detail {
+
+/// values[i] ← e^values[i] for values[i] ≤ 0 (not checked; NaN stays NaN), within one
+/// unit in the last place of the exact value (0.85 ulp measured), e^0 = 1 exactly, e^x
+/// rounded to subnormals and to 0 as the exact value would be below −708.
+void exp_nonpositive(double* values, Eigen::Index n);
+
+}  // namespace pi2kcca::detail
