@@ -10,6 +10,7 @@
 #include <vector>
 #include <random>
 
+#include "pi2kcca/dmp.hpp"
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/exploration.hpp"
 #include "pi2kcca/pi2.hpp"
@@ -47,30 +48,38 @@ Eigen::MatrixXd clamped_by_eigendecomposition(const Eigen::MatrixXd& sigma, cons
 
 }  // namespace
 
-// 3 and 6 DOFs take the sums compiled for their DOF count, 9 the one for any count.
+// 1, 3, 4 and 6 DOFs take the sums compiled for their DOF count (fewer DOFs than a vector
+// register holds, exactly as many, more), 9 the one for any count; 3 basis functions the
+// time average row by row, 8 and 10 in packets of basis functions (10 with an overlapping
+// last packet).
 TEST(Pi2Updates, EveryDofFromProjectionsMatchesExplicitProjectionMatrices) {
-  const Dmp dmp = toy_dmp();
-  const PhaseGrid grid = dmp.grid(0.01);
-  for (int dofs : {3, 6, 9}) {
-    std::mt19937_64 rng(5);
-    Eigen::MatrixXd eps(grid.n_basis(), rollouts * dofs);  // column r·D + d
-    standard_normal(rng, eps);
-    eps *= 20.0;
-    Eigen::MatrixXd costs(grid.n_steps(), rollouts);
-    standard_normal(rng, costs);
-    const Eigen::MatrixXd p = path_probabilities(cost_to_go(costs.cwiseAbs()), 10.0);
-    const Eigen::MatrixXd projections = eps.transpose() * grid.basis_t;
-    const Eigen::MatrixXd deltas = pi2_parameter_updates(grid, p, projections, dofs);
-    ASSERT_EQ(deltas.rows(), grid.n_basis());
-    ASSERT_EQ(deltas.cols(), dofs);
-    for (int d = 0; d < dofs; ++d) {
-      Eigen::MatrixXd eps_d(grid.n_basis(), rollouts);
-      for (int r = 0; r < rollouts; ++r) eps_d.col(r) = eps.col(r * dofs + d);
-      const Eigen::VectorXd expected = explicit_update(grid, p, eps_d);
-      EXPECT_LT((deltas.col(d) - expected).norm(), 1e-12 * expected.norm()) << dofs << " DOFs, DOF " << d;
+  for (int basis : {3, 8, 10}) {
+    DmpOptions options;
+    options.n_basis = basis;
+    const Dmp dmp(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1), 0.5, options);
+    const PhaseGrid grid = dmp.grid(0.01);
+    for (int dofs : {1, 3, 4, 6, 9}) {
+      std::mt19937_64 rng(5);
+      Eigen::MatrixXd eps(grid.n_basis(), rollouts * dofs);  // column r·D + d
+      standard_normal(rng, eps);
+      eps *= 20.0;
+      Eigen::MatrixXd costs(grid.n_steps(), rollouts);
+      standard_normal(rng, costs);
+      const Eigen::MatrixXd p = path_probabilities(cost_to_go(costs.cwiseAbs()), 10.0);
+      const Eigen::MatrixXd projections = eps.transpose() * grid.basis_t;
+      const Eigen::MatrixXd deltas = pi2_parameter_updates(grid, p, projections, dofs);
+      ASSERT_EQ(deltas.rows(), grid.n_basis());
+      ASSERT_EQ(deltas.cols(), dofs);
+      for (int d = 0; d < dofs; ++d) {
+        Eigen::MatrixXd eps_d(grid.n_basis(), rollouts);
+        for (int r = 0; r < rollouts; ++r) eps_d.col(r) = eps.col(r * dofs + d);
+        const Eigen::VectorXd expected = explicit_update(grid, p, eps_d);
+        EXPECT_LT((deltas.col(d) - expected).norm(), 1e-12 * expected.norm())
+            << basis << " basis functions, " << dofs << " DOFs, DOF " << d;
+      }
+      EXPECT_THROW(pi2_parameter_updates(grid, p, projections, dofs + 1), InvalidArgument);
+      EXPECT_THROW(pi2_parameter_updates(grid, p.topRows(3), projections, dofs), InvalidArgument);
     }
-    EXPECT_THROW(pi2_parameter_updates(grid, p, projections, dofs + 1), InvalidArgument);
-    EXPECT_THROW(pi2_parameter_updates(grid, p.topRows(3), projections, dofs), InvalidArgument);
   }
 }
 

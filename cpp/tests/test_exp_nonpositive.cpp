@@ -1,0 +1,64 @@
+// The path probabilities' exponential (exp_nonpositive.hpp) against the long-double
+// exponential of the C library: within one unit in the last place, exact at 0, rounded
+// into the subnormal range and to 0 below it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "exp_nonpositive.hpp"
+
+namespace {
+
+// |got − e^x| in units of the last place of e^x (the spacing of doubles near it; the
+// smallest subnormal's where e^x is subnormal).
+double ulps_from_exact(double got, double x) {
+  const long double exact = std::exp(static_cast<long double>(x));
+  const double nearest = static_cast<double>(exact);
+  const double ulp = std::nextafter(nearest, std::numeric_limits<double>::infinity()) - nearest;
+  return static_cast<double>(std::fabs(static_cast<long double>(got) - exact) / ulp);
+}
+
+std::vector<double> exponentials(std::vector<double> x) {
+  pi2kcca::detail::exp_nonpositive(x.data(), static_cast<Eigen::Index>(x.size()));
+  return x;
+}
+
+}  // namespace
+
+TEST(ExpNonpositive, WithinOneUlpOverTheProbabilitiesRange) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uniform(-12.0, 0.0);
+  std::vector<double> x(200001);
+  for (double& v : x) v = uniform(rng);
+  const std::vector<double> e = exponentials(x);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, ulps_from_exact(e[i], x[i]));
+  EXPECT_LT(worst, 1.0);
+}
+
+TEST(ExpNonpositive, WithinOneUlpDownToTheSmallestSubnormal) {
+  // Every 1/64 from −746 to 0, and around the edges of the normal and subnormal ranges.
+  std::vector<double> x;
+  for (int i = 0; i <= 746 * 64; ++i) x.push_back(-i / 64.0);
+  for (double edge : {-708.3964185322641, -745.1332191019411, -744.44007192138122}) {
+    x.push_back(std::nextafter(edge, 0.0));
+    x.push_back(edge);
+    x.push_back(std::nextafter(edge, -1e9));
+  }
+  const std::vector<double> e = exponentials(x);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LE(ulps_from_exact(e[i], x[i]), 1.0) << "x = " << x[i];
+}
+
+TEST(ExpNonpositive, ExactAtZeroAndZeroFarBelow) {
+  const std::vector<double> e = exponentials({0.0, -0.0, -1e-300, -746.0, -1e4, -1e308,
+                                              -std::numeric_limits<double>::infinity(),
+                                              std::numeric_limits<double>::quiet_NaN()});
+  EXPECT_EQ(e[0], 1.0);
+  EXPECT_EQ(e[1], 1.0);
+  EXPECT_EQ(e[2], 1.0);
+  for (int i = 3; i < 7; ++i) EXPECT_EQ(e[i], 0.0) << i;
+  EXPECT_TRUE(std::isnan(e[7]));
+}
