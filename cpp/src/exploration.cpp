@@ -48,9 +48,11 @@ Eigen::MatrixXd clamp_symmetric(const Eigen::MatrixXd& symmetric, const Eigenval
     const double l = lambda[moved[j]];
     scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * v.col(j);
   }
-  Eigen::MatrixXd correction;
-  correction.noalias() = scaled * v.transpose();
-  return symmetric + 0.5 * (correction + correction.transpose());
+  // The correction is symmetric: its lower triangle alone (half the product), mirrored.
+  Eigen::MatrixXd clamped = symmetric;
+  clamped.triangularView<Eigen::Lower>() += scaled * v.transpose();
+  clamped.triangularView<Eigen::StrictlyUpper>() = clamped.transpose();
+  return clamped;
 }
 
 }  // namespace

@@ -330,8 +330,11 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
   long steps = 0;
   const long max_steps = 30L * n;
   Eigen::VectorXd& d = tridiagonal_values_;
+  // The first pass looks at every off-diagonal entry; after that only the block the last
+  // steps changed can have new negligible ones.
+  Eigen::Index changed_lo = 0;
   while (hi > 0) {
-    for (Eigen::Index i = 0; i < hi; ++i)
+    for (Eigen::Index i = changed_lo; i < hi; ++i)
       if (std::abs(sub[i]) <= eps * (std::abs(d[i]) + std::abs(d[i + 1])) || std::abs(sub[i]) < tiny) sub[i] = 0.0;
     while (hi > 0 && sub[hi - 1] == 0.0) --hi;
     if (hi == 0) break;
@@ -341,6 +344,7 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
     Eigen::Index lo = hi - 1;
     while (lo > 0 && sub[lo - 1] != 0.0) --lo;
     steps += qr_steps(d, sub, lo, hi);
+    changed_lo = lo;
   }
   values_ = scale_ * tridiagonal_values_;
 }

@@ -92,11 +92,11 @@ void solve(const ShiftedFactors& f, Eigen::MatrixXd& x) {
   }
 }
 
-// Fixed pseudo-random starts in [−1, 1) (splitmix64), entry i of shift j at j·n + i of a
-// table computed once: different for every shift, so that equal eigenvalues of a split T
-// get independent vectors of their eigenspace. The table's length is prime, so two shifts'
-// starts coincide only for shifts 4099 apart.
-double start_entry(Eigen::Index index) {
+// Fixed pseudo-random starts in [−1, 1) (splitmix64) for the k × n iterates x, entry i of
+// shift j at j·n + i of a table computed once: different for every shift, so that equal
+// eigenvalues of a split T get independent vectors of their eigenspace. The table's length
+// is prime, so two shifts' starts coincide only for shifts 4099 apart.
+void fill_starts(Eigen::MatrixXd& x) {
   static const std::vector<double> table = [] {
     std::vector<double> t(4099);
     for (std::uint64_t i = 0; i < t.size(); ++i) {
@@ -108,7 +108,13 @@ double start_entry(Eigen::Index index) {
     }
     return t;
   }();
-  return table[static_cast<std::size_t>(index) % table.size()];
+  const std::size_t length = table.size();
+  std::size_t index = 0;
+  for (Eigen::Index j = 0; j < x.rows(); ++j)
+    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+      x(j, i) = table[index];
+      if (++index == length) index = 0;
+    }
 }
 
 // Each column of z (unit vectors) made orthogonal to the columns before it in its group
@@ -158,8 +164,7 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
       first = j;
     }
   Eigen::MatrixXd x(k, n), z(n, k);
-  for (Eigen::Index j = 0; j < k; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) x(j, i) = start_entry(j * n + i);
+  fill_starts(x);
   // From a start x of ∞-norm at most 1 and 2-norm at most √n, the iterate y = (T − μI)⁻¹x
   // has residual ‖(T − μI) y/‖y‖‖ ≤ ‖x‖₂/‖y‖₂ ≤ √n/‖y‖∞: converged once
   // ‖y‖∞ ≥ √n/(64·n·ε·‖T‖). Two more solves after that refine the direction to the
