@@ -22,19 +22,15 @@ double power_of_two(double shifted) {
   return power;
 }
 
-}  // namespace
-
-void exp_nonpositive(double* values, Eigen::Index n) {
-  // Below −746, e^x is below half the smallest subnormal and rounds to 0, which the
-  // clamped value gives as well. (A loop of its own: with a branch in it, the loop below
-  // with its std::fma calls would not be vectorised.)
-  constexpr double kLowest = -746.0;
-  for (Eigen::Index i = 0; i < n; ++i) values[i] = values[i] < kLowest ? kLowest : values[i];
-  // e^x = 2^k e^r with k = round(x/ln 2) and r = x − k ln 2 (|r| ≤ ln 2 / 2), ln 2 in
-  // two parts so that k ln 2 is subtracted without rounding (Cody & Waite); e^r by its
-  // Taylor polynomial of degree 13 (remainder below 10⁻¹⁷ relative), each step a fused
-  // multiply-add. 2^k as 2^(k−j)·2^j with j = round(k/2), both factors normal down to
-  // k = −1076, so that results in the subnormal range are rounded once, at the end.
+// e^x = 2^k e^r with k = round(x/ln 2) and r = x − k ln 2 (|r| ≤ ln 2 / 2), ln 2 in two
+// parts so that k ln 2 is subtracted without rounding (Cody & Waite); e^r by its Taylor
+// polynomial of degree 13 (remainder below 10⁻¹⁷ relative), each step a fused
+// multiply-add. 2^k is one factor where every result is normal (x ≥ −708); below, 2^k =
+// 2^(k−j)·2^j with j = round(k/2), both factors normal down to k = −1076, so that results
+// in the subnormal range are rounded once, at the end. Where both apply they give the same
+// bits (a product by a power of two is exact while it stays normal).
+template <bool Subnormal>
+void exp_of_clamped(double* __restrict values, Eigen::Index n) {
   constexpr double kLog2e = 0x1.71547652b82fep+0;
   constexpr double kLn2High = 0x1.62e42feep-1, kLn2Low = 0x1.a39ef35793c76p-33;
   constexpr double kInverseFactorials[] = {
@@ -44,14 +40,35 @@ void exp_nonpositive(double* values, Eigen::Index n) {
       1.0,                   1.0};  // 1/13!, 1/12!, …, 1/1!, 1/0!
   for (Eigen::Index i = 0; i < n; ++i) {
     const double x = values[i];
-    const double k = std::fma(x, kLog2e, kShift) - kShift;
+    const double shifted = std::fma(x, kLog2e, kShift);
+    const double k = shifted - kShift;
     const double r = std::fma(-k, kLn2Low, std::fma(-k, kLn2High, x));
     double p = kInverseFactorials[0];
     for (int j = 1; j < 14; ++j) p = std::fma(p, r, kInverseFactorials[j]);
-    const double half = std::fma(k, 0.5, kShift);
-    const double rest = (k - (half - kShift)) + kShift;
-    values[i] = p * power_of_two(half) * power_of_two(rest);
+    if constexpr (Subnormal) {
+      const double half = std::fma(k, 0.5, kShift);
+      const double rest = (k - (half - kShift)) + kShift;
+      values[i] = p * power_of_two(half) * power_of_two(rest);
+    } else {
+      values[i] = p * power_of_two(shifted);
+    }
   }
+}
+
+}  // namespace
+
+void exp_nonpositive(double* values, Eigen::Index n) {
+  // Below −746, e^x is below half the smallest subnormal and rounds to 0, which the
+  // clamped value gives as well. (A loop of its own: with a branch in it, the loops of
+  // exp_of_clamped with their std::fma calls would not be vectorised.)
+  constexpr double kLowest = -746.0, kLowestNormal = -708.0;
+  for (Eigen::Index i = 0; i < n; ++i) values[i] = values[i] < kLowest ? kLowest : values[i];
+  Eigen::Index subnormal = 0;
+  for (Eigen::Index i = 0; i < n; ++i) subnormal += values[i] < kLowestNormal;
+  if (subnormal > 0)
+    exp_of_clamped<true>(values, n);
+  else
+    exp_of_clamped<false>(values, n);
 }
 
 }  // namespace pi2kcca::detail

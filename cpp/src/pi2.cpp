@@ -42,25 +42,40 @@ Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) 
   if (cost_to_go.rows() == 0 || cost_to_go.cols() == 0)
     throw InvalidArgument("probabilities need at least one step and one rollout");
   require_finite(cost_to_go, "costs");
-  // Column by column (contiguous, vectorised): the row minimum and range, then
-  // P = exp(−h (S − min)/(max − min)) and the row sums.
+  // Column by column (contiguous, vectorised loops): the row minimum and range, then the
+  // exponents −h (S − min)/(max − min), their exponentials and the row sums.
   const Eigen::Index steps = cost_to_go.rows(), rollouts = cost_to_go.cols();
-  Eigen::ArrayXd lo = cost_to_go.col(0).array(), hi = lo;
-  for (Eigen::Index k = 1; k < rollouts; ++k) {
-    lo = lo.min(cost_to_go.col(k).array());
-    hi = hi.max(cost_to_go.col(k).array());
+  const double* __restrict s = cost_to_go.data();
+  Eigen::ArrayXd lo_storage(steps), scale_storage(steps);
+  double* __restrict lo = lo_storage.data();
+  double* __restrict scale = scale_storage.data();
+  for (Eigen::Index i = 0; i < steps; ++i) lo[i] = scale[i] = s[i];  // scale holds the maximum first
+  for (Eigen::Index k = 1; k < rollouts; ++k)
+    for (Eigen::Index i = 0; i < steps; ++i) {
+      const double x = s[k * steps + i];
+      lo[i] = x < lo[i] ? x : lo[i];
+      scale[i] = x > scale[i] ? x : scale[i];
+    }
+  // Rows where every rollout costs the same get equal weights: exp(0) everywhere. (Every
+  // row divides, by 1 where the range is 0, so that the loop has no branch and vectorises.)
+  for (Eigen::Index i = 0; i < steps; ++i) {
+    const double range = scale[i] - lo[i];
+    const double quotient = -h / (range > 0.0 ? range : 1.0);
+    scale[i] = range > 0.0 ? quotient : 0.0;
   }
-  // Rows where every rollout costs the same get equal weights: exp(0) everywhere.
-  const Eigen::ArrayXd range = hi - lo;
-  const Eigen::ArrayXd scale = (range > 0.0).select(-h / range, 0.0);
-  Eigen::MatrixXd p(steps, rollouts);
-  for (Eigen::Index k = 0; k < rollouts; ++k) p.col(k) = ((cost_to_go.col(k).array() - lo) * scale).matrix();
-  detail::exp_nonpositive(p.data(), p.size());
-  Eigen::ArrayXd total = p.col(0).array();
-  for (Eigen::Index k = 1; k < rollouts; ++k) total += p.col(k).array();
-  const Eigen::ArrayXd inverse = total.inverse();
-  for (Eigen::Index k = 0; k < rollouts; ++k) p.col(k).array() *= inverse;
-  return p;
+  Eigen::MatrixXd probabilities(steps, rollouts);
+  double* __restrict p = probabilities.data();
+  for (Eigen::Index k = 0; k < rollouts; ++k)
+    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] = (s[k * steps + i] - lo[i]) * scale[i];
+  detail::exp_nonpositive(p, probabilities.size());
+  double* __restrict inverse = lo;  // the row sums, then their inverses
+  for (Eigen::Index i = 0; i < steps; ++i) inverse[i] = p[i];
+  for (Eigen::Index k = 1; k < rollouts; ++k)
+    for (Eigen::Index i = 0; i < steps; ++i) inverse[i] += p[k * steps + i];
+  for (Eigen::Index i = 0; i < steps; ++i) inverse[i] = 1.0 / inverse[i];
+  for (Eigen::Index k = 0; k < rollouts; ++k)
+    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] *= inverse[i];
+  return probabilities;
 }
 
 Eigen::VectorXd episode_probabilities(const Eigen::VectorXd& costs, double h) {

@@ -62,3 +62,16 @@ TEST(ExpNonpositive, ExactAtZeroAndZeroFarBelow) {
   for (int i = 3; i < 7; ++i) EXPECT_EQ(e[i], 0.0) << i;
   EXPECT_TRUE(std::isnan(e[7]));
 }
+
+// One argument below −708 takes the whole array through the subnormal-safe scaling; a
+// normal result is the same either way, bit for bit.
+TEST(ExpNonpositive, NormalResultsDoNotDependOnTheOtherArguments) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> uniform(-708.0, 0.0);
+  std::vector<double> x(1001);
+  for (double& v : x) v = uniform(rng);
+  std::vector<double> with_tiny = x;
+  with_tiny.push_back(-720.0);
+  const std::vector<double> alone = exponentials(x), together = exponentials(with_tiny);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(alone[i], together[i]) << "x = " << x[i];
+}
