@@ -107,7 +107,8 @@ class Run {
   // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
   void record_mean(History& h, int u) {
     notes_.clear();
-    movement_.noise_free_costs(grid_, theta_, mean_.costs, notes_);
+    theta_mixture_.noalias() = theta_.transpose() * grid_.basis_t;
+    movement_.noise_free_costs(grid_, theta_mixture_, mean_.costs, notes_);
     log_notes(u, h.log);
     // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step
     // (and the costs' control column is already 0 without a control cost).
@@ -169,7 +170,6 @@ class Run {
       // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
       // the one large product of an update serves both.
       w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
-      const Eigen::MatrixXd theta_mixture = theta_.transpose() * grid_.basis_t;  // D × steps
       w.mixture.resize(w.projections.rows(), w.projections.cols());
       // Step by step, each a contiguous column (a rollout's rows of every step would be a
       // strided block per rollout): the step's mean copied out once per rollout, then one
@@ -180,7 +180,7 @@ class Run {
         const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
         for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
           const double* __restrict noise = w.projections.col(n).data();
-          const double* __restrict mean = theta_mixture.col(n).data();
+          const double* __restrict mean = theta_mixture_.col(n).data();
           double* __restrict mixture = w.mixture.col(n).data();
           double* __restrict repeated = mean_per_channel.data();
           for (Eigen::Index c = 0; c < channels; c += dofs)
@@ -411,6 +411,9 @@ class Run {
   Eigen::MatrixXd mask_;                        // their pattern
   std::vector<Eigen::VectorXd> paths_;          // evolution path per covariance (per DOF, or one)
   Eigen::MatrixXd theta_;  // K × D
+  // g_iᵀθ per step (D × steps), formed once per θ: the noise-free rollout's mixture and the
+  // mean part of the next batch's (record_mean always runs between an update and the next).
+  Eigen::MatrixXd theta_mixture_;
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
   std::vector<std::string> notes_;  // the movement's notes on one batch

@@ -18,13 +18,4 @@ void JointMovement::joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& 
   dmp_.rollout_batch(grid, theta, out);
 }
 
-void JointMovement::noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
-                                     std::vector<std::string>&) const {
-  // Streamed as evaluate's rollouts are: the trajectory itself is not needed.
-  Task::CostStream costs(task_, 1, dmp_.n_dofs(), grid, dmp_.goal(), out);
-  dmp_.stream_batch(grid, theta, [&](int n, const double* p, const double* v, const double* a) {
-    costs.step(n, p, v, a);
-  });
-}
-
 }  // namespace pi2kcca

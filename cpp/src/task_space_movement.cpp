@@ -95,17 +95,22 @@ void TaskSpaceMovement::evaluate(const PhaseGrid& grid, const Eigen::Ref<const E
 
 void TaskSpaceMovement::joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                                       std::vector<std::string>& notes) const {
-  PoseBatch poses;
-  dmp_.rollout_mixture(grid, theta.transpose() * grid.basis_t, poses);
-  out.resize(1, robot_.n_joints(), grid.n_steps());
-  follow(grid, poses, 0, out, "the noise-free rollout", notes);
+  follow_noise_free(grid, theta.transpose() * grid.basis_t, out, notes);
 }
 
-void TaskSpaceMovement::noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
-                                         std::vector<std::string>& notes) const {
+void TaskSpaceMovement::noise_free_costs(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
+                                         CostBatch& out, std::vector<std::string>& notes) const {
   TrajectoryBatch joints;
-  joint_rollout(grid, theta, joints, notes);
+  follow_noise_free(grid, theta_mixture, joints, notes);
   trajectory_costs(grid, joints, out);
+}
+
+void TaskSpaceMovement::follow_noise_free(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
+                                          TrajectoryBatch& out, std::vector<std::string>& notes) const {
+  PoseBatch poses;
+  dmp_.rollout_mixture(grid, theta_mixture, poses);
+  out.resize(1, robot_.n_joints(), grid.n_steps());
+  follow(grid, poses, 0, out, "the noise-free rollout", notes);
 }
 
 void TaskSpaceMovement::trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const {

@@ -217,8 +217,8 @@ TEST(TaskCosts, TermsAddUpToPerStepCosts) {
   }
 }
 
-// The learning curve's cost J_u of a joint-space movement, streamed with no trajectory kept,
-// is the cost of its rollout stored and then evaluated, bit for bit, every term.
+// The learning curve's cost J_u of a joint-space movement, streamed from θ's mixture with no
+// trajectory kept, is the cost of θ's rollout stored and then evaluated, bit for bit.
 TEST(TaskCosts, NoiseFreeCostsOfAJointMovementAreItsStoredRolloutsCosts) {
   const double step = 0.002;
   const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, step), step);
@@ -233,7 +233,7 @@ TEST(TaskCosts, NoiseFreeCostsOfAJointMovementAreItsStoredRolloutsCosts) {
   const Eigen::MatrixXd theta = dmp.weights().transpose() + 30.0 * Eigen::MatrixXd::Random(dmp.n_basis(), 2);
   CostBatch streamed, stored;
   std::vector<std::string> notes;
-  movement.noise_free_costs(grid, theta, streamed, notes);
+  movement.noise_free_costs(grid, theta.transpose() * grid.basis_t, streamed, notes);
   TrajectoryBatch rollout;
   dmp.rollout_batch(grid, theta, rollout);
   task.evaluate(rollout, grid, dmp.goal(), stored);

@@ -41,9 +41,10 @@ class Movement {
   virtual void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                              std::vector<std::string>& notes) const = 0;
   /// State costs of the noise-free rollout of θ (the trajectory joint_rollout gives), as
-  /// evaluate gives them; notes as for evaluate. The learning curve's cost J_u.
-  virtual void noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
-                                std::vector<std::string>& notes) const = 0;
+  /// evaluate gives them, from θ's mixture g_iᵀθ per step (D × steps); notes as for
+  /// evaluate. The learning curve's cost J_u.
+  virtual void noise_free_costs(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
+                                CostBatch& out, std::vector<std::string>& notes) const = 0;
 };
 
 /// A joint-space DMP with a Task on its joints: the DMP's rollouts are the joint trajectories.
@@ -62,8 +63,10 @@ class JointMovement final : public Movement {
                 std::vector<std::string>& notes) const override;
   void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                      std::vector<std::string>& notes) const override;
-  void noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
-                        std::vector<std::string>& notes) const override;
+  void noise_free_costs(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
+                        CostBatch& out, std::vector<std::string>& notes) const override {
+    evaluate(grid, theta_mixture, out, notes);  // a batch of one rollout
+  }
 
  private:
   Dmp dmp_;

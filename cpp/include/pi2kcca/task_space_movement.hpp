@@ -55,10 +55,13 @@ class TaskSpaceMovement final : public Movement {
                 std::vector<std::string>& notes) const override;
   void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                      std::vector<std::string>& notes) const override;
-  void noise_free_costs(const PhaseGrid& grid, const Eigen::MatrixXd& theta, CostBatch& out,
-                        std::vector<std::string>& notes) const override;
+  void noise_free_costs(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
+                        CostBatch& out, std::vector<std::string>& notes) const override;
 
  private:
+  // The joints of the noise-free rollout whose mixture is given, into `out`.
+  void follow_noise_free(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
+                         TrajectoryBatch& out, std::vector<std::string>& notes) const;
   // State costs of the rollouts' joint trajectories: the task's, then the via poses'.
   void trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const;
   // Joints of rollout r of `poses` into rows r·J … of `joints`; a note on `label` if some
