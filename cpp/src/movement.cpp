@@ -18,8 +18,4 @@ void JointMovement::joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& 
   dmp_.rollout_batch(grid, theta, out);
 }
 
-void JointMovement::trajectory_costs(const PhaseGrid& grid, const TrajectoryBatch& joints, CostBatch& out) const {
-  task_.evaluate(joints, grid, dmp_.goal(), out);
-}
-
 }  // namespace pi2kcca
