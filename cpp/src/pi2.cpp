@@ -251,8 +251,8 @@ Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::Matrix
   const Eigen::Index steps = grid.n_steps(), rollouts = probabilities.cols();
   require_shape(probabilities, steps, rollouts, "probabilities");
   require_shape(projections, rollouts * dofs, steps, "projections");
-  // c_{i,d} = Σ_k P_{i,k} a_{i,k,d} = (Σ_k P_{i,k} g_iᵀε_{k,d}) / (g_iᵀg_i): one division
-  // per step and DOF instead of one per rollout.
+  // c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d}, the sum over rollouts of eq. 6 before M's division by
+  // g_iᵀg_i, which grid.projected_averaging holds folded into the time average: no division here.
   thread_local std::vector<double> c;
   c.resize(static_cast<std::size_t>(steps) * dofs);
   Eigen::MatrixXd delta(grid.n_basis(), dofs);
