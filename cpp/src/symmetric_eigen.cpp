@@ -13,6 +13,14 @@
 namespace pi2kcca {
 namespace {
 
+// Up to this size T's eigenvectors are rotated along the QR chain, where the rotations of
+// columns this short hide in the chain's latency, and vectors() only turns them back by the
+// reflectors; above it only the asked-for ones come, by inverse iteration, which needs no
+// rotations of all n columns. Measured (docs/design.md §6): PI²-CMA's 10 × 10 clamps are
+// about 1.3 × faster rotated (a 100-update UR5 run 6 % faster), pi2-coupled's 60 × 60 ones
+// faster by inverse iteration (its run 13 % slower rotated).
+constexpr Eigen::Index rotated_up_to = 16;
+
 // A vector of m doubles in place.
 Eigen::Map<const Eigen::VectorXd> column(const double* data, Eigen::Index m) { return {data, m}; }
 
@@ -222,8 +230,12 @@ Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Inde
 // too: along the chain one division per rotation, the square root (for the next bulge and
 // the new off-diagonal entry) beside it. False once the step is done. Inlined, so that two
 // steps' chains interleave in qr_steps.
+//
+// `vectors`, if not null, holds T's eigenvectors so far as columns of `stride` rows (a multiple of
+// 4), which the rotation turns too: Z ← Z G, G = [c s; −s c] on columns (k, k+1). Those
+// loops do not feed the chain, so they run in its latency.
 [[gnu::always_inline]] inline bool chase(double* __restrict d, double* __restrict e, Eigen::Index lo, Eigen::Index hi,
-                                         Bulge& b) {
+                                         Bulge& b, double* __restrict vectors, Eigen::Index stride) {
   const Eigen::Index k = b.k;
   if (k >= hi || b.z == 0.0) return false;
   double x = b.x, z = b.z, z2 = b.z2;
@@ -252,6 +264,17 @@ Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Inde
     b.ek = x * inv_r * ek1;
     e[k + 1] = b.ek;
   }
+  if (vectors != nullptr) {
+    // c and s of the scaled x, z are those of the unscaled ones.
+    const double c = x * inv_r, s = -z * inv_r;
+    double* __restrict zk = vectors + k * stride;
+    double* __restrict zk1 = zk + stride;
+    for (Eigen::Index i = 0; i < stride; ++i) {
+      const double left = zk[i], right = zk1[i];
+      zk[i] = c * left - s * right;
+      zk1[i] = s * left + c * right;
+    }
+  }
   b.x = new_ek;
   b.dk = new_dk1;
   b.k = k + 1;
@@ -265,7 +288,8 @@ Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Inde
 // touches rows k − 1 … k + 2 only, and the second step finds the rows it turns final), so
 // they run side by side, at about the time of one. Both eigenvalues of the 2 × 2 deflate
 // the block's last two rows together, as a Francis double step does.
-int qr_steps(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi) {
+int qr_steps(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi, double* vectors,
+             Eigen::Index stride) {
   const double half_gap = 0.5 * (d[hi - 1] - d[hi]);
   const double off = e[hi - 1];
   double near = d[hi], far = d[hi - 1];
@@ -284,15 +308,15 @@ int qr_steps(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Ind
   double* ep = e.data();
   Bulge first = start_step(d, e, lo, near);
   if (hi - lo < 3) {
-    while (chase(dp, ep, lo, hi, first)) {
+    while (chase(dp, ep, lo, hi, first, vectors, stride)) {
     }
     return 1;
   }
-  for (int i = 0; i < 3; ++i) chase(dp, ep, lo, hi, first);
+  for (int i = 0; i < 3; ++i) chase(dp, ep, lo, hi, first, vectors, stride);
   Bulge second = start_step(d, e, lo, far);
   for (bool busy = true; busy;) {
-    const bool ahead = chase(dp, ep, lo, hi, first);
-    busy = chase(dp, ep, lo, hi, second) || ahead;
+    const bool ahead = chase(dp, ep, lo, hi, first, vectors, stride);
+    busy = chase(dp, ep, lo, hi, second, vectors, stride) || ahead;
   }
   return 2;
 }
@@ -333,6 +357,12 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
   // The first pass looks at every off-diagonal entry; after that only the block the last
   // steps changed can have new negligible ones.
   Eigen::Index changed_lo = 0;
+  const Eigen::Index stride = reduced_.rows();
+  double* vectors = nullptr;
+  if (n <= rotated_up_to) {
+    tridiagonal_vectors_ = Eigen::MatrixXd::Identity(stride, n);
+    vectors = tridiagonal_vectors_.data();
+  }
   while (hi > 0) {
     for (Eigen::Index i = changed_lo; i < hi; ++i)
       if (std::abs(sub[i]) <= eps * (std::abs(d[i]) + std::abs(d[i + 1])) || std::abs(sub[i]) < tiny) sub[i] = 0.0;
@@ -343,7 +373,7 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
                            std::to_string(n) + ")");
     Eigen::Index lo = hi - 1;
     while (lo > 0 && sub[lo - 1] != 0.0) --lo;
-    steps += qr_steps(d, sub, lo, hi);
+    steps += qr_steps(d, sub, lo, hi, vectors, stride);
     changed_lo = lo;
   }
   values_ = scale_ * tridiagonal_values_;
@@ -363,7 +393,13 @@ Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) 
     for (Eigen::Index j = 0; j < k; ++j) unit(which[j], j) = 1.0;
     return unit;
   }
-  Eigen::MatrixXd x = tridiagonal_eigenvectors(diagonal_, off_diagonal_, wanted, reduced_.rows());
+  Eigen::MatrixXd x;
+  if (tridiagonal_vectors_.size() != 0) {
+    x.resize(reduced_.rows(), k);
+    for (Eigen::Index j = 0; j < k; ++j) x.col(j) = tridiagonal_vectors_.col(which[j]);
+  } else {
+    x = tridiagonal_eigenvectors(diagonal_, off_diagonal_, wanted, reduced_.rows());
+  }
   apply_reflectors(reduced_, beta_, x);
   return x.topRows(n_);
 }

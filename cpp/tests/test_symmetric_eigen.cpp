@@ -94,6 +94,15 @@ std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
   for (int i = 0; i < 5; ++i) spectrum[30 + i] = -2.0 + 1e-14 * i;
   const Eigen::MatrixXd q40 = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(40, 40, rng)).householderQ();
   c.emplace_back("clusters", q40 * spectrum.asDiagonal() * q40.transpose());
+  // The same at 12 × 12, where the eigenvectors come from the QR chain's rotations.
+  Eigen::VectorXd small_spectrum = Eigen::VectorXd::LinSpaced(12, -3.0, 7.0);
+  for (int i = 0; i < 4; ++i) small_spectrum[2 + i] = 1.0 + 1e-11 * i;
+  for (int i = 0; i < 3; ++i) small_spectrum[8 + i] = -2.0 + 1e-14 * i;
+  const Eigen::MatrixXd q12 = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(12, 12, rng)).householderQ();
+  c.emplace_back("small clusters", q12 * small_spectrum.asDiagonal() * q12.transpose());
+  // A PI²-CMA covariance late in a run: three explored directions, seven decayed ones.
+  const Eigen::MatrixXd explored = random_normal(10, 3, rng);
+  c.emplace_back("rank 3 plus 1e-9", explored * explored.transpose() + 1e-9 * Eigen::MatrixXd::Identity(10, 10));
   const std::vector<Eigen::MatrixXd> coupled = masked_blends(true, 12), block = masked_blends(false, 4);
   for (size_t u = 0; u < coupled.size(); ++u) c.emplace_back("coupled update " + std::to_string(u), coupled[u]);
   for (size_t u = 0; u < block.size(); ++u) c.emplace_back("block update " + std::to_string(u), block[u]);
@@ -184,20 +193,23 @@ TEST(EigenvalueClamp, MatchesTheClampOfEigensDecomposition) {
   EXPECT_GT(moved_cases, 20);  // the clamp acted on most cases, so it was tested
 }
 
-// A floor inside a cluster of eigenvalues 10⁻¹⁰ apart: four below it move, four above stay.
+// A floor inside a cluster of eigenvalues 10⁻¹⁰ apart: four below it move, four above stay;
+// at 12 × 12 (eigenvectors from the QR chain's rotations) and 30 × 30 (inverse iteration).
 TEST(EigenvalueClamp, SplitsAClusterAtTheFloor) {
   std::mt19937_64 rng(8);
-  Eigen::VectorXd spectrum = Eigen::VectorXd::LinSpaced(30, -4.0, 10.0);
-  for (int i = 0; i < 9; ++i) spectrum[12 + i] = 1.0 + 1e-10 * (i - 4);
-  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(30, 30, rng)).householderQ();
-  const Eigen::MatrixXd a = q * spectrum.asDiagonal() * q.transpose();
-  EigenvalueBounds b;
-  b.relative_min = 0.1;  // floor 0.1 · 10 = 1
-  const Eigen::MatrixXd ours = clamp_eigenvalues(a, b), reference = reference_clamp(a, b);
-  EXPECT_LT((ours - reference).cwiseAbs().maxCoeff(), 1e-12 * 10.0);
-  const Eigen::VectorXd clamped = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ours).eigenvalues();
-  EXPECT_NEAR(clamped[0], 1.0, 1e-12);
-  EXPECT_NEAR(clamped[29], 10.0, 1e-12);
+  for (int n : {12, 30}) {
+    Eigen::VectorXd spectrum = Eigen::VectorXd::LinSpaced(n, -4.0, 10.0);
+    for (int i = 0; i < 9; ++i) spectrum[(n - 9) / 2 + i] = 1.0 + 1e-10 * (i - 4);
+    const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(n, n, rng)).householderQ();
+    const Eigen::MatrixXd a = q * spectrum.asDiagonal() * q.transpose();
+    EigenvalueBounds b;
+    b.relative_min = 0.1;  // floor 0.1 · 10 = 1
+    const Eigen::MatrixXd ours = clamp_eigenvalues(a, b), reference = reference_clamp(a, b);
+    EXPECT_LT((ours - reference).cwiseAbs().maxCoeff(), 1e-12 * 10.0) << n;
+    const Eigen::VectorXd clamped = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ours).eigenvalues();
+    EXPECT_NEAR(clamped[0], 1.0, 1e-12) << n;
+    EXPECT_NEAR(clamped[n - 1], 10.0, 1e-12) << n;
+  }
 }
 
 // Where no eigenvalue is out of bounds the clamp returns the symmetrised input itself,

@@ -3,9 +3,10 @@
 // (docs/design.md §6): Householder reduction to tridiagonal form T on full storage, the
 // eigenvalues from the implicit symmetric QR algorithm with Wilkinson shifts on T alone
 // (Golub & Van Loan, Matrix Computations, algorithms 8.3.1 and 8.3.3), and only the
-// eigenvectors asked for, by inverse iteration on T turned back by the reflectors. Written
-// for the latency of the 60 × 60 case: the reduction's loops carry no remainder, the QR
-// chain holds one division per rotation and rotates no eigenvectors, and the inverse
+// eigenvectors asked for, by inverse iteration on T turned back by the reflectors; up to
+// 16 × 16 (a DOF's covariance) T's eigenvectors are instead rotated along the QR chain,
+// which is faster there. Written for the latency of the 60 × 60 case: the reduction's loops
+// carry no remainder, the QR chain holds one division per rotation, and the inverse
 // iterations for all the asked-for eigenvectors run side by side.
 #include <Eigen/Core>
 #include <vector>
@@ -34,6 +35,7 @@ class SymmetricEigen {
   Eigen::MatrixXd reduced_;    // v_k below the diagonal of column k; rows padded to a multiple of 4
   Eigen::VectorXd beta_, values_;
   Eigen::VectorXd diagonal_, off_diagonal_, tridiagonal_values_;  // T and its eigenvalues
+  Eigen::MatrixXd tridiagonal_vectors_;  // T's eigenvectors, rotated along the QR chain (small Σ only)
 };
 
 }  // namespace pi2kcca
