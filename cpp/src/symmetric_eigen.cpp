@@ -16,9 +16,9 @@ namespace {
 // Up to this size T's eigenvectors are rotated along the QR chain, where the rotations of
 // columns this short hide in the chain's latency, and vectors() only turns them back by the
 // reflectors; above it only the asked-for ones come, by inverse iteration, which needs no
-// rotations of all n columns. Measured (docs/design.md §6): PI²-CMA's 10 × 10 clamps are
-// about 1.3 × faster rotated (a 100-update UR5 run 6 % faster), pi2-coupled's 60 × 60 ones
-// faster by inverse iteration (its run 13 % slower rotated).
+// rotations of all n columns. Measured (docs/design.md §6): rotated, PI²-CMA's 10 × 10
+// clamps take about 0.45 µs less each (a 100-update UR5 run 6 % faster), and pi2-coupled's
+// 60 × 60 ones more (its run 13 % slower), so those keep inverse iteration.
 constexpr Eigen::Index rotated_up_to = 16;
 
 // A vector of m doubles in place.
@@ -137,23 +137,29 @@ void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& 
     std::swap(v, next);
     beta[k] = b;
     const Eigen::Index start = aligned_start(k + 1);
-    double* __restrict wp = w.data();
-    const double* __restrict pp = p.data();
-    for (Eigen::Index i = start; i <= k; ++i) wp[i] = 0.0;
-    const double half = 0.5 * b * column(pp + k + 1, n - k - 1).dot(column(v + k + 1, n - k - 1));
-    for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * v[i];
+    // The restrict pointers' blocks end before p and column k + 1 are accessed otherwise.
+    {
+      double* __restrict wp = w.data();
+      const double* __restrict pp = p.data();
+      for (Eigen::Index i = start; i <= k; ++i) wp[i] = 0.0;
+      const double half = 0.5 * b * column(pp + k + 1, n - k - 1).dot(column(v + k + 1, n - k - 1));
+      for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * v[i];
+    }
     // Column k + 1 first: it gives the next step's reflector.
-    double* __restrict col = a.col(k + 1).data();
-    const double wj = wp[k + 1], vj = v[k + 1];
-    for (Eigen::Index i = start; i < rows; i += 4)
-      for (int l = 0; l < 4; ++l) col[i + l] -= wj * v[i + l] + vj * wp[i + l];
+    {
+      double* __restrict col = a.col(k + 1).data();
+      const double* __restrict wp = w.data();
+      const double wj = wp[k + 1], vj = v[k + 1];
+      for (Eigen::Index i = start; i < rows; i += 4)
+        for (int l = 0; l < 4; ++l) col[i + l] -= wj * v[i + l] + vj * wp[i + l];
+    }
     if (k + 3 < n) {
       b = reflector(a, k + 1, sub, next);
       for (Eigen::Index j = k + 2; j < n; ++j) s[j] = b * next[j];
     } else {
       for (Eigen::Index j = k + 2; j < n; ++j) s[j] = 0.0;
     }
-    update_and_multiply(a, start, k + 2, n, v, wp, s.data(), p.data());
+    update_and_multiply(a, start, k + 2, n, v, w.data(), s.data(), p.data());
   }
   diag = a.diagonal();
   sub[n - 2] = a(n - 1, n - 2);
@@ -211,8 +217,8 @@ void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eig
   }
 }
 
-// A QR step's bulge being chased down the unreduced block [lo, hi] of T (GVL 8.3.2,
-// eigenvalues only): the next rotation, on (k, k+1), turns the bulge z against x. It also
+// A QR step's bulge being chased down the unreduced block [lo, hi] of T (GVL 8.3.2; T's
+// eigenvectors too where `chase` is given them): the next rotation, on (k, k+1), turns the bulge z against x. It also
 // carries d[k] and e[k], which the rotation before wrote, so that its chain of dependent
 // operations never waits for a store to be read back.
 struct Bulge {
@@ -344,7 +350,8 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
   tridiagonalize(reduced_, diagonal_, off_diagonal_, beta_);
   off_diagonal_.conservativeResize(n - 1);
   // Deflate from the bottom: drop negligible off-diagonal entries, then run QR steps on
-  // the last unreduced block until it is diagonal. T itself is kept for vectors().
+  // the last unreduced block until it is diagonal. T itself is kept for the inverse
+  // iteration of vectors() (above rotated_up_to).
   tridiagonal_values_ = diagonal_;
   Eigen::VectorXd sub(n);
   sub << off_diagonal_, 0.0;
@@ -380,12 +387,13 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
 }
 
 Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) const {
-  std::vector<double> wanted(which.size());
-  for (size_t j = 0; j < which.size(); ++j) {
-    if (which[j] < 0 || which[j] >= n_)
-      throw InvalidArgument("eigenvector index " + std::to_string(which[j]) + " is not in [0, " +
-                            std::to_string(n_) + ")");
-    if (scale_ != 0.0) wanted[j] = tridiagonal_values_[which[j]];
+  std::vector<bool> asked(static_cast<std::size_t>(n_), false);
+  for (const Eigen::Index i : which) {
+    if (i < 0 || i >= n_)
+      throw InvalidArgument("eigenvector index " + std::to_string(i) + " is not in [0, " + std::to_string(n_) + ")");
+    if (asked[static_cast<std::size_t>(i)])
+      throw InvalidArgument("eigenvector index " + std::to_string(i) + " is asked for twice");
+    asked[static_cast<std::size_t>(i)] = true;
   }
   const Eigen::Index k = static_cast<Eigen::Index>(which.size());
   if (scale_ == 0.0) {  // Σ = 0: the unit vectors
@@ -398,6 +406,8 @@ Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) 
     x.resize(reduced_.rows(), k);
     for (Eigen::Index j = 0; j < k; ++j) x.col(j) = tridiagonal_vectors_.col(which[j]);
   } else {
+    std::vector<double> wanted(which.size());
+    for (std::size_t j = 0; j < which.size(); ++j) wanted[j] = tridiagonal_values_[which[j]];
     x = tridiagonal_eigenvectors(diagonal_, off_diagonal_, wanted, reduced_.rows());
   }
   apply_reflectors(reduced_, beta_, x);

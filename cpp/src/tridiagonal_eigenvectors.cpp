@@ -167,8 +167,8 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
   fill_starts(x);
   // From a start x of ∞-norm at most 1 and 2-norm at most √n, the iterate y = (T − μI)⁻¹x
   // has residual ‖(T − μI) y/‖y‖‖ ≤ ‖x‖₂/‖y‖₂ ≤ √n/‖y‖∞: converged once
-  // ‖y‖∞ ≥ √n/(64·n·ε·‖T‖). Two more solves after that refine the direction to the
-  // accuracy of μ (as dstein).
+  // ‖y‖∞ ≥ √n/(64·n·ε·‖T‖). One more solve after the converging one refines the direction
+  // to the accuracy of μ (as dstein).
   const double needed = std::sqrt(static_cast<double>(n)) / (64.0 * static_cast<double>(n) * eps * norm);
   constexpr int max_solves = 8;
   int after_convergence = 0;

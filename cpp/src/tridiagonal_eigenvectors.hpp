@@ -1,7 +1,7 @@
 #pragma once
 // Eigenvectors of a symmetric tridiagonal matrix for given eigenvalues, by inverse
-// iteration (docs/design.md §6): SymmetricEigen's QR iteration gives the eigenvalues alone
-// and the coupled clamp needs the eigenvectors of the few it moves.
+// iteration (docs/design.md §6): above 16 × 16 SymmetricEigen's QR iteration gives the
+// eigenvalues alone, and the clamp needs the eigenvectors of the few it moves.
 #include <Eigen/Core>
 #include <vector>
 

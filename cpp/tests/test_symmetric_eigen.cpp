@@ -68,7 +68,8 @@ void expect_eigenvectors(const Eigen::MatrixXd& a, const SymmetricEigen& eig, co
 std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
   std::mt19937_64 rng(1);
   std::vector<std::pair<std::string, Eigen::MatrixXd>> c;
-  for (int n : {1, 2, 3, 7, 60}) {
+  // 16 and 17: either side of the size up to which the QR chain rotates T's eigenvectors.
+  for (int n : {1, 2, 3, 7, 16, 17, 60}) {
     const Eigen::MatrixXd a = random_normal(n, n, rng);
     c.emplace_back("random " + std::to_string(n), a + a.transpose());
   }
@@ -82,8 +83,10 @@ std::vector<std::pair<std::string, Eigen::MatrixXd>> cases() {
   const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(30, 30, rng)).householderQ();
   c.emplace_back("graded", q * graded * q.transpose());
   // Repeated eigenvalues whose tridiagonal form splits into blocks with equal eigenvalues.
-  c.emplace_back("repeated diagonal",
-                 (Eigen::VectorXd(9) << 2, -1, 2, 2, 0, -1, 2, 0, 5).finished().asDiagonal().toDenseMatrix());
+  const Eigen::VectorXd repeated = (Eigen::VectorXd(9) << 2, -1, 2, 2, 0, -1, 2, 0, 5).finished();
+  c.emplace_back("repeated diagonal", repeated.asDiagonal().toDenseMatrix());
+  c.emplace_back("repeated diagonal 21",
+                 (Eigen::VectorXd(21) << repeated, repeated, 3, 2, 0).finished().asDiagonal().toDenseMatrix());
   const Eigen::MatrixXd b = random_normal(6, 6, rng);
   Eigen::MatrixXd twin = Eigen::MatrixXd::Zero(18, 18);
   for (int i = 0; i < 3; ++i) twin.block(6 * i, 6 * i, 6, 6) = b + b.transpose();
@@ -145,12 +148,14 @@ TEST(SymmetricEigen, GivesEigenvectorsOfEqualAndClusteredEigenvalues) {
 
 TEST(SymmetricEigen, ReadsOnlyTheLowerTriangle) {
   std::mt19937_64 rng(2);
-  const Eigen::MatrixXd a = random_normal(9, 9, rng), sym = a + a.transpose();
-  Eigen::MatrixXd lower = sym;
-  lower.triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
-  const SymmetricEigen e1(sym), e2(lower);
-  EXPECT_EQ(e1.values(), e2.values());
-  EXPECT_EQ(e1.vectors(all_indices(9)), e2.vectors(all_indices(9)));
+  for (int n : {9, 20}) {  // eigenvectors rotated along the QR chain, and by inverse iteration
+    const Eigen::MatrixXd a = random_normal(n, n, rng), sym = a + a.transpose();
+    Eigen::MatrixXd lower = sym;
+    lower.triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
+    const SymmetricEigen e1(sym), e2(lower);
+    EXPECT_EQ(e1.values(), e2.values()) << n;
+    EXPECT_EQ(e1.vectors(all_indices(n)), e2.vectors(all_indices(n))) << n;
+  }
 }
 
 TEST(SymmetricEigen, RejectsBadInput) {
@@ -158,6 +163,7 @@ TEST(SymmetricEigen, RejectsBadInput) {
   EXPECT_THROW(SymmetricEigen(Eigen::MatrixXd()), InvalidArgument);
   const SymmetricEigen eig(Eigen::MatrixXd::Identity(3, 3));
   EXPECT_THROW(eig.vectors({3}), InvalidArgument);
+  EXPECT_THROW(eig.vectors({1, 0, 1}), InvalidArgument);
   EXPECT_THROW(eig.vectors({-1}), InvalidArgument);
 }
 

@@ -23,8 +23,10 @@ struct EigenvalueBounds {
 /// Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the eigenvalues that move (symmetric_eigen); Σ itself
 /// when none moves, proved without the eigendecomposition where a Cholesky test can.
 Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
-/// The same clamp, bit for bit, without the Cholesky test: for matrices that it never
-/// proves in bounds (pi2-coupled's masked blends are indefinite), where it only costs.
+/// The same clamp without the Cholesky test: for matrices that it never proves in bounds
+/// (pi2-coupled's masked blends are indefinite), where it only costs; on those the result
+/// is clamp_eigenvalues' bit for bit. (Where the test does hold, an eigenvalue within
+/// rounding of the floor may still move here by that rounding.)
 Eigen::MatrixXd clamp_eigenvalues_by_decomposition(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
 
 /// What the learner and the guidance need of an exploration distribution over the D × K

@@ -14,8 +14,8 @@
 namespace pi2kcca {
 
 /// Σ = V diag(λ) Vᵀ for a symmetric Σ (only its lower triangle is read). The eigenvalues
-/// come at construction, the eigenvectors only for those asked for (the clamp needs those
-/// it moves).
+/// come at construction (with T's eigenvectors up to 16 × 16), V's columns only for those
+/// asked for (the clamp needs those it moves).
 class SymmetricEigen {
  public:
   /// Throws InvalidArgument for a non-square or empty matrix and NumericalError if the QR
@@ -25,8 +25,8 @@ class SymmetricEigen {
   const Eigen::VectorXd& values() const { return values_; }
   /// Orthonormal eigenvectors of values()[which[0]], values()[which[1]], … as columns
   /// (equal eigenvalues get an orthonormal basis of their eigenspace). Throws
-  /// InvalidArgument for an index out of range, NumericalError if the inverse iteration
-  /// fails.
+  /// InvalidArgument for an index out of range or asked for twice, NumericalError if the
+  /// inverse iteration (above 16 × 16) fails.
   Eigen::MatrixXd vectors(const std::vector<Eigen::Index>& which) const;
 
  private:
