@@ -1,5 +1,6 @@
 #include "pi2kcca/symmetric_eigen.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -338,12 +339,21 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
   reduced_.topRows(n).triangularView<Eigen::Lower>() = symmetric;
   beta_ = Eigen::VectorXd::Zero(n);
   // Scaled to entries of at most 1, so that no square below over- or underflows.
-  scale_ = reduced_.cwiseAbs().maxCoeff();
+  const double largest = reduced_.cwiseAbs().maxCoeff();
+  if (!std::isfinite(largest)) throw InvalidArgument("SymmetricEigen needs a finite matrix (an entry is NaN or inf)");
+  scale_ = largest;
   if (scale_ == 0.0) {
     values_.setZero(n);
     return;
   }
-  reduced_ /= scale_;
+  // By the power of two at or above the largest entry, so that scaling is exact (a product,
+  // where dividing 3 600 entries by the entry itself took 2 µs of a 60 × 60 clamp); capped at
+  // 2¹⁰²³ (2¹⁰²⁴ overflows), where entries stay below 2.
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest = m·2^exponent, m in [0.5, 1)
+  exponent = std::min(exponent, std::numeric_limits<double>::max_exponent - 1);
+  scale_ = std::ldexp(1.0, exponent);
+  reduced_ *= std::ldexp(1.0, -exponent);
   for (Eigen::Index j = 1; j < n; ++j)
     for (Eigen::Index i = 0; i < j; ++i) reduced_(i, j) = reduced_(j, i);
   off_diagonal_.resize(n);

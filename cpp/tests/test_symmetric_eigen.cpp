@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -164,6 +165,9 @@ TEST(SymmetricEigen, RejectsBadInput) {
   const SymmetricEigen eig(Eigen::MatrixXd::Identity(3, 3));
   EXPECT_THROW(eig.vectors({3}), InvalidArgument);
   EXPECT_THROW(eig.vectors({1, 0, 1}), InvalidArgument);
+  Eigen::MatrixXd inf = Eigen::MatrixXd::Identity(4, 4);
+  inf(2, 1) = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(SymmetricEigen{inf}, InvalidArgument);
   EXPECT_THROW(eig.vectors({-1}), InvalidArgument);
 }
 

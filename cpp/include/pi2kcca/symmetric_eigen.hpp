@@ -18,7 +18,7 @@ namespace pi2kcca {
 /// asked for (the clamp needs those it moves).
 class SymmetricEigen {
  public:
-  /// Throws InvalidArgument for a non-square or empty matrix and NumericalError if the QR
+  /// Throws InvalidArgument for a non-square, empty or non-finite matrix and NumericalError if the QR
   /// iteration does not converge (30 steps per eigenvalue).
   explicit SymmetricEigen(const Eigen::MatrixXd& symmetric);
   /// λ, in no particular order.
@@ -31,7 +31,7 @@ class SymmetricEigen {
 
  private:
   Eigen::Index n_;
-  double scale_;               // Σ / scale_ has entries of at most 1; T is that one's
+  double scale_;               // a power of two: Σ / scale_ has entries of at most 1 (below 2 beyond 2¹⁰²³); T is that one's
   Eigen::MatrixXd reduced_;    // v_k below the diagonal of column k; rows padded to a multiple of 4
   Eigen::VectorXd beta_, values_;
   Eigen::VectorXd diagonal_, off_diagonal_, tridiagonal_values_;  // T and its eigenvalues
