@@ -6,7 +6,8 @@
 namespace pi2kcca::detail {
 
 /// values[i] ← e^values[i] for values[i] ≤ 0 (not checked; NaN stays NaN), within one
-/// unit in the last place of the exact value (0.85 ulp measured), e^0 = 1 exactly, e^x
+/// unit in the last place of the exact value (0.85 ulp measured on [−12, 0], tested
+/// down to the subnormals), e^0 = 1 exactly, e^x
 /// rounded to subnormals and to 0 as the exact value would be below −708.
 void exp_nonpositive(double* values, Eigen::Index n);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "exp_nonpositive.hpp"
@@ -22,6 +24,25 @@ void sum_to_go(const Eigen::MatrixXd& costs, Eigen::Index first, Eigen::MatrixXd
   std::array<double, Rollouts> sum{};
   for (Eigen::Index i = steps - 1; i >= 0; --i)
     for (int k = 0; k < Rollouts; ++k) s(i, first + k) = sum[k] += costs(i, first + k);
+}
+
+// Eq. 5's exponents −h·(S − min)/range of the rows at the edges of the double range, where
+// path_probabilities' −h/range·(S − min) would give NaN from finite costs, formed with the
+// division first: a range beyond the double range (costs of ±1e308) from halved costs, a
+// range so small that −h/range overflows (a subnormal range) as it is. `lo` holds the rows'
+// minima; `p` the exponents, column-major.
+void exponents_at_range_edges(const Eigen::MatrixXd& s, double h, const double* lo, double* p) {
+  constexpr double largest = std::numeric_limits<double>::max();
+  const Eigen::Index steps = s.rows();
+  for (Eigen::Index i = 0; i < steps; ++i) {
+    const double range = s.row(i).maxCoeff() - lo[i];
+    if (range == 0.0 || (range <= largest && -h / range >= -largest)) continue;  // an ordinary row
+    const bool halve = !(range <= largest);
+    const double low = halve ? 0.5 * lo[i] : lo[i];
+    const double width = halve ? 0.5 * s.row(i).maxCoeff() - low : range;
+    for (Eigen::Index k = 0; k < s.cols(); ++k)
+      p[k * steps + i] = -h * (((halve ? 0.5 * s(i, k) : s(i, k)) - low) / width);
+  }
 }
 
 }  // namespace
@@ -58,23 +79,27 @@ Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) 
     }
   // Rows where every rollout costs the same get equal weights: exp(0) everywhere. (Every
   // row divides, by 1 where the range is 0, so that the loop has no branch and vectorises.)
+  constexpr double largest = std::numeric_limits<double>::max();
+  int edge = 0;  // a row whose range or −h/range left the double range
   for (Eigen::Index i = 0; i < steps; ++i) {
     const double range = scale[i] - lo[i];
     const double quotient = -h / (range > 0.0 ? range : 1.0);
+    edge |= static_cast<int>(!(range <= largest)) | static_cast<int>(!(quotient >= -largest));
     scale[i] = range > 0.0 ? quotient : 0.0;
   }
   Eigen::MatrixXd probabilities(steps, rollouts);
   double* __restrict p = probabilities.data();
   for (Eigen::Index k = 0; k < rollouts; ++k)
     for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] = (s[k * steps + i] - lo[i]) * scale[i];
+  if (edge != 0) exponents_at_range_edges(cost_to_go, h, lo, p);
   detail::exp_nonpositive(p, probabilities.size());
-  double* __restrict inverse = lo;  // the row sums, then their inverses
-  for (Eigen::Index i = 0; i < steps; ++i) inverse[i] = p[i];
+  // lo's storage now takes the row sums, then their inverses.
+  for (Eigen::Index i = 0; i < steps; ++i) lo[i] = p[i];
   for (Eigen::Index k = 1; k < rollouts; ++k)
-    for (Eigen::Index i = 0; i < steps; ++i) inverse[i] += p[k * steps + i];
-  for (Eigen::Index i = 0; i < steps; ++i) inverse[i] = 1.0 / inverse[i];
+    for (Eigen::Index i = 0; i < steps; ++i) lo[i] += p[k * steps + i];
+  for (Eigen::Index i = 0; i < steps; ++i) lo[i] = 1.0 / lo[i];
   for (Eigen::Index k = 0; k < rollouts; ++k)
-    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] *= inverse[i];
+    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] *= lo[i];
   return probabilities;
 }
 
@@ -220,8 +245,9 @@ void average_packets(const Eigen::MatrixXd& averaging, const double* __restrict 
 
 // δθ_{j,d} = Σ_i averaging(j, i) c_{i,d} (eq. 6's time average), each sum one chain of
 // fused multiply-adds in i: in packets of basis functions two at a time where the DOF
-// count is a compile-time constant and the basis has a packet's length, else one by one
-// (the same chains, the same bits).
+// count is a compile-time constant of at most 6 (two packets' sums for every DOF in the
+// 16 vector registers) and the basis has a packet's length, else one by one (the same
+// chains, the same bits).
 template <int Dofs>
 void average_over_time(const Eigen::MatrixXd& averaging, const double* __restrict c, Eigen::Index dofs,
                        Eigen::MatrixXd& delta) {

@@ -21,8 +21,6 @@ using namespace pi2kcca::testing;
 
 namespace {
 
-constexpr int rollouts = 4;
-
 // δθ_j = Σ_i (N−i)ψ_j(t_i)[Σ_k P_{i,k} M_{t_i} ε_k]_j / Σ_i (N−i)ψ_j(t_i) for one DOF.
 Eigen::VectorXd explicit_update(const PhaseGrid& grid, const Eigen::MatrixXd& p, const Eigen::MatrixXd& eps_d) {
   const int steps = grid.n_steps(), k = grid.n_basis();
@@ -48,17 +46,19 @@ Eigen::MatrixXd clamped_by_eigendecomposition(const Eigen::MatrixXd& sigma, cons
 
 }  // namespace
 
-// 1, 3, 4 and 6 DOFs take the sums compiled for their DOF count (fewer DOFs than a vector
-// register holds, exactly as many, more), 9 the one for any count; 3 basis functions the
+// 1 to 8 DOFs take the sums compiled for their DOF count (fewer DOFs than a vector register
+// holds, exactly as many, more, with overlapping packets at 5 to 7), 9 the one for any
+// count; up to 6 DOFs the time average in packets, 7 and 8 one by one; 3 basis functions the
 // time average row by row, 8 and 10 in packets of basis functions (10 with an overlapping
-// last packet).
+// last packet); 3, 4 and 11 rollouts.
 TEST(Pi2Updates, EveryDofFromProjectionsMatchesExplicitProjectionMatrices) {
   for (int basis : {3, 8, 10}) {
     DmpOptions options;
     options.n_basis = basis;
     const Dmp dmp(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1), 0.5, options);
     const PhaseGrid grid = dmp.grid(0.01);
-    for (int dofs : {1, 3, 4, 6, 9}) {
+    for (int rollouts : {3, 4, 11})
+    for (int dofs : {1, 3, 4, 5, 6, 7, 8, 9}) {
       std::mt19937_64 rng(5);
       Eigen::MatrixXd eps(grid.n_basis(), rollouts * dofs);  // column r·D + d
       standard_normal(rng, eps);
@@ -75,7 +75,7 @@ TEST(Pi2Updates, EveryDofFromProjectionsMatchesExplicitProjectionMatrices) {
         for (int r = 0; r < rollouts; ++r) eps_d.col(r) = eps.col(r * dofs + d);
         const Eigen::VectorXd expected = explicit_update(grid, p, eps_d);
         EXPECT_LT((deltas.col(d) - expected).norm(), 1e-12 * expected.norm())
-            << basis << " basis functions, " << dofs << " DOFs, DOF " << d;
+            << basis << " basis functions, " << rollouts << " rollouts, " << dofs << " DOFs, DOF " << d;
       }
       EXPECT_THROW(pi2_parameter_updates(grid, p, projections, dofs + 1), InvalidArgument);
       EXPECT_THROW(pi2_parameter_updates(grid, p.topRows(3), projections, dofs), InvalidArgument);

@@ -45,7 +45,7 @@ Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixX
 /// δθ of every DOF at once (K × D) from the noise's projections onto each step's basis:
 /// `projections` is (R·D) × steps with entry (r·D + d, i) = g_iᵀε_{r,d}, the channel layout of
 /// rollout batches (the noise's part of the rollouts' forcing mixture, so the learner forms
-/// the product once for both). Equals pi2_parameter_update of each DOF with a_{i,k} =
+/// the product once for both). Equals, up to rounding, pi2_parameter_update of each DOF with a_{i,k} =
 /// projection/(g_iᵀg_i); the sum over rollouts is taken first, and the division by g_iᵀg_i
 /// comes with the time average (PhaseGrid::projected_averaging).
 Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
