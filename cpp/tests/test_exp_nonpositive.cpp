@@ -3,6 +3,7 @@
 // into the subnormal range and to 0 below it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -12,12 +13,13 @@
 
 namespace {
 
-// |got − e^x| in units of the last place of e^x (the spacing of doubles near it; the
-// smallest subnormal's where e^x is subnormal).
+// |got − e^x| in units of the last place of e^x: the spacing of doubles in e^x's own binade
+// (not the one above a power of two that e^x rounds up to, twice as wide), the smallest
+// subnormal's where e^x is subnormal or below.
 double ulps_from_exact(double got, double x) {
   const long double exact = std::exp(static_cast<long double>(x));
-  const double nearest = static_cast<double>(exact);
-  const double ulp = std::nextafter(nearest, std::numeric_limits<double>::infinity()) - nearest;
+  const int binade = std::max(std::ilogb(exact), std::numeric_limits<double>::min_exponent - 1);
+  const long double ulp = std::ldexp(1.0L, binade - (std::numeric_limits<double>::digits - 1));
   return static_cast<double>(std::fabs(static_cast<long double>(got) - exact) / ulp);
 }
 
