@@ -123,7 +123,7 @@ TEST(CmaStep, PerStepNoiseCovarianceIsTimeWeightedOverSteps) {
       if (method == Method::pi2bb) {
         for (int n = 0; n < steps; ++n) predicted += eps[n].col(r) / steps;
       } else {
-        predicted = explicit_one_hot_update(h.grid, [&](int n) { return Eigen::VectorXd(eps[n].col(r)); });
+        predicted = explicit_pi2_update(h.grid, [&](int n) { return Eigen::VectorXd(eps[n].col(r)); });
       }
       if ((predicted - moved).norm() < 1e-9 * moved.norm()) winner = r;
     }

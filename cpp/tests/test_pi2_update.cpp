@@ -21,21 +21,6 @@ using namespace pi2kcca::testing;
 
 namespace {
 
-// δθ_j = Σ_i (N−i)ψ_j(t_i)[Σ_k P_{i,k} M_{t_i} ε_k]_j / Σ_i (N−i)ψ_j(t_i) for one DOF.
-Eigen::VectorXd explicit_update(const PhaseGrid& grid, const Eigen::MatrixXd& p, const Eigen::MatrixXd& eps_d) {
-  const int steps = grid.n_steps(), k = grid.n_basis();
-  Eigen::VectorXd numerator = Eigen::VectorXd::Zero(k), denominator = Eigen::VectorXd::Zero(k);
-  for (int i = 0; i < steps; ++i) {
-    const Eigen::MatrixXd m = projection_matrix(grid, i);
-    Eigen::VectorXd at_step = Eigen::VectorXd::Zero(k);
-    for (int r = 0; r < eps_d.cols(); ++r) at_step += p(i, r) * (m * eps_d.col(r));
-    const Eigen::ArrayXd weight = (steps - i) * grid.activations.row(i).transpose().array();
-    numerator.array() += weight * at_step.array();
-    denominator.array() += weight;
-  }
-  return numerator.cwiseQuotient(denominator);
-}
-
 // V clamp(Λ) Vᵀ from the eigendecomposition, the clamp's definition.
 Eigen::MatrixXd clamped_by_eigendecomposition(const Eigen::MatrixXd& sigma, const EigenvalueBounds& b) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sigma);
@@ -73,7 +58,9 @@ TEST(Pi2Updates, EveryDofFromProjectionsMatchesExplicitProjectionMatrices) {
       for (int d = 0; d < dofs; ++d) {
         Eigen::MatrixXd eps_d(grid.n_basis(), rollouts);
         for (int r = 0; r < rollouts; ++r) eps_d.col(r) = eps.col(r * dofs + d);
-        const Eigen::VectorXd expected = explicit_update(grid, p, eps_d);
+        // Eq. 6 with δθ_{t_i} = M_{t_i} Σ_k P_{i,k} ε_k, time-averaged.
+        const Eigen::VectorXd expected =
+            explicit_pi2_update(grid, [&](int i) { return Eigen::VectorXd(eps_d * p.row(i).transpose()); });
         EXPECT_LT((deltas.col(d) - expected).norm(), 1e-12 * expected.norm())
             << basis << " basis functions, " << rollouts << " rollouts, " << dofs << " DOFs, DOF " << d;
       }

@@ -56,11 +56,12 @@ inline Eigen::MatrixXd projection_matrix(const PhaseGrid& grid, int n) {
   return g * g.transpose() / g.squaredNorm();
 }
 
-/// The PI² update (eq. 6 and the time average) of one DOF whose probabilities are one-hot
-/// on a rollout with per-step noise eps[i] (K each): δθ_j = Σ_i (N−i)ψ_j(t_i)[M_{t_i}ε_i]_j
+/// The PI² update (eq. 6 and the time average) of one DOF from each step's
+/// probability-weighted noise eps_at(i) = Σ_k P_{i,k} ε_{i,k} (K each; one rollout's noise
+/// where the probabilities are one-hot on it): δθ_j = Σ_i (N−i)ψ_j(t_i)[M_{t_i} eps_at(i)]_j
 /// / Σ_i (N−i)ψ_j(t_i), by explicit loops over explicit K × K projections.
 template <typename NoiseAt>
-Eigen::VectorXd explicit_one_hot_update(const PhaseGrid& grid, NoiseAt&& eps_at) {
+Eigen::VectorXd explicit_pi2_update(const PhaseGrid& grid, NoiseAt&& eps_at) {
   const int steps = grid.n_steps();
   const Eigen::Index k = grid.activations.cols();
   Eigen::VectorXd numerator = Eigen::VectorXd::Zero(k), denominator = Eigen::VectorXd::Zero(k);
@@ -81,7 +82,7 @@ inline Eigen::MatrixXd explicit_pi2_map(const PhaseGrid& grid) {
   Eigen::MatrixXd b(k, k);
   for (Eigen::Index l = 0; l < k; ++l) {
     const Eigen::VectorXd unit = Eigen::VectorXd::Unit(k, l);
-    b.col(l) = explicit_one_hot_update(grid, [&](int) { return unit; });
+    b.col(l) = explicit_pi2_update(grid, [&](int) { return unit; });
   }
   return b;
 }
