@@ -35,13 +35,11 @@ void exponents_at_range_edges(const Eigen::MatrixXd& s, double h, const double* 
   constexpr double largest = std::numeric_limits<double>::max();
   const Eigen::Index steps = s.rows();
   for (Eigen::Index i = 0; i < steps; ++i) {
-    const double range = s.row(i).maxCoeff() - lo[i];
+    const double hi = s.row(i).maxCoeff(), range = hi - lo[i];
     if (range == 0.0 || (range <= largest && -h / range >= -largest)) continue;  // an ordinary row
-    const bool halve = !(range <= largest);
-    const double low = halve ? 0.5 * lo[i] : lo[i];
-    const double width = halve ? 0.5 * s.row(i).maxCoeff() - low : range;
-    for (Eigen::Index k = 0; k < s.cols(); ++k)
-      p[k * steps + i] = -h * (((halve ? 0.5 * s(i, k) : s(i, k)) - low) / width);
+    const double factor = range <= largest ? 1.0 : 0.5;  // halving is exact
+    const double low = factor * lo[i], width = factor * hi - low;
+    for (Eigen::Index k = 0; k < s.cols(); ++k) p[k * steps + i] = -h * ((factor * s(i, k) - low) / width);
   }
 }
 

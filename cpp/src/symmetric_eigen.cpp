@@ -338,16 +338,16 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
   reduced_ = Eigen::MatrixXd::Zero(aligned_start(n + 3), n);
   reduced_.topRows(n).triangularView<Eigen::Lower>() = symmetric;
   beta_ = Eigen::VectorXd::Zero(n);
-  // Scaled to entries of at most 1, so that no square below over- or underflows.
   const double largest = reduced_.cwiseAbs().maxCoeff();
   if (!std::isfinite(largest)) throw InvalidArgument("SymmetricEigen needs a finite matrix (an entry is NaN or inf)");
-  scale_ = largest;
-  if (scale_ == 0.0) {
+  if (largest == 0.0) {
+    scale_ = 0.0;
     values_.setZero(n);
     return;
   }
-  // By the power of two at or above the largest entry, so that scaling is exact (a product,
-  // where dividing 3 600 entries by the entry itself took 2 µs of a 60 × 60 clamp); capped at
+  // Scaled to entries of at most 1, so that no square below over- or underflows, by the
+  // power of two at or above the largest entry, so that scaling is exact (a product, where
+  // dividing 3 600 entries by the entry itself took 2 µs of a 60 × 60 clamp); capped at
   // 2¹⁰²³ (2¹⁰²⁴ overflows), where entries stay below 2.
   int exponent = 0;
   std::frexp(largest, &exponent);  // largest = m·2^exponent, m in [0.5, 1)
