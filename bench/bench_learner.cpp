@@ -67,9 +67,10 @@ double rollouts_costs_seconds(bool streamed) {
       [&] {
         if (streamed) {
           Task::CostStream stream(p.task, kRollouts, kDofs, grid, p.dmp.goal(), costs);
-          p.dmp.stream_batch(grid, weights, [&](int n, const double* pos, const double* vel, const double* acc) {
-            stream.step(n, pos, vel, acc);
-          });
+          p.dmp.stream_batch(
+              grid, weights,
+              [&](int n, const double* pos, const double* vel, const double* acc) { stream.step(n, pos, vel, acc); },
+              Dmp::StreamedVelocity::last_step);
         } else {
           p.dmp.rollout_batch(grid, weights, rollouts);
           p.task.evaluate(rollouts, grid, p.dmp.goal(), costs);

@@ -128,6 +128,13 @@ void check_batch_size(Eigen::Index channels, const PhaseGrid& grid) {
 
 namespace {
 
+// Where one step's results go; a null position or velocity is not wanted at that step.
+struct StepColumns {
+  double* position;
+  double* velocity;
+  double* acceleration;
+};
+
 // Mixture Σ_i w_i·(ψ_i/Σψ)(t_n) of every channel and step, from one matrix product for
 // the whole grid (one large product is far cheaper than a small one per step).
 struct WeightMixture {
@@ -141,12 +148,11 @@ struct WeightMixture {
 // Where each step goes when the whole trajectory is kept: the step's columns.
 auto stored_columns(TrajectoryBatch& out) {
   return [&out](int n) {
-    return std::array<double*, 3>{out.position.col(n).data(), out.velocity.col(n).data(),
-                                  out.acceleration.col(n).data()};
+    return StepColumns{out.position.col(n).data(), out.velocity.col(n).data(), out.acceleration.col(n).data()};
   };
 }
 
-void nothing_after(int) {}
+void nothing_after(int, const double*, const StepColumns&) {}
 
 }  // namespace
 
@@ -160,20 +166,28 @@ void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Mat
 }
 
 void Dmp::stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
-                       const StepVisitor& visit) const {
+                       const StepVisitor& visit, StreamedVelocity velocity) const {
   check_grid(grid);
-  stream_steps(grid, check_weights(weights, grid), WeightMixture(grid, weights), visit);
+  stream_steps(grid, check_weights(weights, grid), WeightMixture(grid, weights), visit, velocity);
 }
 
 template <typename MixtureAt>
-void Dmp::stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
-                       const StepVisitor& visit) const {
-  // One step's worth of buffers, overwritten step after step.
-  Eigen::MatrixXd step(static_cast<Eigen::Index>(rollouts) * n_dofs(), 3);
-  const std::array<double*, 3> columns{step.col(0).data(), step.col(1).data(), step.col(2).data()};
+void Dmp::stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, const StepVisitor& visit,
+                       StreamedVelocity velocity) const {
+  // One step's velocity and acceleration, overwritten step after step; the position is
+  // the state the step starts from, handed over in place. The velocity is formed only at
+  // the steps the visitor needs it (a store per channel and step saved elsewhere).
+  Eigen::MatrixXd step(static_cast<Eigen::Index>(rollouts) * n_dofs(), 2);
+  const int last = grid.n_steps() - 1;
   integrate(
-      grid, rollouts, std::forward<MixtureAt>(mixture_at), [&](int) { return columns; },
-      [&](int n) { visit(n, columns[0], columns[1], columns[2]); });
+      grid, rollouts, std::forward<MixtureAt>(mixture_at),
+      [&](int n) {
+        const bool with_velocity = velocity == StreamedVelocity::every_step || n == last;
+        return StepColumns{nullptr, with_velocity ? step.col(0).data() : nullptr, step.col(1).data()};
+      },
+      [&](int n, const double* position, const StepColumns& columns) {
+        visit(n, position, columns.velocity, columns.acceleration);
+      });
 }
 
 int Dmp::check_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture) const {
@@ -204,8 +218,8 @@ void Dmp::rollout_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::M
 }
 
 void Dmp::stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
-                         const StepVisitor& visit) const {
-  stream_steps(grid, check_mixture(grid, mixture), given_mixture(mixture), visit);
+                         const StepVisitor& visit, StreamedVelocity velocity) const {
+  stream_steps(grid, check_mixture(grid, mixture), given_mixture(mixture), visit, velocity);
 }
 
 namespace {
@@ -217,18 +231,23 @@ struct SpringConstants {
 
 // One semi-implicit Euler step of every channel: τż = α_z(β_z(g − y) − z) + f(s) with
 // f = mixture·s·scale, ẏ = z/τ, ÿ = ż/τ; velocity first, then position with the new
-// velocity. Restrict-qualified buffers never overlap, so the loop vectorises.
+// velocity. The state (y, z) is read from one pair of buffers and written to the other,
+// so the position the step starts from needs no copy of its own; position and velocity
+// columns are written only where asked for (kPosition, kVelocity). Restrict-qualified
+// buffers never overlap, so the loop vectorises.
+template <bool kPosition, bool kVelocity>
 void step_channels(Eigen::Index channels, const SpringConstants& k, double gate,
                    const double* __restrict goal, const double* __restrict scale,
-                   const double* __restrict mixture, double* __restrict y, double* __restrict z,
-                   double* __restrict pos, double* __restrict vel, double* __restrict acc) {
+                   const double* __restrict mixture, const double* __restrict y, const double* __restrict z,
+                   double* __restrict y_next, double* __restrict z_next, double* __restrict pos,
+                   double* __restrict vel, double* __restrict acc) {
   for (Eigen::Index c = 0; c < channels; ++c) {
     const double a = (k.azbz * (goal[c] - y[c]) - k.az * z[c] + mixture[c] * gate * scale[c]) * k.inv_tau2;
-    pos[c] = y[c];
-    vel[c] = z[c] * k.inv_tau;
+    if constexpr (kPosition) pos[c] = y[c];
+    if constexpr (kVelocity) vel[c] = z[c] * k.inv_tau;
     acc[c] = a;
-    z[c] += k.z_gain * a;
-    y[c] += k.y_gain * z[c];
+    z_next[c] = z[c] + k.z_gain * a;
+    y_next[c] = y[c] + k.y_gain * z_next[c];
   }
 }
 
@@ -243,20 +262,34 @@ void Dmp::integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
   const Eigen::Index channels = static_cast<Eigen::Index>(rollouts) * n_dofs();
   const Eigen::VectorXd scale = forcing_scale().replicate(rollouts, 1);
   const Eigen::VectorXd goal = goal_.replicate(rollouts, 1);
-  Eigen::VectorXd y = start_.replicate(rollouts, 1);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(channels);
+  // Columns y, z of the state a step starts from, and (the other pair) of the next one.
+  Eigen::MatrixXd state(channels, 4);
+  state.col(0) = start_.replicate(rollouts, 1);
+  state.col(1).setZero();
   const double inv_tau = 1.0 / tau_;
   const SpringConstants k{options_.alpha_z, options_.alpha_z * options_.beta_z, inv_tau,
                           inv_tau * inv_tau, grid.dt * tau_, grid.dt * inv_tau};
   for (int n = 0; n < steps; ++n) {
-    const std::array<double*, 3> out = columns(n);
-    step_channels(channels, k, grid.phase[n], goal.data(), scale.data(), mixture_at(n), y.data(),
-                  z.data(), out[0], out[1], out[2]);
-    after(n);
+    double* now = state.col(2 * (n % 2)).data();
+    double* next = state.col(2 * ((n + 1) % 2)).data();
+    const StepColumns out = columns(n);
+    const auto step = [&](auto kernel) {
+      kernel(channels, k, grid.phase[n], goal.data(), scale.data(), mixture_at(n), now, now + channels, next,
+             next + channels, out.position, out.velocity, out.acceleration);
+    };
+    if (out.position && out.velocity)
+      step(step_channels<true, true>);
+    else if (out.velocity)
+      step(step_channels<false, true>);
+    else if (out.position)
+      step(step_channels<true, false>);
+    else
+      step(step_channels<false, false>);
+    after(n, now, out);
   }
   // Stable but huge (weights or goal − start near the double range) can still overflow;
   // inf or NaN then reaches the last state, whatever step it arose at.
-  if (!y.allFinite() || !z.allFinite())
+  if (!state.col(2 * (steps % 2)).allFinite() || !state.col(2 * (steps % 2) + 1).allFinite())
     throw NumericalError("the rollout overflowed: weights × (goal − start) too large for doubles");
 }
 

@@ -174,15 +174,20 @@ TEST(BadInput, EachRaisesInvalidArgument) {
                InvalidArgument);
 }
 
-// A streamed rollout hands over exactly the stored trajectory's steps, in order.
+// A streamed rollout hands over exactly the stored trajectory's steps, in order; with
+// the velocity at the last step only, it is null before.
 template <typename Stream>
-void expect_streamed_steps_equal(const TrajectoryBatch& stored, Stream&& stream) {
+void expect_streamed_steps_equal(const TrajectoryBatch& stored, Stream&& stream,
+                                 Dmp::StreamedVelocity velocity = Dmp::StreamedVelocity::every_step) {
   int visited = 0;
+  const int last = stored.n_steps() - 1;
   stream([&](int n, const double* p, const double* v, const double* a) {
     ASSERT_EQ(n, visited++);
+    const bool with_velocity = velocity == Dmp::StreamedVelocity::every_step || n == last;
+    ASSERT_EQ(v != nullptr, with_velocity) << "step " << n;
     for (Eigen::Index c = 0; c < stored.position.rows(); ++c) {
       EXPECT_EQ(p[c], stored.position(c, n));
-      EXPECT_EQ(v[c], stored.velocity(c, n));
+      if (with_velocity) EXPECT_EQ(v[c], stored.velocity(c, n));
       EXPECT_EQ(a[c], stored.acceleration(c, n));
     }
   });
@@ -197,6 +202,14 @@ TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
   TrajectoryBatch stored;
   dmp.rollout_batch(grid, batch, stored);
   expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_batch(grid, batch, visit); });
+  // An odd and an even step count: the state alternates between two buffers.
+  for (const int steps : {grid.n_steps(), grid.n_steps() - 1}) {
+    const PhaseGrid g = dmp.grid(dt, steps);
+    dmp.rollout_batch(g, batch, stored);
+    const auto last_step = Dmp::StreamedVelocity::last_step;
+    expect_streamed_steps_equal(
+        stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_batch(g, batch, visit, last_step); }, last_step);
+  }
 }
 
 // The learner's path: the mixture formed as θ's part plus the noise's projections, streamed.

@@ -105,12 +105,16 @@ class Dmp {
   /// acceleration of all R·D channels (channel r·D + d), valid during the call only.
   using StepVisitor = std::function<void(int n, const double* position, const double* velocity,
                                          const double* acceleration)>;
+  /// The steps at which a streamed rollout forms the velocity; at the others the
+  /// visitor's velocity is null. A consumer that needs it at the end only (the task
+  /// costs' terminal term) saves a store per channel and step.
+  enum class StreamedVelocity { every_step, last_step };
   /// rollout_batch without storing the trajectories: each step is handed to `visit` and
   /// overwritten by the next, so a consumer that needs only per-step sums (the task
   /// costs) needs no position, velocity or acceleration buffers of (R·D) × steps (only
   /// the forcing mixture of every step is computed up front, in one product).
   void stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
-                    const StepVisitor& visit) const;
+                    const StepVisitor& visit, StreamedVelocity velocity = StreamedVelocity::every_step) const;
   /// Rolls out R rollouts whose forcing mixture Σψ_i w_i/Σψ_i is given per step:
   /// `mixture` is (R·D) × steps. This serves weights that change along the movement (PI²
   /// with per-step noise); rollout_batch is the case of constant weights.
@@ -120,7 +124,7 @@ class Dmp {
   /// that has formed the mixture itself (the learner forms θ's and the noise's parts apart,
   /// since PI²'s update needs the noise's part too).
   void stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
-                      const StepVisitor& visit) const;
+                      const StepVisitor& visit, StreamedVelocity velocity = StreamedVelocity::every_step) const;
 
   /// Forcing scale per DOF: (g − y0) or 1, depending on options().forcing_scaling.
   Eigen::VectorXd forcing_scale() const;
@@ -131,13 +135,14 @@ class Dmp {
   int check_weights(const Eigen::Ref<const Eigen::MatrixXd>& weights, const PhaseGrid& grid) const;
   // Checks an (R·D) × steps mixture on `grid`; returns R.
   int check_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture) const;
-  // Integrates `channels` = R·D channels: mixture_at(n) points at step n's mixture (read
-  // in place, not copied); columns(n) gives where step n's position, velocity and
-  // acceleration go; after(n) is called once they are written.
   // Integrates, handing each step to `visit` (stream_batch, stream_mixture).
   template <typename MixtureAt>
-  void stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
-                    const StepVisitor& visit) const;
+  void stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, const StepVisitor& visit,
+                    StreamedVelocity velocity) const;
+  // Integrates `channels` = R·D channels: mixture_at(n) points at step n's mixture (read
+  // in place, not copied); columns(n) gives where step n's position, velocity and
+  // acceleration go (position or velocity null: not wanted); after(n, position, columns)
+  // is called once they are written, with the position the step started from.
   template <typename MixtureAt, typename Columns, typename After>
   void integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, Columns&& columns,
                  After&& after) const;

@@ -74,7 +74,8 @@ class Task {
 
   /// The same costs fed one time step at a time, e.g. by Dmp::stream_batch: step(n, …)
   /// takes step n's position, velocity and acceleration of all R·D channels (channel
-  /// r·D + d), for n = 0 … steps−1 in order; `out` is complete after the last step.
+  /// r·D + d), for n = 0 … steps−1 in order; `out` is complete after the last step. Only
+  /// the last step's velocity is read (it may be null before: Dmp::StreamedVelocity).
   class CostStream {
    public:
     CostStream(const Task& task, int rollouts, int dofs, const PhaseGrid& grid,
