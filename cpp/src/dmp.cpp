@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
+#include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 
 namespace pi2kcca {
@@ -135,6 +137,13 @@ struct StepColumns {
   double* acceleration;
 };
 
+// Step n's forcing mixture of every channel: `part` alone, or part + repeated_mean (θ's
+// part of the learner's split, repeated for every rollout) when that is not null.
+struct StepMixture {
+  const double* part;
+  const double* repeated_mean;
+};
+
 // Mixture Σ_i w_i·(ψ_i/Σψ)(t_n) of every channel and step, from one matrix product for
 // the whole grid (one large product is far cheaper than a small one per step).
 struct WeightMixture {
@@ -142,7 +151,7 @@ struct WeightMixture {
 
   WeightMixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights)
       : all(weights.transpose() * grid.basis_t) {}
-  const double* operator()(int n) const { return all.col(n).data(); }
+  StepMixture operator()(int n) const { return {all.col(n).data(), nullptr}; }
 };
 
 // Where each step goes when the whole trajectory is kept: the step's columns.
@@ -205,8 +214,32 @@ namespace {
 
 // Step n's mixture is column n of a given (R·D) × steps matrix.
 auto given_mixture(const Eigen::Ref<const Eigen::MatrixXd>& mixture) {
-  return [&mixture](int n) { return mixture.col(n).data(); };
+  return [&mixture](int n) { return StepMixture{mixture.col(n).data(), nullptr}; };
 }
+
+// Step n's mixture is column n of the noise's part plus θ's part (D × steps) repeated for
+// every rollout, copied into one step's buffer: the sum is formed in the integration
+// step, so no (R·D) × steps matrix of it is written and read back.
+class SplitMixture {
+ public:
+  SplitMixture(const Eigen::Ref<const Eigen::MatrixXd>& noise, const Eigen::Ref<const Eigen::MatrixXd>& mean)
+      : noise_(noise), mean_(mean), repeated_(noise.rows()) {}
+  StepMixture operator()(int n) {
+    detail::with_fixed_dofs(static_cast<int>(mean_.rows()), [&](auto fixed) {
+      const Eigen::Index dofs = fixed.value > 0 ? fixed.value : mean_.rows();
+      const double* __restrict mean = mean_.col(n).data();
+      double* __restrict repeated = repeated_.data();
+      for (Eigen::Index c = 0; c < repeated_.size(); c += dofs)
+        for (Eigen::Index d = 0; d < dofs; ++d) repeated[c + d] = mean[d];
+    });
+    return {noise_.col(n).data(), repeated_.data()};
+  }
+
+ private:
+  const Eigen::Ref<const Eigen::MatrixXd>& noise_;
+  const Eigen::Ref<const Eigen::MatrixXd>& mean_;
+  Eigen::VectorXd repeated_;  // R·D: step n's θ part of every channel
+};
 
 }  // namespace
 
@@ -222,6 +255,17 @@ void Dmp::stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Ma
   stream_steps(grid, check_mixture(grid, mixture), given_mixture(mixture), visit, velocity);
 }
 
+void Dmp::stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& noise,
+                         const Eigen::Ref<const Eigen::MatrixXd>& mean, const StepVisitor& visit,
+                         StreamedVelocity velocity) const {
+  const int rollouts = check_mixture(grid, noise);
+  if (mean.rows() != n_dofs() || mean.cols() != grid.n_steps())
+    throw InvalidArgument("mean mixture has shape (" + std::to_string(mean.rows()) + ", " +
+                          std::to_string(mean.cols()) + "), expected (" + std::to_string(n_dofs()) + ", " +
+                          std::to_string(grid.n_steps()) + ")");
+  stream_steps(grid, rollouts, SplitMixture(noise, mean), visit, velocity);
+}
+
 namespace {
 
 // Constants of the transformation system for one integration (eq. 1).
@@ -235,14 +279,16 @@ struct SpringConstants {
 // so the position the step starts from needs no copy of its own; position and velocity
 // columns are written only where asked for (kPosition, kVelocity). Restrict-qualified
 // buffers never overlap, so the loop vectorises.
-template <bool kPosition, bool kVelocity>
+template <bool kPosition, bool kVelocity, bool kSplit>
 void step_channels(Eigen::Index channels, const SpringConstants& k, double gate,
                    const double* __restrict goal, const double* __restrict scale,
-                   const double* __restrict mixture, const double* __restrict y, const double* __restrict z,
-                   double* __restrict y_next, double* __restrict z_next, double* __restrict pos,
-                   double* __restrict vel, double* __restrict acc) {
+                   const double* __restrict part, const double* __restrict repeated_mean,
+                   const double* __restrict y, const double* __restrict z, double* __restrict y_next,
+                   double* __restrict z_next, double* __restrict pos, double* __restrict vel,
+                   double* __restrict acc) {
   for (Eigen::Index c = 0; c < channels; ++c) {
-    const double a = (k.azbz * (goal[c] - y[c]) - k.az * z[c] + mixture[c] * gate * scale[c]) * k.inv_tau2;
+    const double mixture = kSplit ? part[c] + repeated_mean[c] : part[c];
+    const double a = (k.azbz * (goal[c] - y[c]) - k.az * z[c] + mixture * gate * scale[c]) * k.inv_tau2;
     if constexpr (kPosition) pos[c] = y[c];
     if constexpr (kVelocity) vel[c] = z[c] * k.inv_tau;
     acc[c] = a;
@@ -273,18 +319,26 @@ void Dmp::integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at,
     double* now = state.col(2 * (n % 2)).data();
     double* next = state.col(2 * ((n + 1) % 2)).data();
     const StepColumns out = columns(n);
-    const auto step = [&](auto kernel) {
-      kernel(channels, k, grid.phase[n], goal.data(), scale.data(), mixture_at(n), now, now + channels, next,
-             next + channels, out.position, out.velocity, out.acceleration);
+    const StepMixture mixture = mixture_at(n);
+    const auto step = [&](auto with_position, auto with_velocity) {
+      const auto kernel = [&](auto split) {
+        step_channels<with_position.value, with_velocity.value, split.value>(
+            channels, k, grid.phase[n], goal.data(), scale.data(), mixture.part, mixture.repeated_mean, now,
+            now + channels, next, next + channels, out.position, out.velocity, out.acceleration);
+      };
+      if (mixture.repeated_mean)
+        kernel(std::true_type{});
+      else
+        kernel(std::false_type{});
     };
     if (out.position && out.velocity)
-      step(step_channels<true, true>);
+      step(std::true_type{}, std::true_type{});
     else if (out.velocity)
-      step(step_channels<false, true>);
+      step(std::false_type{}, std::true_type{});
     else if (out.position)
-      step(step_channels<true, false>);
+      step(std::true_type{}, std::false_type{});
     else
-      step(step_channels<false, false>);
+      step(std::false_type{}, std::false_type{});
     after(n, now, out);
   }
   // Stable but huge (weights or goal − start near the double range) can still overflow;

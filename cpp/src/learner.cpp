@@ -8,7 +8,6 @@
 #include <optional>
 #include <random>
 
-#include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/pi2.hpp"
 
@@ -29,7 +28,7 @@ struct Workspace {
   Eigen::MatrixXd eps;                      // K × (R·D), per-rollout noise
   std::vector<Eigen::MatrixXd> eps_steps;   // per-step noise: one K × (R·D) per step
   Eigen::MatrixXd projections;              // (R·D) × steps: g_iᵀε, per-rollout noise
-  Eigen::MatrixXd mixture;                  // (R·D) × steps: the forcing mixture g_iᵀ(θ + ε)
+  Eigen::MatrixXd mixture;                  // (R·D) × steps: the forcing mixture g_iᵀ(θ + ε_t), per-step noise
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
   Eigen::MatrixXd control;                    // control cost per step, steps × R
@@ -168,32 +167,16 @@ class Run {
       if (guidance_) guidance_->explore(u, explorer(), w.eps, log);
       // The noise's projections g_iᵀε onto every step's basis are both its part of the
       // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
-      // the one large product of an update serves both.
+      // the one large product of an update serves both. The movement adds θ's part as it
+      // rolls out.
       w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
-      w.mixture.resize(w.projections.rows(), w.projections.cols());
-      // Step by step, each a contiguous column (a rollout's rows of every step would be a
-      // strided block per rollout): the step's mean copied out once per rollout, then one
-      // vectorised sum over the channels (the D-periodic index would keep it scalar).
-      const Eigen::Index channels = w.mixture.rows();
-      Eigen::VectorXd mean_per_channel(channels);
-      detail::with_fixed_dofs(dofs_, [&](auto fixed) {
-        const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
-        for (Eigen::Index n = 0; n < grid_.n_steps(); ++n) {
-          const double* __restrict noise = w.projections.col(n).data();
-          const double* __restrict mean = theta_mixture_.col(n).data();
-          double* __restrict mixture = w.mixture.col(n).data();
-          double* __restrict repeated = mean_per_channel.data();
-          for (Eigen::Index c = 0; c < channels; c += dofs)
-            for (Eigen::Index d = 0; d < dofs; ++d) repeated[c + d] = mean[d];
-          for (Eigen::Index c = 0; c < channels; ++c) mixture[c] = noise[c] + repeated[c];
-        }
-      });
+      notes_.clear();
+      movement_.evaluate_parts(grid_, w.projections, theta_mixture_, w.costs, notes_);
     } else {
       sample_per_step(u, r_fresh, log);
+      notes_.clear();
+      movement_.evaluate(grid_, w.mixture, w.costs, notes_);
     }
-    // The one dispatch of an update: the movement turns the batch's mixtures into costs.
-    notes_.clear();
-    movement_.evaluate(grid_, w.mixture, w.costs, notes_);
     log_notes(u, log);
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);

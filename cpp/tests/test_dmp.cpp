@@ -219,8 +219,8 @@ TEST(Rollout, StreamedMixtureOfMeanAndNoiseMatchesTheWeightsRollout) {
   const PhaseGrid grid = dmp.grid(dt);
   const Eigen::MatrixXd theta = dmp.weights().transpose();  // K × D
   const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2) * 30.0;
-  const Eigen::MatrixXd mixture =
-      eps.transpose() * grid.basis_t + (theta.transpose() * grid.basis_t).replicate(3, 1);
+  const Eigen::MatrixXd noise = eps.transpose() * grid.basis_t, mean = theta.transpose() * grid.basis_t;
+  const Eigen::MatrixXd mixture = noise + mean.replicate(3, 1);
   TrajectoryBatch stored, by_weights;
   dmp.rollout_mixture(grid, mixture, stored);
   dmp.rollout_batch(grid, theta.replicate(1, 3) + eps, by_weights);
@@ -228,6 +228,12 @@ TEST(Rollout, StreamedMixtureOfMeanAndNoiseMatchesTheWeightsRollout) {
   EXPECT_LT((stored.position - by_weights.position).norm(), 1e-12 * by_weights.position.norm());
   EXPECT_LT((stored.acceleration - by_weights.acceleration).norm(), 1e-12 * by_weights.acceleration.norm());
   expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, mixture, visit); });
-  EXPECT_THROW(dmp.stream_mixture(grid, mixture.leftCols(3), [](int, const double*, const double*, const double*) {}),
-               InvalidArgument);
+  // The parts given apart, summed as they are integrated: the same sums, the same steps.
+  expect_streamed_steps_equal(stored,
+                              [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, noise, mean, visit); });
+  const auto ignore = [](int, const double*, const double*, const double*) {};
+  EXPECT_THROW(dmp.stream_mixture(grid, mixture.leftCols(3), ignore), InvalidArgument);
+  EXPECT_THROW(dmp.stream_mixture(grid, noise, mean.topRows(1), ignore), InvalidArgument);
+  EXPECT_THROW(dmp.stream_mixture(grid, noise, mean.leftCols(3), ignore), InvalidArgument);
+  EXPECT_THROW(dmp.stream_mixture(grid, noise.topRows(3), mean, ignore), InvalidArgument);
 }

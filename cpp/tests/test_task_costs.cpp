@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pi2kcca/errors.hpp"
 #include "pi2kcca/movement.hpp"
 #include "pi2kcca/task.hpp"
 
@@ -240,5 +241,38 @@ TEST(TaskCosts, NoiseFreeCostsOfAJointMovementAreItsStoredRolloutsCosts) {
   EXPECT_TRUE((streamed.per_step.array() == stored.per_step.array()).all());
   EXPECT_TRUE((streamed.terms.array() == stored.terms.array()).all());
   for (const int term : {acceleration_term, via_term, goal_term, limits_term}) EXPECT_GT(stored.terms(0, term), 0.0);
+  EXPECT_TRUE(notes.empty());
+}
+
+// The learner's split mixture (the noise's part and θ's part apart): the joint movement's
+// own evaluate_parts, which sums them as it integrates, and the default that forms the sum
+// first both give evaluate's costs of the summed mixture, bit for bit.
+TEST(TaskCosts, CostsOfTheMixturePartsAreTheCostsOfTheirSum) {
+  const double step = 0.002;
+  const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3, -0.2}), vec({1.0, -0.2, 0.4}), 0.5, step), step);
+  ViaPoint via;
+  via.time = 0.2;
+  via.target = vec({0.4, 0.0, 0.1});
+  via.space = ViaSpace::joint;
+  via.weight = 5.0;
+  const Task task({via}, only(0.01, 100.0, 1.0, 1.0), {}, vec({-0.1, -0.1, -0.3}), vec({0.8, 0.25, 0.3}));
+  const JointMovement movement(dmp, task);
+  const PhaseGrid grid = dmp.grid(step);
+  const int rollouts = 5;
+  const Eigen::MatrixXd theta = dmp.weights().transpose();
+  const Eigen::MatrixXd eps = 30.0 * Eigen::MatrixXd::Random(dmp.n_basis(), rollouts * dmp.n_dofs());
+  const Eigen::MatrixXd noise = eps.transpose() * grid.basis_t, mean = theta.transpose() * grid.basis_t;
+  CostBatch summed, streamed, by_default;
+  std::vector<std::string> notes;
+  movement.evaluate(grid, noise + mean.replicate(rollouts, 1), summed, notes);
+  movement.evaluate_parts(grid, noise, mean, streamed, notes);
+  movement.Movement::evaluate_parts(grid, noise, mean, by_default, notes);
+  for (const CostBatch* costs : {&streamed, &by_default}) {
+    EXPECT_TRUE((costs->per_step.array() == summed.per_step.array()).all());
+    EXPECT_TRUE((costs->terms.array() == summed.terms.array()).all());
+  }
+  for (const int term : {acceleration_term, via_term, goal_term, limits_term})
+    EXPECT_GT(summed.terms.col(term).minCoeff(), 0.0);
+  EXPECT_THROW(movement.Movement::evaluate_parts(grid, noise.topRows(4), mean, by_default, notes), InvalidArgument);
   EXPECT_TRUE(notes.empty());
 }

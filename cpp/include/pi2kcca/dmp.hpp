@@ -125,6 +125,13 @@ class Dmp {
   /// since PI²'s update needs the noise's part too).
   void stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture,
                       const StepVisitor& visit, StreamedVelocity velocity = StreamedVelocity::every_step) const;
+  /// stream_mixture of the mixture noise + mean, given apart: `noise` is (R·D) × steps and
+  /// `mean` D × steps, the same for every rollout (the learner's g_iᵀε and g_iᵀθ). Each
+  /// step's sum is formed as the step is integrated, so no (R·D) × steps matrix of it is
+  /// written and read back; the trajectory is the one stream_mixture gives for that sum.
+  void stream_mixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& noise,
+                      const Eigen::Ref<const Eigen::MatrixXd>& mean, const StepVisitor& visit,
+                      StreamedVelocity velocity = StreamedVelocity::every_step) const;
 
   /// Forcing scale per DOF: (g − y0) or 1, depending on options().forcing_scaling.
   Eigen::VectorXd forcing_scale() const;
@@ -139,8 +146,8 @@ class Dmp {
   template <typename MixtureAt>
   void stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, const StepVisitor& visit,
                     StreamedVelocity velocity) const;
-  // Integrates `channels` = R·D channels: mixture_at(n) points at step n's mixture (read
-  // in place, not copied); columns(n) gives where step n's position, velocity and
+  // Integrates `channels` = R·D channels: mixture_at(n) points at step n's mixture, read
+  // in place (as one part, or two summed in the step: StepMixture); columns(n) gives where step n's position, velocity and
   // acceleration go (position or velocity null: not wanted); after(n, position, columns)
   // is called once they are written, with the position the step started from.
   template <typename MixtureAt, typename Columns, typename After>

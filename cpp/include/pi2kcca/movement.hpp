@@ -36,6 +36,13 @@ class Movement {
   /// `notes`, one line each.
   virtual void evaluate(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture, CostBatch& out,
                         std::vector<std::string>& notes) const = 0;
+  /// evaluate() of the mixture noise + θ's part given apart, as the learner forms them with
+  /// per-rollout noise: `noise` (R·D) × steps, `theta_mixture` D × steps, the same for every
+  /// rollout. This default forms the sum and calls evaluate(); a movement that can add the
+  /// parts as it integrates saves writing that matrix and reading it back.
+  virtual void evaluate_parts(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& noise,
+                              const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture, CostBatch& out,
+                              std::vector<std::string>& notes) const;
   /// The joint trajectory of one rollout of weights θ (K × D, constant along the movement);
   /// notes as for evaluate.
   virtual void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
@@ -61,6 +68,9 @@ class JointMovement final : public Movement {
   void check(const PhaseGrid& grid) const override { task_.check(dmp_.n_dofs(), grid); }
   void evaluate(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& mixture, CostBatch& out,
                 std::vector<std::string>& notes) const override;
+  void evaluate_parts(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& noise,
+                      const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture, CostBatch& out,
+                      std::vector<std::string>& notes) const override;
   void joint_rollout(const PhaseGrid& grid, const Eigen::MatrixXd& theta, TrajectoryBatch& out,
                      std::vector<std::string>& notes) const override;
   void noise_free_costs(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
