@@ -11,6 +11,8 @@ endforeach()
 # chain: this one sees the core's private headers and KDL.
 target_include_directories(bench_kdl PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_link_libraries(bench_kdl PRIVATE pi2kcca_orocos_kdl)
+# The learner's bench times the core's basis product (a private header) beside Eigen's.
+target_include_directories(bench_learner PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 # Not a case of the interleaved table (its sweep to n = 2000 takes minutes): built beside
 # the benches, run by hand (bench/README.md).
 add_executable(kcca_growth kcca_growth.cpp)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "basis_product.hpp"
 #include "cases.hpp"
 #include "pi2kcca/learner.hpp"
 #include "pi2kcca/pi2.hpp"
@@ -126,12 +127,21 @@ double update_step_seconds(int updates_before) {
   return seconds;
 }
 
-double projections_seconds() {
+// The noise projections by the core's basis product, or by Eigen's general product (the
+// same bits, basis_product.hpp).
+double projections_seconds(bool by_eigen) {
   const Ur5Problem p;
   const PhaseGrid grid = p.dmp.grid(p.dt, kSteps);
   const Eigen::MatrixXd eps = p.perturbed_weights() - p.dmp.weights().transpose().replicate(1, kRollouts);
   Eigen::MatrixXd projections;
-  const double seconds = bench::best_seconds_per_call([&] { projections.noalias() = eps.transpose() * grid.basis_t; }, 1000);
+  const double seconds = bench::best_seconds_per_call(
+      [&] {
+        if (by_eigen)
+          projections.noalias() = eps.transpose() * grid.basis_t;
+        else
+          detail::transposed_product(eps, grid.basis_t, projections);
+      },
+      1000);
   bench::keep(projections.sum());
   return seconds;
 }
@@ -171,7 +181,9 @@ int main(int argc, char** argv) {
        {"update_step.clamped.cpp", "PI2-CMA update step, 10 rollouts x 6 DOF x 10 basis x 500 steps, after 30 updates (eigenvalues clamped), s",
         [] { return update_step_seconds(30); }},
        {"projections.cpp", "noise projections g^T eps shared by the rollouts' mixture and the update, s",
-        projections_seconds},
+        [] { return projections_seconds(false); }},
+       {"projections_eigen.cpp", "the same by Eigen's general product (the same bits), s",
+        [] { return projections_seconds(true); }},
        {"update.pi2_cma.cpp", "a 1-update UR5 PI2-CMA run (10 rollouts + 2 noise-free rollouts), s per run",
         [] { return run_seconds(Method::pi2_cma, 1); }},
        {"run.pi2_cma.cpp", "100-update UR5 PI2-CMA run, s per run", [] { return run_seconds(Method::pi2_cma, 100); }},

@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "basis_product.hpp"
 #include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
 
@@ -149,8 +150,9 @@ struct StepMixture {
 struct WeightMixture {
   Eigen::MatrixXd all;  // (R·D) × steps
 
-  WeightMixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights)
-      : all(weights.transpose() * grid.basis_t) {}
+  WeightMixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights) {
+    detail::transposed_product(weights, grid.basis_t, all);
+  }
   StepMixture operator()(int n) const { return {all.col(n).data(), nullptr}; }
 };
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 
+#include "basis_product.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/pi2.hpp"
 
@@ -106,7 +107,7 @@ class Run {
   // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
   void record_mean(History& h, int u) {
     notes_.clear();
-    theta_mixture_.noalias() = theta_.transpose() * grid_.basis_t;
+    detail::transposed_product(theta_, grid_.basis_t, theta_mixture_);
     movement_.noise_free_costs(grid_, theta_mixture_, mean_.costs, notes_);
     log_notes(u, h.log);
     // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step
@@ -169,7 +170,7 @@ class Run {
       // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
       // the one large product of an update serves both. The movement adds θ's part as it
       // rolls out.
-      w.projections.noalias() = w.eps.transpose() * grid_.basis_t;
+      detail::transposed_product(w.eps, grid_.basis_t, w.projections);
       notes_.clear();
       movement_.evaluate_parts(grid_, w.projections, theta_mixture_, w.costs, notes_);
     } else {

@@ -1,0 +1,78 @@
+#include "basis_product.hpp"
+
+#include "fixed_dofs.hpp"
+
+namespace pi2kcca::detail {
+namespace {
+
+namespace simd = Eigen::internal;
+
+// Rows [i0, i0 + 4P) × columns [j0, j0 + Q) of C = Aᵀ B: `packed` is Aᵀ (rows × k, its
+// column kk the k-th weight of every row), B's column j starts at b + j·b_stride. With
+// kSplit, even and odd k alternate between two accumulators over the first multiple of 8
+// k's, as Eigen's one-packet kernel does.
+template <int P, int Q, bool kSplit>
+[[gnu::always_inline]] inline void tile(const double* packed, Eigen::Index rows, const double* b, Eigen::Index b_stride,
+                                        Eigen::Index depth, double* c, Eigen::Index i0, Eigen::Index j0) {
+  Packet even[P][Q], odd[P][Q];
+  for (int r = 0; r < P; ++r)
+    for (int q = 0; q < Q; ++q) even[r][q] = odd[r][q] = simd::pset1<Packet>(0.0);
+  const auto multiply_add = [&](Eigen::Index k, Packet(&acc)[P][Q]) {
+    Packet weights[P];
+    for (int r = 0; r < P; ++r) weights[r] = simd::ploadu<Packet>(packed + k * rows + i0 + kLanes * r);
+    for (int q = 0; q < Q; ++q) {
+      const Packet basis = simd::pset1<Packet>(b[(j0 + q) * b_stride + k]);
+      for (int r = 0; r < P; ++r) acc[r][q] = simd::pmadd(weights[r], basis, acc[r][q]);
+    }
+  };
+  Eigen::Index k = 0;
+  if constexpr (kSplit) {
+    for (; k + 8 <= depth; k += 8)
+      for (int s = 0; s < 8; s += 2) {
+        multiply_add(k + s, even);
+        multiply_add(k + s + 1, odd);
+      }
+    for (int r = 0; r < P; ++r)
+      for (int q = 0; q < Q; ++q) even[r][q] = simd::padd(even[r][q], odd[r][q]);
+  }
+  for (; k < depth; ++k) multiply_add(k, even);
+  const Packet zero = simd::pset1<Packet>(0.0);
+  for (int q = 0; q < Q; ++q)
+    for (int r = 0; r < P; ++r)
+      simd::pstoreu(c + (j0 + q) * rows + i0 + kLanes * r, simd::padd(even[r][q], zero));
+}
+
+// Rows [i0, i0 + 4P) of C: four columns at a time, then one (those chains in order).
+template <int P, bool kSplit>
+void row_block(const double* packed, Eigen::Index rows, const double* b, Eigen::Index b_stride, Eigen::Index depth,
+               Eigen::Index cols, double* c, Eigen::Index i0) {
+  Eigen::Index j = 0;
+  for (; j + 4 <= cols; j += 4) tile<P, 4, kSplit>(packed, rows, b, b_stride, depth, c, i0, j);
+  for (; j < cols; ++j) tile<P, 1, false>(packed, rows, b, b_stride, depth, c, i0, j);
+}
+
+// Where Eigen's product is the general one (a matrix, not a matrix-vector or the
+// coefficient-wise small product, which sum otherwise) with the 4-double kernel above.
+bool same_sums_as_eigen(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth) {
+  return kLanes == 4 && rows % 4 == 0 && rows >= 4 && cols >= 2 && depth >= 1 && rows + cols + depth >= 20;
+}
+
+}  // namespace
+
+void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b,
+                        Eigen::MatrixXd& c) {
+  const Eigen::Index depth = a.rows(), rows = a.cols(), cols = b.cols();
+  if (!same_sums_as_eigen(rows, cols, depth) || b.rows() != depth) {
+    c.noalias() = a.transpose() * b;
+    return;
+  }
+  const Eigen::MatrixXd packed = a.transpose();
+  c.resize(rows, cols);
+  const double* p = packed.data();
+  Eigen::Index i0 = 0;
+  for (; i0 + 12 <= rows; i0 += 12) row_block<3, false>(p, rows, b.data(), b.outerStride(), depth, cols, c.data(), i0);
+  if (i0 + 8 <= rows) row_block<2, false>(p, rows, b.data(), b.outerStride(), depth, cols, c.data(), i0), i0 += 8;
+  if (i0 + 4 <= rows) row_block<1, true>(p, rows, b.data(), b.outerStride(), depth, cols, c.data(), i0);
+}
+
+}  // namespace pi2kcca::detail

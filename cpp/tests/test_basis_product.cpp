@@ -1,0 +1,73 @@
+// The basis product Aᵀ B (basis_product.hpp) gives Eigen's product bit for bit, on every
+// shape: those it computes itself (rows a multiple of 4) and those it hands to Eigen.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "basis_product.hpp"
+
+namespace {
+
+using pi2kcca::detail::transposed_product;
+
+// Entries of either sign and of spread magnitudes (the order of the sums shows in the
+// last bits), with exact zeros and negative zeros among them (C = chain + 0 shows there).
+Eigen::MatrixXd spread(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-20, 20), pick(0, 19);
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) {
+    const int p = pick(rng);
+    m.data()[i] = p == 0 ? 0.0 : p == 1 ? -0.0 : std::ldexp(unit(rng), exponent(rng));
+  }
+  return m;
+}
+
+long differing_bits(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
+  long count = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) count += std::memcmp(x.data() + i, y.data() + i, sizeof(double)) != 0;
+  return count;
+}
+
+TEST(BasisProduct, IsEigensProductBitForBit) {
+  std::mt19937_64 rng(7);
+  for (const Eigen::Index rows : {1, 3, 4, 6, 8, 12, 16, 20, 24, 30, 40, 44, 60, 64, 100, 120})
+    for (const Eigen::Index cols : {1, 2, 3, 4, 5, 7, 9, 33, 499, 500, 501, 502})
+      for (const Eigen::Index depth : {1, 3, 7, 8, 9, 10, 16, 17, 24}) {
+        const Eigen::MatrixXd a = spread(depth, rows, rng), b = spread(depth, cols, rng);
+        Eigen::MatrixXd by_eigen, product;
+        by_eigen.noalias() = a.transpose() * b;
+        transposed_product(a, b, product);
+        ASSERT_EQ(product.rows(), rows);
+        ASSERT_EQ(product.cols(), cols);
+        EXPECT_EQ(differing_bits(product, by_eigen), 0) << rows << " x " << depth << " x " << cols;
+      }
+}
+
+// Large products, which Eigen blocks into panels by cache size: still the same sums.
+TEST(BasisProduct, IsEigensProductForLargeBatches) {
+  std::mt19937_64 rng(11);
+  for (const Eigen::Index rows : {600, 1204})
+    for (const Eigen::Index cols : {2001, 4000}) {
+      const Eigen::MatrixXd a = spread(10, rows, rng), b = spread(10, cols, rng);
+      Eigen::MatrixXd by_eigen, product;
+      by_eigen.noalias() = a.transpose() * b;
+      transposed_product(a, b, product);
+      EXPECT_EQ(differing_bits(product, by_eigen), 0) << rows << " x 10 x " << cols;
+    }
+}
+
+// Views with an outer stride (a block of a larger matrix) read as the matrices they show.
+TEST(BasisProduct, ReadsBlocksInPlace) {
+  std::mt19937_64 rng(3);
+  const Eigen::MatrixXd a = spread(14, 70, rng), b = spread(12, 520, rng);
+  const auto a_block = a.block(2, 5, 10, 60);
+  const auto b_block = b.block(1, 7, 10, 500);
+  Eigen::MatrixXd by_eigen, product;
+  by_eigen.noalias() = a_block.transpose() * b_block;
+  transposed_product(a_block, b_block, product);
+  EXPECT_EQ(differing_bits(product, by_eigen), 0);
+}
+
+}  // namespace
