@@ -114,7 +114,7 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
       out_(out) {
   out.terms.setZero(rollouts, n_cost_terms);
   out.per_step.resize(grid.n_steps(), rollouts);
-  step_costs_.resize(rollouts);
+  by_step_.resize(rollouts, grid.n_steps());
   acceleration_total_.setZero(rollouts);
   limits_total_.setZero(rollouts);
   for (const ViaPoint& via : task.via_points_) via_steps_.emplace_back(task.via_step(via, grid), &via);
@@ -126,29 +126,48 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
                             const double* acceleration) {
   // Plain loops over the step's channels (channel r·D + d): this runs once per time step
   // of every rollout, so it allocates nothing.
-  double* costs = step_costs_.data();
+  double* costs = by_step_.col(n).data();
   detail::with_fixed_dofs(dofs_, [&](auto fixed) {
     const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
     // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): each rollout's sum a chain of fused
-    // multiply-adds, four rollouts' chains interleaved so that they overlap.
-    constexpr int group = 4;
-    const auto acceleration_costs = [&](int first, auto count) {
-      double squares[decltype(count)::value] = {};
-      for (Eigen::Index d = 0; d < dofs; ++d)
-        for (int q = 0; q < count.value; ++q) {
-          const double a = acceleration[(first + q) * dofs + d];
-          squares[q] = detail::multiply_add(a, a, squares[q]);
-        }
-      for (int q = 0; q < count.value; ++q) {
-        costs[first + q] = acc_gain_ * squares[q];
-        acceleration_total_[first + q] += costs[first + q];
-      }
-    };
+    // multiply-adds over its DOFs in order. A packet of rollouts at a time: their rows of
+    // DOFs (r·D + d) are loaded a packet of DOFs each and transposed, so that each lane
+    // carries one rollout's chain (DOFs beyond whole packets gathered at stride D); the
+    // rollouts left over one by one.
+    namespace simd = Eigen::internal;
+    using detail::kLanes;
+    using detail::Packet;
     int r = 0;
-    for (; r + group <= rollouts_; r += group) acceleration_costs(r, std::integral_constant<int, group>{});
-    for (; r < rollouts_; ++r) acceleration_costs(r, std::integral_constant<int, 1>{});
+    for (; r + kLanes <= rollouts_; r += kLanes) {
+      const double* rows = acceleration + r * dofs;
+      Packet squares = simd::pset1<Packet>(0.0);
+      Eigen::Index d = 0;
+      for (; d + kLanes <= dofs; d += kLanes) {
+        simd::PacketBlock<Packet, kLanes> block;
+        for (int q = 0; q < kLanes; ++q) block.packet[q] = simd::ploadu<Packet>(rows + q * dofs + d);
+        simd::ptranspose(block);
+        for (int l = 0; l < kLanes; ++l) squares = simd::pmadd(block.packet[l], block.packet[l], squares);
+      }
+      for (; d < dofs; ++d) {
+        const Packet a = simd::pgather<double, Packet>(rows + d, dofs);
+        squares = simd::pmadd(a, a, squares);
+      }
+      const Packet step_cost = simd::pmul(simd::pset1<Packet>(acc_gain_), squares);
+      simd::pstoreu(costs + r, step_cost);
+      simd::pstoreu(acceleration_total_.data() + r,
+                    simd::padd(simd::ploadu<Packet>(acceleration_total_.data() + r), step_cost));
+    }
+    for (; r < rollouts_; ++r) {
+      double squares = 0.0;
+      for (Eigen::Index d = 0; d < dofs; ++d) {
+        const double a = acceleration[r * dofs + d];
+        squares = detail::multiply_add(a, a, squares);
+      }
+      costs[r] = acc_gain_ * squares;
+      acceleration_total_[r] += costs[r];
+    }
     if (limit_gain_ <= 0.0) return;
-    for (int r = 0; r < rollouts_; ++r) {
+    for (r = 0; r < rollouts_; ++r) {
       // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
       const double* q = position + r * dofs;
       double outside = 0.0;
@@ -183,8 +202,9 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
     out_.terms.col(acceleration_term) = acceleration_total_;
     out_.terms.col(limits_term) = limits_total_;
   }
-  // Row n of the steps × R costs, written as the step ends (no transposed copy at the end).
-  for (int r = 0; r < rollouts_; ++r) out_.per_step(n, r) = costs[r];
+  // The steps × R costs in one transposed copy at the end: row n of them, written as
+  // step n ends, would be R stores a row apart, which cost the step more.
+  if (n == last_) out_.per_step = by_step_.transpose();
 }
 
 }  // namespace pi2kcca

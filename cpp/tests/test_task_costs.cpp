@@ -75,6 +75,32 @@ TEST(TaskCosts, AccelerationIsWeightedSumOfSquaresTimesDt) {
   }
 }
 
+// Every batch shape the per-step sums take apart (packets of rollouts, their DOFs in
+// transposed packets and gathered beyond, the rollouts left over): each rollout's cost is
+// its own squares' sum (against a long-double sum of the same entries, all distinct).
+TEST(TaskCosts, AccelerationCostsOfEveryBatchShape) {
+  const Task task({}, only(0.7, 0.0, 0.0, 0.0));
+  for (const int r_count : {1, 3, 4, 5, 8, 9, 13})
+    for (const int d_count : {1, 2, 3, 4, 5, 6, 7, 9}) {
+      TrajectoryBatch b;
+      b.resize(r_count, d_count, steps);
+      b.position.setZero();
+      b.velocity.setZero();
+      for (Eigen::Index c = 0; c < b.acceleration.rows(); ++c)
+        for (int n = 0; n < steps; ++n) b.acceleration(c, n) = std::sin(1.0 + 0.37 * c + 1.3 * n) * (1.0 + c);
+      CostBatch out;
+      task.evaluate(b, flat_grid(), Eigen::VectorXd::Zero(d_count), out);
+      for (int r = 0; r < r_count; ++r)
+        for (int n = 0; n < steps; ++n) {
+          long double q = 0.0L;
+          for (int d = 0; d < d_count; ++d) q += static_cast<long double>(squared(b.acceleration(r * d_count + d, n)));
+          const double expected = static_cast<double>(q * 0.7L * static_cast<long double>(dt));
+          EXPECT_NEAR(out.per_step(n, r), expected, 1e-14 * expected)
+              << r_count << " rollouts x " << d_count << " DOFs: rollout " << r << ", step " << n;
+        }
+    }
+}
+
 // DOF 0 has limits [−1, 0.5]; DOF 1 only a lower limit −0.8 (upper +inf: no limit). The
 // hand-made positions run from −1.5 to 1.0, so both sides are violated at some steps.
 TEST(TaskCosts, JointLimitViolationsPerStepAndTotal) {

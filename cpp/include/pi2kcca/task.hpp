@@ -90,7 +90,7 @@ class Task {
     CostBatch& out_;
     std::vector<std::pair<int, const ViaPoint*>> via_steps_;  // sorted by step
     size_t next_via_ = 0;
-    Eigen::VectorXd step_costs_;  // R: the current step's costs, copied into out's row at its end
+    Eigen::MatrixXd by_step_;  // R × steps: each step's costs, a column as the step ends
     Eigen::VectorXd acceleration_total_, limits_total_;  // R each
   };
 
