@@ -185,16 +185,18 @@ void Dmp::stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Matr
 template <typename MixtureAt>
 void Dmp::stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, const StepVisitor& visit,
                        StreamedVelocity velocity) const {
-  // One step's velocity and acceleration, overwritten step after step; the position is
-  // the state the step starts from, handed over in place. The velocity is formed only at
-  // the steps the visitor needs it (a store per channel and step saved elsewhere).
-  Eigen::MatrixXd step(static_cast<Eigen::Index>(rollouts) * n_dofs(), 2);
+  // The velocity and acceleration of an even and of an odd step (the steps come in
+  // pairs), overwritten pair after pair; the position is the state the step starts from,
+  // handed over in place. The velocity is formed only at the steps the visitor needs it
+  // (a store per channel and step saved elsewhere).
+  Eigen::MatrixXd step(static_cast<Eigen::Index>(rollouts) * n_dofs(), 4);
   const int last = grid.n_steps() - 1;
   integrate(
       grid, rollouts, std::forward<MixtureAt>(mixture_at),
       [&](int n) {
         const bool with_velocity = velocity == StreamedVelocity::every_step || n == last;
-        return StepColumns{nullptr, with_velocity ? step.col(0).data() : nullptr, step.col(1).data()};
+        const Eigen::Index parity = n % 2;
+        return StepColumns{nullptr, with_velocity ? step.col(parity).data() : nullptr, step.col(2 + parity).data()};
       },
       [&](int n, const double* position, const StepColumns& columns) {
         visit(n, position, columns.velocity, columns.acceleration);
@@ -220,27 +222,28 @@ auto given_mixture(const Eigen::Ref<const Eigen::MatrixXd>& mixture) {
 }
 
 // Step n's mixture is column n of the noise's part plus θ's part (D × steps) repeated for
-// every rollout, copied into one step's buffer: the sum is formed in the integration
-// step, so no (R·D) × steps matrix of it is written and read back.
+// every rollout, copied into a step's buffer (one for even and one for odd steps, which
+// are integrated in pairs): the sum is formed in the integration step, so no (R·D) ×
+// steps matrix of it is written and read back.
 class SplitMixture {
  public:
   SplitMixture(const Eigen::Ref<const Eigen::MatrixXd>& noise, const Eigen::Ref<const Eigen::MatrixXd>& mean)
-      : noise_(noise), mean_(mean), repeated_(noise.rows()) {}
+      : noise_(noise), mean_(mean), repeated_(noise.rows(), 2) {}
   StepMixture operator()(int n) {
+    double* __restrict repeated = repeated_.col(n % 2).data();
     detail::with_fixed_dofs(static_cast<int>(mean_.rows()), [&](auto fixed) {
       const Eigen::Index dofs = fixed.value > 0 ? fixed.value : mean_.rows();
       const double* __restrict mean = mean_.col(n).data();
-      double* __restrict repeated = repeated_.data();
-      for (Eigen::Index c = 0; c < repeated_.size(); c += dofs)
+      for (Eigen::Index c = 0; c < repeated_.rows(); c += dofs)
         for (Eigen::Index d = 0; d < dofs; ++d) repeated[c + d] = mean[d];
     });
-    return {noise_.col(n).data(), repeated_.data()};
+    return {noise_.col(n).data(), repeated};
   }
 
  private:
   const Eigen::Ref<const Eigen::MatrixXd>& noise_;
   const Eigen::Ref<const Eigen::MatrixXd>& mean_;
-  Eigen::VectorXd repeated_;  // R·D: step n's θ part of every channel
+  Eigen::MatrixXd repeated_;  // R·D × 2: step n's θ part of every channel, column n mod 2
 };
 
 }  // namespace
@@ -275,27 +278,47 @@ struct SpringConstants {
   double az, azbz, inv_tau, inv_tau2, z_gain, y_gain;
 };
 
+// One step of a channel from (y, z): returns ÿ and leaves (y, z) advanced.
+[[gnu::always_inline]] inline double advance(const SpringConstants& k, double goal, double forcing, double& y,
+                                             double& z) {
+  const double a = (k.azbz * (goal - y) - k.az * z + forcing) * k.inv_tau2;
+  z = z + k.z_gain * a;
+  y = y + k.y_gain * z;
+  return a;
+}
+
 // One semi-implicit Euler step of every channel: τż = α_z(β_z(g − y) − z) + f(s) with
 // f = mixture·s·scale, ẏ = z/τ, ÿ = ż/τ; velocity first, then position with the new
-// velocity. The state (y, z) is read from one pair of buffers and written to the other,
-// so the position the step starts from needs no copy of its own; position and velocity
-// columns are written only where asked for (kPosition, kVelocity). Restrict-qualified
-// buffers never overlap, so the loop vectorises.
-template <bool kPosition, bool kVelocity, bool kSplit>
-void step_channels(Eigen::Index channels, const SpringConstants& k, double gate,
-                   const double* __restrict goal, const double* __restrict scale,
-                   const double* __restrict part, const double* __restrict repeated_mean,
-                   const double* __restrict y, const double* __restrict z, double* __restrict y_next,
-                   double* __restrict z_next, double* __restrict pos, double* __restrict vel,
-                   double* __restrict acc) {
+// velocity. kSteps = 2 takes two steps per pass, the state between them in registers:
+// per channel and step 2 of 5 loads and 1 of 3 stores fewer (the pass is load- and
+// store-bound), the same operations in the same order. The state (y, z) is read from
+// one pair of buffers and written to another; y after the first of two steps goes to
+// y_mid (the second step's position), and the position and velocity columns are written
+// only where asked for (kPosition: the first step's position, as y_mid holds the
+// second's; kVelocity: both steps'). Restrict-qualified buffers never overlap, so the
+// loop vectorises.
+template <int kSteps, bool kPosition, bool kVelocity, bool kSplit>
+void step_channels(Eigen::Index channels, const SpringConstants& k, double gate0, double gate1,
+                   const double* __restrict goal, const double* __restrict scale, const double* __restrict part0,
+                   const double* __restrict mean0, const double* __restrict part1, const double* __restrict mean1,
+                   const double* __restrict y, const double* __restrict z, double* __restrict y_mid,
+                   double* __restrict y_next, double* __restrict z_next, double* __restrict pos,
+                   double* __restrict vel0, double* __restrict vel1, double* __restrict acc0,
+                   double* __restrict acc1) {
   for (Eigen::Index c = 0; c < channels; ++c) {
-    const double mixture = kSplit ? part[c] + repeated_mean[c] : part[c];
-    const double a = (k.azbz * (goal[c] - y[c]) - k.az * z[c] + mixture * gate * scale[c]) * k.inv_tau2;
-    if constexpr (kPosition) pos[c] = y[c];
-    if constexpr (kVelocity) vel[c] = z[c] * k.inv_tau;
-    acc[c] = a;
-    z_next[c] = z[c] + k.z_gain * a;
-    y_next[c] = y[c] + k.y_gain * z_next[c];
+    double yc = y[c], zc = z[c];
+    const double m0 = kSplit ? part0[c] + mean0[c] : part0[c];
+    if constexpr (kPosition) pos[c] = yc;
+    if constexpr (kVelocity) vel0[c] = zc * k.inv_tau;
+    acc0[c] = advance(k, goal[c], m0 * gate0 * scale[c], yc, zc);
+    if constexpr (kSteps == 2) {
+      const double m1 = kSplit ? part1[c] + mean1[c] : part1[c];
+      y_mid[c] = yc;
+      if constexpr (kVelocity) vel1[c] = zc * k.inv_tau;
+      acc1[c] = advance(k, goal[c], m1 * gate1 * scale[c], yc, zc);
+    }
+    z_next[c] = zc;
+    y_next[c] = yc;
   }
 }
 
@@ -305,47 +328,56 @@ template <typename MixtureAt, typename Columns, typename After>
 void Dmp::integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, Columns&& columns,
                     After&& after) const {
   // Every channel (rollout, DOF) is an independent 1-D system: integrate all of them at
-  // once, one time step (a contiguous column) at a time, in one fused pass per step.
+  // once, two time steps (contiguous columns) at a time, in one fused pass per pair.
   const int steps = grid.n_steps();
   const Eigen::Index channels = static_cast<Eigen::Index>(rollouts) * n_dofs();
   const Eigen::VectorXd scale = forcing_scale().replicate(rollouts, 1);
   const Eigen::VectorXd goal = goal_.replicate(rollouts, 1);
-  // Columns y, z of the state a step starts from, and (the other pair) of the next one.
-  Eigen::MatrixXd state(channels, 4);
+  // Columns y, z of the state a pair starts from, and (the other pair) of the next one;
+  // then the y between the two steps when no position column takes it, and the velocity
+  // of a step whose velocity is not wanted but formed beside its pair's.
+  Eigen::MatrixXd state(channels, 6);
   state.col(0) = start_.replicate(rollouts, 1);
   state.col(1).setZero();
   const double inv_tau = 1.0 / tau_;
   const SpringConstants k{options_.alpha_z, options_.alpha_z * options_.beta_z, inv_tau,
                           inv_tau * inv_tau, grid.dt * tau_, grid.dt * inv_tau};
-  for (int n = 0; n < steps; ++n) {
-    double* now = state.col(2 * (n % 2)).data();
-    double* next = state.col(2 * ((n + 1) % 2)).data();
-    const StepColumns out = columns(n);
-    const StepMixture mixture = mixture_at(n);
-    const auto step = [&](auto with_position, auto with_velocity) {
-      const auto kernel = [&](auto split) {
-        step_channels<with_position.value, with_velocity.value, split.value>(
-            channels, k, grid.phase[n], goal.data(), scale.data(), mixture.part, mixture.repeated_mean, now,
-            now + channels, next, next + channels, out.position, out.velocity, out.acceleration);
-      };
-      if (mixture.repeated_mean)
-        kernel(std::true_type{});
-      else
-        kernel(std::false_type{});
+  for (int n = 0; n < steps; n += 2) {
+    const bool pair = n + 1 < steps;
+    double* now = state.col(2 * ((n / 2) % 2)).data();
+    double* next = state.col(2 * ((n / 2 + 1) % 2)).data();
+    const StepColumns out[2] = {columns(n), pair ? columns(n + 1) : StepColumns{}};
+    const StepMixture mixture[2] = {mixture_at(n), pair ? mixture_at(n + 1) : StepMixture{}};
+    const double gate[2] = {grid.phase[n], pair ? grid.phase[n + 1] : 0.0};
+    double* y_mid = out[1].position ? out[1].position : state.col(4).data();
+    const bool with_velocity = out[0].velocity || out[1].velocity;
+    double* const vel[2] = {out[0].velocity ? out[0].velocity : state.col(5).data(),
+                            out[1].velocity ? out[1].velocity : state.col(5).data()};
+    double* const acc[2] = {out[0].acceleration, out[1].acceleration};
+    const auto kernel = [&](auto two, auto with_position, auto velocity, auto split) {
+      step_channels<two.value ? 2 : 1, with_position.value, velocity.value, split.value>(
+          channels, k, gate[0], gate[1], goal.data(), scale.data(), mixture[0].part, mixture[0].repeated_mean,
+          mixture[1].part, mixture[1].repeated_mean, now, now + channels, y_mid, next, next + channels,
+          out[0].position, vel[0], vel[1], acc[0], acc[1]);
     };
-    if (out.position && out.velocity)
-      step(std::true_type{}, std::true_type{});
-    else if (out.velocity)
-      step(std::false_type{}, std::true_type{});
-    else if (out.position)
-      step(std::true_type{}, std::false_type{});
-    else
-      step(std::false_type{}, std::false_type{});
-    after(n, now, out);
+    // The kernel's compile-time choices, from run-time flags.
+    const auto choose = [](bool flag, auto&& then) {
+      flag ? then(std::true_type{}) : then(std::false_type{});
+    };
+    choose(pair, [&](auto two) {
+      choose(out[0].position != nullptr, [&](auto with_position) {
+        choose(with_velocity, [&](auto velocity) {
+          choose(mixture[0].repeated_mean != nullptr, [&](auto split) { kernel(two, with_position, velocity, split); });
+        });
+      });
+    });
+    after(n, now, out[0]);
+    if (pair) after(n + 1, y_mid, out[1]);
   }
   // Stable but huge (weights or goal − start near the double range) can still overflow;
   // inf or NaN then reaches the last state, whatever step it arose at.
-  if (!state.col(2 * (steps % 2)).allFinite() || !state.col(2 * (steps % 2) + 1).allFinite())
+  const Eigen::Index end = 2 * (((steps + 1) / 2) % 2);
+  if (!state.col(end).allFinite() || !state.col(end + 1).allFinite())
     throw NumericalError("the rollout overflowed: weights × (goal − start) too large for doubles");
 }
 
