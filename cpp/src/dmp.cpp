@@ -290,7 +290,7 @@ struct SpringConstants {
 // One semi-implicit Euler step of every channel: τż = α_z(β_z(g − y) − z) + f(s) with
 // f = mixture·s·scale, ẏ = z/τ, ÿ = ż/τ; velocity first, then position with the new
 // velocity. kSteps = 2 takes two steps per pass, the state between them in registers:
-// per channel and step 2 of 5 loads and 1 of 3 stores fewer (the pass is load- and
+// per channel and pair 6 loads and 5 stores instead of 10 and 6 (the pass is load- and
 // store-bound), the same operations in the same order. The state (y, z) is read from
 // one pair of buffers and written to another; y after the first of two steps goes to
 // y_mid (the second step's position), and the position and velocity columns are written
