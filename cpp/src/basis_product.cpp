@@ -52,9 +52,17 @@ void row_block(const double* packed, Eigen::Index rows, const double* b, Eigen::
 }
 
 // Where Eigen's product is the general one (a matrix, not a matrix-vector or the
-// coefficient-wise small product, which sum otherwise) with the 4-double kernel above.
+// coefficient-wise small product, which sum otherwise) with the kernel above: 4-double
+// packets in its 12 × 4 micro kernel (with FMA; without, its blocks are 8 rows), k not
+// cut into blocks (each entry one chain; Eigen cuts at a depth set by the cache sizes),
+// and row and column blocks, if any, whole multiples of that kernel's.
 bool same_sums_as_eigen(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth) {
-  return kLanes == 4 && rows % 4 == 0 && rows >= 4 && cols >= 2 && depth >= 1 && rows + cols + depth >= 20;
+  using Traits = simd::gebp_traits<double, double>;
+  if (!(kLanes == 4 && Traits::mr == 12 && Traits::nr == 4)) return false;
+  if (!(rows % 4 == 0 && rows >= 4 && cols >= 2 && depth >= 1 && rows + cols + depth >= 20)) return false;
+  Eigen::Index kc = depth, mc = rows, nc = cols;
+  simd::computeProductBlockingSizes<double, double, 1, Eigen::Index>(kc, mc, nc, 1);
+  return kc >= depth && (mc >= rows || mc % 12 == 0) && (nc >= cols || nc % 4 == 0);
 }
 
 }  // namespace

@@ -10,13 +10,14 @@
 // last block of 4 rows whose chains alternate between two accumulators over the first
 // multiple of 8 k's, summed, then go on in order; C = chain + 0 (its C += 1·chain on a
 // zero C, which makes −0 +0). This product computes the same where it applies (rows a
-// multiple of 4, AVX packets, a matrix product as Eigen would do it) and calls Eigen's
-// otherwise, so every caller gets the same bits either way.
+// multiple of 4, AVX packets with FMA, k in one block, a matrix product as Eigen would do
+// it; checked against Eigen 3.4 by the tests) and calls Eigen's otherwise, so every
+// caller gets the same bits either way.
 #include <Eigen/Core>
 
 namespace pi2kcca::detail {
 
-/// c = aᵀ b, resized to a.cols() × b.cols().
+/// c = aᵀ b, resized to a.cols() × b.cols(); c must not be a or b.
 void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b,
                         Eigen::MatrixXd& c);
 

@@ -1,7 +1,6 @@
 #include "pi2kcca/dmp.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <type_traits>
 #include <utility>
@@ -179,7 +178,8 @@ void Dmp::rollout_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::Mat
 void Dmp::stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                        const StepVisitor& visit, StreamedVelocity velocity) const {
   check_grid(grid);
-  stream_steps(grid, check_weights(weights, grid), WeightMixture(grid, weights), visit, velocity);
+  const int rollouts = check_weights(weights, grid);  // before the mixture's product
+  stream_steps(grid, rollouts, WeightMixture(grid, weights), visit, velocity);
 }
 
 template <typename MixtureAt>
@@ -278,10 +278,11 @@ struct SpringConstants {
   double az, azbz, inv_tau, inv_tau2, z_gain, y_gain;
 };
 
-// One step of a channel from (y, z): returns ÿ and leaves (y, z) advanced.
-[[gnu::always_inline]] inline double advance(const SpringConstants& k, double goal, double forcing, double& y,
-                                             double& z) {
-  const double a = (k.azbz * (goal - y) - k.az * z + forcing) * k.inv_tau2;
+// One step of a channel from (y, z) with forcing mixture·gate·scale: returns ÿ and leaves
+// (y, z) advanced. One expression, as the compiler fuses its multiply-adds.
+[[gnu::always_inline]] inline double advance(const SpringConstants& k, double goal, double mixture, double gate,
+                                             double scale, double& y, double& z) {
+  const double a = (k.azbz * (goal - y) - k.az * z + mixture * gate * scale) * k.inv_tau2;
   z = z + k.z_gain * a;
   y = y + k.y_gain * z;
   return a;
@@ -290,8 +291,9 @@ struct SpringConstants {
 // One semi-implicit Euler step of every channel: τż = α_z(β_z(g − y) − z) + f(s) with
 // f = mixture·s·scale, ẏ = z/τ, ÿ = ż/τ; velocity first, then position with the new
 // velocity. kSteps = 2 takes two steps per pass, the state between them in registers:
-// per channel and pair 6 loads and 5 stores instead of 10 and 6 (the pass is load- and
-// store-bound), the same operations in the same order. The state (y, z) is read from
+// per channel and pair 6 loads (8 with the mixture in two parts) and 5 stores, against
+// 10 and 6 for two single steps (the pass is load- and store-bound), the same operations
+// in the same order. The state (y, z) is read from
 // one pair of buffers and written to another; y after the first of two steps goes to
 // y_mid (the second step's position), and the position and velocity columns are written
 // only where asked for (kPosition: the first step's position, as y_mid holds the
@@ -310,12 +312,12 @@ void step_channels(Eigen::Index channels, const SpringConstants& k, double gate0
     const double m0 = kSplit ? part0[c] + mean0[c] : part0[c];
     if constexpr (kPosition) pos[c] = yc;
     if constexpr (kVelocity) vel0[c] = zc * k.inv_tau;
-    acc0[c] = advance(k, goal[c], m0 * gate0 * scale[c], yc, zc);
+    acc0[c] = advance(k, goal[c], m0, gate0, scale[c], yc, zc);
     if constexpr (kSteps == 2) {
       const double m1 = kSplit ? part1[c] + mean1[c] : part1[c];
       y_mid[c] = yc;
       if constexpr (kVelocity) vel1[c] = zc * k.inv_tau;
-      acc1[c] = advance(k, goal[c], m1 * gate1 * scale[c], yc, zc);
+      acc1[c] = advance(k, goal[c], m1, gate1, scale[c], yc, zc);
     }
     z_next[c] = zc;
     y_next[c] = yc;

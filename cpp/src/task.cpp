@@ -96,6 +96,9 @@ Eigen::MatrixXd Task::positions_in_space(const ViaPoint& via, const Eigen::Matri
 
 void Task::evaluate(const TrajectoryBatch& rollouts, const PhaseGrid& grid,
                     const Eigen::VectorXd& goal, CostBatch& out) const {
+  if (rollouts.n_steps() != grid.n_steps())
+    throw InvalidArgument("the rollouts have " + std::to_string(rollouts.n_steps()) + " steps, the grid " +
+                          std::to_string(grid.n_steps()));
   CostStream stream(*this, rollouts.n_rollouts, rollouts.n_dofs, grid, goal, out);
   for (int n = 0; n < rollouts.n_steps(); ++n)
     stream.step(n, rollouts.position.col(n).data(), rollouts.velocity.col(n).data(),
@@ -143,7 +146,12 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
       Packet squares = simd::pset1<Packet>(0.0);
       Eigen::Index d = 0;
       for (; d + kLanes <= dofs; d += kLanes) {
+        // (A block of SIMD registers: GCC notes that a template argument drops the vector
+        // type's alignment attribute, which Eigen's own kernels do too.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
         simd::PacketBlock<Packet, kLanes> block;
+#pragma GCC diagnostic pop
         for (int q = 0; q < kLanes; ++q) block.packet[q] = simd::ploadu<Packet>(rows + q * dofs + d);
         simd::ptranspose(block);
         for (int l = 0; l < kLanes; ++l) squares = simd::pmadd(block.packet[l], block.packet[l], squares);
@@ -201,10 +209,10 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
     }
     out_.terms.col(acceleration_term) = acceleration_total_;
     out_.terms.col(limits_term) = limits_total_;
+    // The steps × R costs in one transposed copy at the end: row n of them, written as
+    // step n ends, would be R stores a row apart, which cost each step more.
+    out_.per_step = by_step_.transpose();
   }
-  // The steps × R costs in one transposed copy at the end: row n of them, written as
-  // step n ends, would be R stores a row apart, which cost the step more.
-  if (n == last_) out_.per_step = by_step_.transpose();
 }
 
 }  // namespace pi2kcca

@@ -45,17 +45,21 @@ TEST(BasisProduct, IsEigensProductBitForBit) {
       }
 }
 
-// Large products, which Eigen blocks into panels by cache size: still the same sums.
+// Large products, which Eigen blocks into panels by cache size (k too, beyond a few
+// hundred basis functions): still the same sums.
 TEST(BasisProduct, IsEigensProductForLargeBatches) {
   std::mt19937_64 rng(11);
-  for (const Eigen::Index rows : {600, 1204})
-    for (const Eigen::Index cols : {2001, 4000}) {
-      const Eigen::MatrixXd a = spread(10, rows, rng), b = spread(10, cols, rng);
-      Eigen::MatrixXd by_eigen, product;
-      by_eigen.noalias() = a.transpose() * b;
-      transposed_product(a, b, product);
-      EXPECT_EQ(differing_bits(product, by_eigen), 0) << rows << " x 10 x " << cols;
-    }
+  const struct {
+    Eigen::Index rows, depth, cols;
+  } shapes[] = {{600, 10, 2001}, {600, 10, 4000}, {1204, 10, 2001}, {1204, 10, 4000}, {600, 300, 2001},
+                {60, 1000, 500}};
+  for (const auto& shape : shapes) {
+    const Eigen::MatrixXd a = spread(shape.depth, shape.rows, rng), b = spread(shape.depth, shape.cols, rng);
+    Eigen::MatrixXd by_eigen, product;
+    by_eigen.noalias() = a.transpose() * b;
+    transposed_product(a, b, product);
+    EXPECT_EQ(differing_bits(product, by_eigen), 0) << shape.rows << " x " << shape.depth << " x " << shape.cols;
+  }
 }
 
 // Views with an outer stride (a block of a larger matrix) read as the matrices they show.

@@ -202,8 +202,8 @@ TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
   TrajectoryBatch stored;
   dmp.rollout_batch(grid, batch, stored);
   expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_batch(grid, batch, visit); });
-  // An odd and an even step count: the state alternates between two buffers.
-  for (const int steps : {grid.n_steps(), grid.n_steps() - 1}) {
+  // Odd and even step counts (the steps come in pairs), down to the shortest grids.
+  for (const int steps : {grid.n_steps(), grid.n_steps() - 1, 2, 3}) {
     const PhaseGrid g = dmp.grid(dt, steps);
     dmp.rollout_batch(g, batch, stored);
     const auto last_step = Dmp::StreamedVelocity::last_step;

@@ -101,6 +101,14 @@ TEST(TaskCosts, AccelerationCostsOfEveryBatchShape) {
     }
 }
 
+TEST(TaskCosts, RolloutsOfAnotherStepCountThanTheGridAreAnError) {
+  const Task task({}, only(0.7, 0.0, 0.0, 0.0));
+  TrajectoryBatch b;
+  b.resize(rollouts, dofs, steps + 1);
+  CostBatch out;
+  EXPECT_THROW(task.evaluate(b, flat_grid(), Eigen::VectorXd::Zero(dofs), out), InvalidArgument);
+}
+
 // DOF 0 has limits [−1, 0.5]; DOF 1 only a lower limit −0.8 (upper +inf: no limit). The
 // hand-made positions run from −1.5 to 1.0, so both sides are violated at some steps.
 TEST(TaskCosts, JointLimitViolationsPerStepAndTotal) {

@@ -110,9 +110,9 @@ class Dmp {
   /// costs' terminal term) saves a store per channel and step.
   enum class StreamedVelocity { every_step, last_step };
   /// rollout_batch without storing the trajectories: each step is handed to `visit` and
-  /// overwritten by the next, so a consumer that needs only per-step sums (the task
-  /// costs) needs no position, velocity or acceleration buffers of (R·D) × steps (only
-  /// the forcing mixture of every step is computed up front, in one product).
+  /// its buffers are reused two steps later, so a consumer that needs only per-step sums
+  /// (the task costs) needs no position, velocity or acceleration buffers of (R·D) × steps
+  /// (only the forcing mixture of every step is computed up front, in one product).
   void stream_batch(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights,
                     const StepVisitor& visit, StreamedVelocity velocity = StreamedVelocity::every_step) const;
   /// Rolls out R rollouts whose forcing mixture Σψ_i w_i/Σψ_i is given per step:
@@ -146,10 +146,11 @@ class Dmp {
   template <typename MixtureAt>
   void stream_steps(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, const StepVisitor& visit,
                     StreamedVelocity velocity) const;
-  // Integrates `channels` = R·D channels: mixture_at(n) points at step n's mixture, read
-  // in place (as one part, or two summed in the step: StepMixture); columns(n) gives where step n's position, velocity and
-  // acceleration go (position or velocity null: not wanted); after(n, position, columns)
-  // is called once they are written, with the position the step started from.
+  // Integrates `channels` = R·D channels, two steps per pass: mixture_at(n) points at
+  // step n's mixture (one part, or two summed in the step: StepMixture); columns(n) gives
+  // where step n's position, velocity and acceleration go (position or velocity null: not
+  // wanted); after(n, position, columns) is called once the pass that holds step n is
+  // done, with the position step n started from.
   template <typename MixtureAt, typename Columns, typename After>
   void integrate(const PhaseGrid& grid, int rollouts, MixtureAt&& mixture_at, Columns&& columns,
                  After&& after) const;
