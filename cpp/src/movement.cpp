@@ -16,9 +16,11 @@ void Movement::evaluate_parts(const PhaseGrid& grid, const Eigen::Ref<const Eige
     throw InvalidArgument("noise mixture (" + std::to_string(noise.rows()) + ", " + std::to_string(noise.cols()) +
                           ") does not fit θ's mixture (" + std::to_string(dofs) + ", " +
                           std::to_string(theta_mixture.cols()) + ")");
+  // (A movement's own rollouts, task-space IK for one, cost far more than this sum.)
   Eigen::MatrixXd mixture(noise.rows(), noise.cols());
   for (Eigen::Index n = 0; n < noise.cols(); ++n)
-    for (Eigen::Index c = 0; c < noise.rows(); ++c) mixture(c, n) = noise(c, n) + theta_mixture(c % dofs, n);
+    for (Eigen::Index c = 0; c < noise.rows(); c += dofs)
+      mixture.col(n).segment(c, dofs) = noise.col(n).segment(c, dofs) + theta_mixture.col(n);
   evaluate(grid, mixture, out, notes);
 }
 
