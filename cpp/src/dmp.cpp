@@ -293,12 +293,11 @@ struct SpringConstants {
 // velocity. kSteps = 2 takes two steps per pass, the state between them in registers:
 // per channel and pair 6 loads (8 with the mixture in two parts) and 5 stores, against
 // 10 and 6 for two single steps (the pass is load- and store-bound), the same operations
-// in the same order. The state (y, z) is read from
-// one pair of buffers and written to another; y after the first of two steps goes to
-// y_mid (the second step's position), and the position and velocity columns are written
-// only where asked for (kPosition: the first step's position, as y_mid holds the
-// second's; kVelocity: both steps'). Restrict-qualified buffers never overlap, so the
-// loop vectorises.
+// in the same order. The state (y, z) is read from one pair of buffers and written to
+// another; y after the first of two steps goes to y_mid (the second step's position), and
+// the position and velocity columns are written only where asked for (kPosition: the
+// first step's position, as y_mid holds the second's; kVelocity: both steps').
+// Restrict-qualified buffers never overlap, so the loop vectorises.
 template <int kSteps, bool kPosition, bool kVelocity, bool kSplit>
 void step_channels(Eigen::Index channels, const SpringConstants& k, double gate0, double gate1,
                    const double* __restrict goal, const double* __restrict scale, const double* __restrict part0,
