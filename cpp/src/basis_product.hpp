@@ -7,12 +7,13 @@
 //
 // The sums are Eigen's, bit for bit: its micro kernel (AVX, 4-double packets) takes rows in
 // blocks of 12 and 8, each entry a chain of fused multiply-adds from zero in k order, and a
-// last block of 4 rows whose chains alternate between two accumulators over the first
-// multiple of 8 k's, summed, then go on in order; C = chain + 0 (its C += 1·chain on a
-// zero C, which makes −0 +0). This product computes the same where it applies (rows a
-// multiple of 4, AVX packets with FMA, k in one block, a matrix product as Eigen would do
-// it; checked against Eigen 3.4 by the tests) and calls Eigen's otherwise, so every
-// caller gets the same bits either way.
+// block of 4 rows whose chains alternate between two accumulators over the first
+// multiple of 8 k's, summed, then go on in order, and a last block of 2 rows (a half
+// packet) done the same way; C = chain + 0 (its C += 1·chain on a zero C, which makes
+// −0 +0). This product computes the same where it applies (an even number of rows, AVX
+// packets with FMA, k in one block, a matrix product as Eigen would do it; checked against
+// Eigen 3.4 by the tests) and calls Eigen's otherwise, so every caller gets the same bits
+// either way.
 #include <Eigen/Core>
 
 namespace pi2kcca::detail {

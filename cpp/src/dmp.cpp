@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <type_traits>
 #include <utility>
 
@@ -228,22 +229,32 @@ auto given_mixture(const Eigen::Ref<const Eigen::MatrixXd>& mixture) {
 class SplitMixture {
  public:
   SplitMixture(const Eigen::Ref<const Eigen::MatrixXd>& noise, const Eigen::Ref<const Eigen::MatrixXd>& mean)
-      : noise_(noise), mean_(mean), repeated_(noise.rows(), 2) {}
+      : noise_(noise), mean_(mean), repeated_(noise.rows(), 2), period_(std::lcm(mean.rows(), Eigen::Index(kLanes))) {}
   StepMixture operator()(int n) {
-    double* __restrict repeated = repeated_.col(n % 2).data();
-    detail::with_fixed_dofs(static_cast<int>(mean_.rows()), [&](auto fixed) {
-      const Eigen::Index dofs = fixed.value > 0 ? fixed.value : mean_.rows();
-      const double* __restrict mean = mean_.col(n).data();
-      for (Eigen::Index c = 0; c < repeated_.rows(); c += dofs)
-        for (Eigen::Index d = 0; d < dofs; ++d) repeated[c + d] = mean[d];
-    });
+    namespace simd = Eigen::internal;
+    double* repeated = repeated_.col(n % 2).data();
+    const double* mean = mean_.col(n).data();
+    const Eigen::Index dofs = mean_.rows(), channels = repeated_.rows();
+    // One period of lcm(D, lanes) channels entry by entry, then whole packets copied from a
+    // period back: the pattern repeats every D channels, and each packet read is one that
+    // a packet store wrote (a read over several scalar stores waits for them, once).
+    // (Both the period and R·D are multiples of D.)
+    Eigen::Index c = std::min(period_, channels);
+    for (Eigen::Index c0 = 0; c0 < c; c0 += dofs)
+      for (Eigen::Index d = 0; d < dofs; ++d) repeated[c0 + d] = mean[d];
+    for (; c + kLanes <= channels; c += kLanes)
+      simd::pstoreu(repeated + c, simd::ploadu<Packet>(repeated + c - period_));
+    for (; c < channels; ++c) repeated[c] = repeated[c - period_];
     return {noise_.col(n).data(), repeated};
   }
 
  private:
+  using Packet = detail::Packet;
+  static constexpr int kLanes = detail::kLanes;
   const Eigen::Ref<const Eigen::MatrixXd>& noise_;
   const Eigen::Ref<const Eigen::MatrixXd>& mean_;
   Eigen::MatrixXd repeated_;  // R·D × 2: step n's θ part of every channel, column n mod 2
+  Eigen::Index period_;       // lcm(D, lanes): the copy's distance
 };
 
 }  // namespace

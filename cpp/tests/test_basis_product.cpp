@@ -1,5 +1,5 @@
 // The basis product Aᵀ B (basis_product.hpp) gives Eigen's product bit for bit, on every
-// shape: those it computes itself (rows a multiple of 4) and those it hands to Eigen.
+// shape: those it computes itself (an even number of rows) and those it hands to Eigen.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -32,7 +32,7 @@ long differing_bits(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
 
 TEST(BasisProduct, IsEigensProductBitForBit) {
   std::mt19937_64 rng(7);
-  for (const Eigen::Index rows : {1, 3, 4, 6, 8, 12, 16, 20, 24, 30, 40, 44, 60, 64, 100, 120})
+  for (const Eigen::Index rows : {1, 2, 3, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 30, 40, 44, 60, 64, 100, 120, 122})
     for (const Eigen::Index cols : {1, 2, 3, 4, 5, 7, 9, 33, 499, 500, 501, 502})
       for (const Eigen::Index depth : {1, 3, 7, 8, 9, 10, 16, 17, 24}) {
         const Eigen::MatrixXd a = spread(depth, rows, rng), b = spread(depth, cols, rng);
@@ -51,7 +51,7 @@ TEST(BasisProduct, IsEigensProductForLargeBatches) {
   std::mt19937_64 rng(11);
   const struct {
     Eigen::Index rows, depth, cols;
-  } shapes[] = {{600, 10, 2001}, {600, 10, 4000}, {1204, 10, 2001}, {1204, 10, 4000}, {600, 300, 2001},
+  } shapes[] = {{600, 10, 2001}, {600, 10, 4000}, {1204, 10, 2001}, {1204, 10, 4000}, {602, 10, 2001}, {1206, 10, 4000}, {600, 300, 2001},
                 {60, 1000, 500}};
   for (const auto& shape : shapes) {
     const Eigen::MatrixXd a = spread(shape.depth, shape.rows, rng), b = spread(shape.depth, shape.cols, rng);
