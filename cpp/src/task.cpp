@@ -125,6 +125,34 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
                    [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
+namespace {
+
+// out = inᵀ (out already sized), in blocks of lanes × lanes: a block's columns are loaded
+// as packets, transposed in registers and stored as packets of out's columns, where an
+// element by element copy reads one of the two a stride apart (measured about 1.2 cycles
+// an element, the R × steps of a batch 40 kB). Entries beyond whole blocks one by one.
+void transpose_into(const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
+  namespace simd = Eigen::internal;
+  using detail::kLanes;
+  using detail::Packet;
+  const Eigen::Index rows = in.rows(), cols = in.cols();
+  const Eigen::Index row_blocks = rows / kLanes * kLanes, col_blocks = cols / kLanes * kLanes;
+  for (Eigen::Index j = 0; j < col_blocks; j += kLanes)
+    for (Eigen::Index i = 0; i < row_blocks; i += kLanes) {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"  // (as in step below)
+      simd::PacketBlock<Packet, kLanes> block;
+#pragma GCC diagnostic pop
+      for (int q = 0; q < kLanes; ++q) block.packet[q] = simd::ploadu<Packet>(in.col(j + q).data() + i);
+      simd::ptranspose(block);
+      for (int q = 0; q < kLanes; ++q) simd::pstoreu(out.col(i + q).data() + j, block.packet[q]);
+    }
+  for (Eigen::Index i = row_blocks; i < rows; ++i) out.col(i).head(col_blocks) = in.row(i).head(col_blocks).transpose();
+  out.bottomRows(cols - col_blocks) = in.rightCols(cols - col_blocks).transpose();
+}
+
+}  // namespace
+
 void Task::CostStream::step(int n, const double* position, const double* velocity,
                             const double* acceleration) {
   // Plain loops over the step's channels (channel r·D + d): this runs once per time step
@@ -211,7 +239,7 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
     out_.terms.col(limits_term) = limits_total_;
     // The steps × R costs in one transposed copy at the end: row n of them, written as
     // step n ends, would be R stores a row apart, which cost each step more.
-    out_.per_step = by_step_.transpose();
+    transpose_into(by_step_, out_.per_step);
   }
 }
 
