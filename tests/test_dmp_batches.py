@@ -37,6 +37,24 @@ def test_results_are_c_ordered_rollouts_by_steps_by_dofs(dmp):
             np.testing.assert_allclose(batch[key][r], alone[key], rtol=1e-12, atol=1e-12)
 
 
+@pytest.mark.parametrize("dofs", [1, 6, 9])
+def test_every_dof_count_lands_at_its_rollout_step_and_dof(dofs):
+    # The copy into [r, n, d] is compiled for DOF counts up to 8 and runs with the count
+    # beyond: rollout r's DOF d at step n is the channel rolled out alone (to rounding: the
+    # batch's basis product sums in another order).
+    start, goal = np.linspace(-0.3, 0.2, dofs), np.linspace(0.5, -0.4, dofs)
+    demo = pi2kcca.minimum_jerk(start, goal, 0.3, DT)
+    dmp = pi2kcca.Dmp.fit(demo, DT)
+    w = weights(dmp, rollouts=3, seed=dofs)
+    batch = dmp.rollout_batch(w, DT, out=dmp.rollout_batch(np.zeros_like(w), DT))
+    for r in range(3):
+        alone = pi2kcca.Dmp.fit(demo, DT)
+        alone.weights = w[r]
+        rolled = alone.rollout(DT)
+        for key in KEYS:
+            np.testing.assert_allclose(batch[key][r], rolled[key], rtol=1e-12, atol=1e-12)
+
+
 def test_out_is_filled_in_place_and_returned(dmp):
     w = weights(dmp)
     fresh = dmp.rollout_batch(w, DT)

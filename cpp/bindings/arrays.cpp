@@ -1,5 +1,7 @@
 #include "arrays.hpp"
 
+#include "fixed_dofs.hpp"  // the core's (cpp/src)
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -152,15 +154,22 @@ py::array_t<double> from_trajectory(const Eigen::MatrixXd& dofs_by_steps) {
   return out;
 }
 
-void write_batch(const Eigen::MatrixXd& channels_by_steps, Eigen::Index dofs, double* to) {
-  // Step n's column holds every rollout's D values in a row: read it in order, write each
-  // rollout's D values to [r, n, :].
-  const Eigen::Index rollouts = channels_by_steps.rows() / dofs, steps = channels_by_steps.cols();
-  for (Eigen::Index n = 0; n < steps; ++n) {
-    const double* from = channels_by_steps.col(n).data();
+void write_step(const double* step, Eigen::Index rollouts, Eigen::Index steps, Eigen::Index dofs, Eigen::Index n,
+                double* to) {
+  // The step's column holds every rollout's D values in a row: read it in order, write
+  // each rollout's D values to [r, n, :]. D is fixed at compile time for the robots' DOF
+  // counts: with a run-time D the loop becomes a memmove call per rollout, 15 000 for the
+  // three arrays of a 10-rollout, 500-step batch, which took longer than the rollout.
+  detail::with_fixed_dofs(static_cast<int>(dofs), [&](auto fixed) {
+    const Eigen::Index d = fixed.value > 0 ? fixed.value : dofs;
     for (Eigen::Index r = 0; r < rollouts; ++r)
-      for (Eigen::Index k = 0; k < dofs; ++k) to[(r * steps + n) * dofs + k] = from[r * dofs + k];
-  }
+      for (Eigen::Index k = 0; k < d; ++k) to[(r * steps + n) * d + k] = step[r * d + k];
+  });
+}
+
+void write_batch(const Eigen::MatrixXd& channels_by_steps, Eigen::Index dofs, double* to) {
+  const Eigen::Index rollouts = channels_by_steps.rows() / dofs, steps = channels_by_steps.cols();
+  for (Eigen::Index n = 0; n < steps; ++n) write_step(channels_by_steps.col(n).data(), rollouts, steps, dofs, n, to);
 }
 
 py::array_t<double> from_vector(const Eigen::VectorXd& v) {

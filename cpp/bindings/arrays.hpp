@@ -97,6 +97,9 @@ pybind11::array_t<double> from_trajectory(const Eigen::MatrixXd& dofs_by_steps);
 /// Writes the core's (R·D) × steps batch (row r·D + d: DOF d of rollout r) into `to`, a
 /// C-ordered R × steps × D array's buffer.
 void write_batch(const Eigen::MatrixXd& channels_by_steps, Eigen::Index dofs, double* to);
+/// Writes step n of such a batch (its R·D channels at `step`) into `to`'s [r, n, :].
+void write_step(const double* step, Eigen::Index rollouts, Eigen::Index steps, Eigen::Index dofs, Eigen::Index n,
+                double* to);
 /// A vector as a 1-D numpy array; a matrix as a 2-D one.
 pybind11::array_t<double> from_vector(const Eigen::VectorXd& v);
 pybind11::array_t<double> from_matrix(const Eigen::MatrixXd& m);

@@ -195,15 +195,8 @@ void bind_dmp(py::module_& m) {
               // Streamed straight into the results: step n's channel r·D + d is [r, n, d].
               d.stream_batch(grid, weight_batch_of(w), [&](int n, const double* position,
                                                            const double* velocity, const double* acceleration) {
-                // A plain loop: a call per rollout's few doubles (std::copy_n, an Eigen
-                // map) costs more than the copy itself.
                 const std::array<const double*, 3> step{position, velocity, acceleration};
-                for (std::size_t i = 0; i < step.size(); ++i)
-                  for (py::ssize_t r = 0; r < rollouts; ++r) {
-                    const double* from = step[i] + r * dofs;
-                    double* to = data[i] + (r * steps + n) * dofs;
-                    for (py::ssize_t k = 0; k < dofs; ++k) to[k] = from[k];
-                  }
+                for (std::size_t i = 0; i < step.size(); ++i) write_step(step[i], rollouts, steps, dofs, n, data[i]);
               });
             }
             py::dict result = results.dict();
