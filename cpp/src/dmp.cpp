@@ -235,16 +235,17 @@ class SplitMixture {
     double* repeated = repeated_.col(n % 2).data();
     const double* mean = mean_.col(n).data();
     const Eigen::Index dofs = mean_.rows(), channels = repeated_.rows();
-    // One period of lcm(D, lanes) channels entry by entry, then whole packets copied from a
-    // period back: the pattern repeats every D channels, and each packet read is one that
-    // a packet store wrote (a read over several scalar stores waits for them, once).
-    // (Both the period and R·D are multiples of D.)
-    Eigen::Index c = std::min(period_, channels);
-    for (Eigen::Index c0 = 0; c0 < c; c0 += dofs)
+    // One period of lcm(D, lanes) channels entry by entry (both it and R·D are multiples of
+    // D), then each of its packets loaded once and stored a period, two, … on: the pattern
+    // repeats every D channels. Entries beyond the whole packets from a period back.
+    const Eigen::Index first = std::min(period_, channels), packed = channels / kLanes * kLanes;
+    for (Eigen::Index c0 = 0; c0 < first; c0 += dofs)
       for (Eigen::Index d = 0; d < dofs; ++d) repeated[c0 + d] = mean[d];
-    for (; c + kLanes <= channels; c += kLanes)
-      simd::pstoreu(repeated + c, simd::ploadu<Packet>(repeated + c - period_));
-    for (; c < channels; ++c) repeated[c] = repeated[c - period_];
+    for (Eigen::Index p = 0; p + kLanes <= first; p += kLanes) {
+      const Packet x = simd::ploadu<Packet>(repeated + p);
+      for (Eigen::Index c = p + period_; c + kLanes <= channels; c += period_) simd::pstoreu(repeated + c, x);
+    }
+    for (Eigen::Index c = std::max(packed, first); c < channels; ++c) repeated[c] = repeated[c - period_];
     return {noise_.col(n).data(), repeated};
   }
 
