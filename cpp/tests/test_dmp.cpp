@@ -213,24 +213,40 @@ TEST(Rollout, StreamedStepsEqualTheStoredTrajectory) {
 }
 
 // The learner's path: the mixture formed as θ's part plus the noise's projections, streamed.
+// DOF and rollout counts such that θ's part, repeated per rollout by periods of lcm(D, 4)
+// channels and packets, has no whole packet beyond the first period, several, and entries
+// left over.
 TEST(Rollout, StreamedMixtureOfMeanAndNoiseMatchesTheWeightsRollout) {
   const double dt = 0.002;
+  for (const int dofs : {1, 2, 3, 5, 6, 9})
+    for (const int rollouts : {1, 2, 3, 7, 10}) {
+      const Eigen::VectorXd start = Eigen::VectorXd::LinSpaced(dofs, 0.0, 0.3);
+      const Eigen::VectorXd goal = Eigen::VectorXd::LinSpaced(dofs, 1.0, -0.2);
+      const Dmp dmp = Dmp::fit(minimum_jerk(start, goal, 0.5, dt), dt);
+      const PhaseGrid grid = dmp.grid(dt);
+      const Eigen::MatrixXd theta = dmp.weights().transpose();  // K × D
+      const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), rollouts * dofs) * 30.0;
+      const Eigen::MatrixXd noise = eps.transpose() * grid.basis_t, mean = theta.transpose() * grid.basis_t;
+      const Eigen::MatrixXd mixture = noise + mean.replicate(rollouts, 1);
+      TrajectoryBatch stored, by_weights;
+      dmp.rollout_mixture(grid, mixture, stored);
+      dmp.rollout_batch(grid, theta.replicate(1, rollouts) + eps, by_weights);
+      SCOPED_TRACE(std::to_string(dofs) + " DOFs x " + std::to_string(rollouts) + " rollouts");
+      // Rounding apart, the split mixture is the weights' mixture g_iᵀ(θ + ε).
+      EXPECT_LT((stored.position - by_weights.position).norm(), 1e-12 * by_weights.position.norm());
+      EXPECT_LT((stored.acceleration - by_weights.acceleration).norm(), 1e-12 * by_weights.acceleration.norm());
+      expect_streamed_steps_equal(stored,
+                                  [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, mixture, visit); });
+      // The parts given apart, summed as they are integrated: the same sums, the same steps.
+      expect_streamed_steps_equal(
+          stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, noise, mean, visit); });
+    }
+  // Shapes that do not fit.
   const Dmp dmp = Dmp::fit(minimum_jerk(vec({0.0, 0.3}), vec({1.0, -0.2}), 0.5, dt), dt);
   const PhaseGrid grid = dmp.grid(dt);
-  const Eigen::MatrixXd theta = dmp.weights().transpose();  // K × D
-  const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2) * 30.0;
-  const Eigen::MatrixXd noise = eps.transpose() * grid.basis_t, mean = theta.transpose() * grid.basis_t;
-  const Eigen::MatrixXd mixture = noise + mean.replicate(3, 1);
-  TrajectoryBatch stored, by_weights;
-  dmp.rollout_mixture(grid, mixture, stored);
-  dmp.rollout_batch(grid, theta.replicate(1, 3) + eps, by_weights);
-  // Rounding apart, the split mixture is the weights' mixture g_iᵀ(θ + ε).
-  EXPECT_LT((stored.position - by_weights.position).norm(), 1e-12 * by_weights.position.norm());
-  EXPECT_LT((stored.acceleration - by_weights.acceleration).norm(), 1e-12 * by_weights.acceleration.norm());
-  expect_streamed_steps_equal(stored, [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, mixture, visit); });
-  // The parts given apart, summed as they are integrated: the same sums, the same steps.
-  expect_streamed_steps_equal(stored,
-                              [&](const Dmp::StepVisitor& visit) { dmp.stream_mixture(grid, noise, mean, visit); });
+  const Eigen::MatrixXd eps = Eigen::MatrixXd::Random(dmp.n_basis(), 3 * 2);
+  const Eigen::MatrixXd noise = eps.transpose() * grid.basis_t;
+  const Eigen::MatrixXd mean = dmp.weights() * grid.basis_t, mixture = noise + mean.replicate(3, 1);
   const auto ignore = [](int, const double*, const double*, const double*) {};
   EXPECT_THROW(dmp.stream_mixture(grid, mixture.leftCols(3), ignore), InvalidArgument);
   EXPECT_THROW(dmp.stream_mixture(grid, noise, mean.topRows(1), ignore), InvalidArgument);
