@@ -3,7 +3,7 @@
 // kcca.<p>d.n<n>.cpp for p = q = 1, 10 and n = 100, 500, seconds per fit.
 #include <Eigen/Core>
 #include <cstdio>
-#include <random>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,12 +13,36 @@
 
 namespace {
 
+// The draws of bench_kcca.py's standard_draws: sums of 12 splitmix64 uniforms minus 6, the
+// same doubles (integer arithmetic and additions only).
+std::vector<double> standard_draws(std::uint64_t seed, int count) {
+  std::uint64_t state = seed;
+  std::vector<double> draws;
+  for (int i = 0; i < count; ++i) {
+    double total = 0.0;
+    for (int u = 0; u < 12; ++u) {
+      state += 0x9E3779B97F4A7C15ULL;
+      std::uint64_t z = (state ^ (state >> 30)) * 0xBF58476D1CE4E5B9ULL;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+      total += static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-53;
+    }
+    draws.push_back(total - 6.0);
+  }
+  return draws;
+}
+
 double fit_seconds(int dims, int n) {
-  std::mt19937 rng(static_cast<unsigned>(1000 * dims + n));
-  std::normal_distribution<double> normal;
-  const Eigen::MatrixXd x = Eigen::MatrixXd::NullaryExpr(n, dims, [&] { return normal(rng); });
-  const Eigen::MatrixXd y =
-      x.array().square().matrix() + 0.1 * Eigen::MatrixXd::NullaryExpr(n, dims, [&] { return normal(rng); });
+  // The peers' views (bench_kcca.py's views): x row by row, then the noise; y = x² + 0.1·noise
+  // with each product rounded on its own, as numpy computes it (volatile: not fused).
+  const std::vector<double> draws = standard_draws(static_cast<std::uint64_t>(1000 * dims + n), 2 * n * dims);
+  Eigen::MatrixXd x(n, dims), y(n, dims);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < dims; ++j) {
+      x(i, j) = draws[static_cast<std::size_t>(i * dims + j)];
+      const volatile double square = x(i, j) * x(i, j);
+      const volatile double noise = 0.1 * draws[static_cast<std::size_t>((n + i) * dims + j)];
+      y(i, j) = square + noise;
+    }
   const pi2kcca::KccaOptions options;
   const pi2kcca::KccaModel model = pi2kcca::fit_kcca(x, y, options);
   std::printf("INFO kcca.%dd.n%d.cpp rank_x %d rho_1 %.4f\n", dims, n, model.rank_x, model.correlations(0));
