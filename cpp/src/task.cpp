@@ -129,8 +129,9 @@ namespace {
 
 // out = inᵀ (out already sized), in blocks of lanes × lanes: a block's columns are loaded
 // as packets, transposed in registers and stored as packets of out's columns, where an
-// element by element copy reads one of the two a stride apart (measured about 1.2 cycles
-// an element, the R × steps of a batch 40 kB). Entries beyond whole blocks one by one.
+// element by element copy reads one of the two a stride apart, an element at a time (the
+// R × steps of a batch are 40 kB; the gain is small, within the noise of the rollout
+// bench). Entries beyond whole blocks one by one.
 void transpose_into(const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
   namespace simd = Eigen::internal;
   using detail::kLanes;
