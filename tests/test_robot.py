@@ -195,6 +195,26 @@ def test_bad_arrays_raise_invalid_argument(ur5):
         pi2kcca.robot_path("no_such_robot")
 
 
+@pytest.mark.parametrize("name", ["fk", "fk_frame", "jacobian"])
+def test_per_call_methods_take_q_by_position_or_keyword_and_nothing_else(ur5, name):
+    # These three bypass pybind11's dispatcher (fast_method.hpp): its argument checks are
+    # theirs to make, and the module's own exceptions must still come out.
+    import inspect
+    method, q = getattr(ur5, name), RNG.uniform(-1, 1, 6)
+    assert list(inspect.signature(method).parameters) == ["q"]
+    assert np.array_equal(method(q), method(q=q))
+    assert np.array_equal(method(list(q)), method(q))
+    for bad_call in (lambda: method(), lambda: method(q, q), lambda: method(joints=q), lambda: method(q, q=q)):
+        with pytest.raises(TypeError, match=name):
+            bad_call()
+    with pytest.raises(pi2kcca.InvalidArgument, match="q has shape"):
+        method(np.zeros(5))
+    with pytest.raises(pi2kcca.InvalidArgument, match="q contains NaN"):
+        method(q=[0, 0, np.inf, 0, 0, 0])
+    with pytest.raises(TypeError):
+        getattr(pi2kcca.Robot, name)(3, q)  # not a Robot
+
+
 def test_robot_path_accepts_pathlib(ur5):
     assert pi2kcca.Robot.from_urdf(pi2kcca.robot_path("ur5")).joint_names == ur5.joint_names
     assert set(pi2kcca.packaged_robots()) >= {"scara", "ur5"}

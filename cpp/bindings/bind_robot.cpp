@@ -8,6 +8,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "fast_method.hpp"
 #include "pi2kcca/robot.hpp"
 
 namespace py = pybind11;
@@ -84,6 +85,28 @@ void bind_ik_options(py::module_& m) {
                      "Seed of the restart draws, so a call is deterministic.");
 }
 
+// The per-call kinematics (fast_method.hpp: no pybind11 dispatch, their work is that short).
+py::object tool_point(const Robot& r, py::handle q) {
+  const Eigen::Vector3d p = r.fk_position(values_of(checked_vector(q, "q", r.n_joints())));
+  py::array_t<double> out = new_array({3});
+  std::copy_n(p.data(), 3, out.mutable_data());
+  return std::move(out);
+}
+
+py::object tip_frame(const Robot& r, py::handle q) {
+  const Eigen::Matrix4d frame = r.fk_frame(values_of(checked_vector(q, "q", r.n_joints())));
+  py::array_t<double> out = new_array({4, 4});
+  rows_view(out.mutable_data(), 4, 4) = frame;
+  return std::move(out);
+}
+
+py::object geometric_jacobian(const Robot& r, py::handle q) {
+  const RealArray values = checked_vector(q, "q", r.n_joints());
+  py::array_t<double> out = new_array({6, r.n_joints()});
+  r.jacobian(values_of(values), rows_view(out.mutable_data(), 6, r.n_joints()));
+  return std::move(out);
+}
+
 }  // namespace
 
 void bind_robot(py::module_& m) {
@@ -97,11 +120,12 @@ void bind_robot(py::module_& m) {
   bind_ik_options(m);
 
   using Path = std::optional<std::string>;
-  py::class_<Robot>(m, "Robot",
+  py::class_<Robot> robot(m, "Robot",
                     "The kinematic chain from a base link to a tip link of a URDF model (FK and "
                     "Jacobian in one pass over the chain, IK by KDL). "
                     "Positions and frames are in the base link's frame; the tool point is the "
-                    "tip frame's origin. Immutable; safe to share between threads.")
+                    "tip frame's origin. Immutable; safe to share between threads.");
+  robot
       .def_static(
           "from_urdf",
           [](const py::object& path, const Path& base, const Path& tip) {
@@ -138,24 +162,6 @@ void bind_robot(py::module_& m) {
           py::arg("q"), py::arg("tolerance") = 0.0,
           "True when every joint lies within its limits (widened by tolerance).")
       .def(
-          "fk",
-          [](const Robot& r, const py::handle& q) {
-            const Eigen::Vector3d p = r.fk_position(values_of(checked_vector(q, "q", r.n_joints())));
-            py::array_t<double> out = new_array({3});
-            std::copy_n(p.data(), 3, out.mutable_data());
-            return out;
-          },
-          py::arg("q"), "Tool point (3,) for joint vector q (n,).")
-      .def(
-          "fk_frame",
-          [](const Robot& r, const py::handle& q) {
-            const Eigen::Matrix4d frame = r.fk_frame(values_of(checked_vector(q, "q", r.n_joints())));
-            py::array_t<double> out = new_array({4, 4});
-            rows_view(out.mutable_data(), 4, 4) = frame;
-            return out;
-          },
-          py::arg("q"), "Tip frame (4, 4) for joint vector q (n,).")
-      .def(
           "fk_batch",
           [](const Robot& r, const py::handle& joints, const py::handle& out) {
             return batch_into(r, joints, out, {3}, [&r](const RowsView& q, MutableRowsView p) { r.fk_positions(q, p); });
@@ -171,17 +177,6 @@ void bind_robot(py::module_& m) {
           py::arg("joints"), py::kw_only(), py::arg("out") = py::none(),
           "Tip frames (steps, 4, 4) for joints (steps, n); out as for fk_batch, of shape\n"
           "(steps, 4, 4).")
-      .def(
-          "jacobian",
-          [](const Robot& r, const py::handle& q) {
-            const RealArray values = checked_vector(q, "q", r.n_joints());
-            py::array_t<double> out = new_array({6, r.n_joints()});
-            r.jacobian(values_of(values), rows_view(out.mutable_data(), 6, r.n_joints()));
-            return out;
-          },
-          py::arg("q"),
-          "Geometric Jacobian (6, n) at the tool point in the base frame: linear rows, then "
-          "angular.")
       .def(
           "jacobian_batch",
           [](const Robot& r, const py::handle& joints, const py::handle& out) {
@@ -212,6 +207,11 @@ void bind_robot(py::module_& m) {
         return "<pi2kcca.Robot " + robot.base_link() + " -> " + robot.tip_link() + ", " +
                std::to_string(robot.n_joints()) + " joints>";
       });
+  def_fast_unary<Robot, tool_point>(robot, "fk", "q", "Tool point (3,) for joint vector q (n,).");
+  def_fast_unary<Robot, tip_frame>(robot, "fk_frame", "q", "Tip frame (4, 4) for joint vector q (n,).");
+  def_fast_unary<Robot, geometric_jacobian>(
+      robot, "jacobian", "q",
+      "Geometric Jacobian (6, n) at the tool point in the base frame: linear rows, then angular.");
 }
 
 }  // namespace pi2kcca::bindings

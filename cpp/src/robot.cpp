@@ -109,11 +109,29 @@ RobotWorkspace::Impl& Robot::checked(RobotWorkspace& workspace) const {
 
 namespace {
 
+// Every entry finite: x·0 is 0 for finite x and NaN for ±inf and NaN, and zeros sum
+// without overflow. The view is walked in memory order: a Jacobian written into a
+// row-major numpy array is a view whose columns step a row apart, where Eigen's
+// allFinite, column by column, took about 400 instructions for a 6 × 6 (more than the
+// binding's whole call overhead).
+template <typename Matrix>
+bool all_entries_finite(const Matrix& m) {
+  double zero = 0.0;
+  if (m.innerStride() <= m.outerStride()) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      for (Eigen::Index i = 0; i < m.rows(); ++i) zero += m(i, j) * 0.0;
+  } else {
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      for (Eigen::Index j = 0; j < m.cols(); ++j) zero += m(i, j) * 0.0;
+  }
+  return zero == 0.0;
+}
+
 // Finite joint values can still overflow forward kinematics (prismatic joints at 1e308):
 // a result leaves the core finite or not at all.
 template <typename Matrix>
 const Matrix& finite_kinematics(const Matrix& result) {
-  if (!result.allFinite())
+  if (!all_entries_finite(result))
     throw InvalidArgument("joint vector is too large: the kinematics overflowed");
   return result;
 }
