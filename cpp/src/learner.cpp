@@ -32,7 +32,7 @@ struct Workspace {
   Eigen::MatrixXd mixture;                  // (R·D) × steps: the forcing mixture g_iᵀ(θ + ε_t), per-step noise
   CostBatch costs;
   std::vector<Eigen::MatrixXd> coefficients;  // per DOF: a_{i,k}, steps × R
-  Eigen::MatrixXd control;                    // control cost per step, steps × R
+  Eigen::MatrixXd control;                    // control cost per step, steps × R (empty without one)
   Eigen::VectorXd probabilities;              // P̄_k of the rollouts the last update used
   Eigen::MatrixXd step_probabilities;         // P(τ_{t,k}) of the last update (per-step guidance)
 };
@@ -251,9 +251,10 @@ class Run {
   // keep_elites can take it out again.
   void add_control_cost(int r_total) {
     Workspace& w = batch_;
-    // Without a control cost the coefficients may be unset; the control term stays 0.
+    // Without a control cost the coefficients may be unset; the control term stays 0, and
+    // w.control stays empty (keep_elites has nothing to take out).
     if (task_.weights().control == 0.0) {
-      w.control.setZero(grid_.n_steps(), r_total);
+      w.control.resize(0, 0);
       return;
     }
     w.control = control_costs(grid_, theta_, w.coefficients, task_.weights().control);
@@ -374,7 +375,8 @@ class Run {
       Elite e;
       e.weights = theta_ + w.eps.middleCols(static_cast<Eigen::Index>(r) * dofs_, dofs_);
       // State costs only: the control cost depends on ε relative to the next mean.
-      e.state_per_step = w.costs.per_step.col(r) - w.control.col(r);
+      e.state_per_step = w.costs.per_step.col(r);
+      if (w.control.size() != 0) e.state_per_step -= w.control.col(r);
       e.state_terms = w.costs.terms.row(r);
       e.state_terms[control_term] = 0.0;
       kept.push_back(std::move(e));
