@@ -15,7 +15,8 @@ using HalfPacket = simd::unpacket_traits<Packet>::half;  // two doubles where Pa
 // (and its half-packet one, the same code on a half packet) does.
 template <typename T, int P, int Q, bool kSplit>
 [[gnu::always_inline]] inline void tile(const double* packed, Eigen::Index rows, const double* b, Eigen::Index b_stride,
-                                        Eigen::Index depth, double* c, Eigen::Index i0, Eigen::Index j0) {
+                                        Eigen::Index depth, double* c, Eigen::Index c_stride, Eigen::Index i0,
+                                        Eigen::Index j0) {
   constexpr int lanes = simd::unpacket_traits<T>::size;
   T even[P][Q], odd[P][Q];
   for (int r = 0; r < P; ++r)
@@ -42,16 +43,17 @@ template <typename T, int P, int Q, bool kSplit>
   const T zero = simd::pset1<T>(0.0);
   for (int q = 0; q < Q; ++q)
     for (int r = 0; r < P; ++r)
-      simd::pstoreu(c + (j0 + q) * rows + i0 + lanes * r, simd::padd(even[r][q], zero));
+      simd::pstoreu(c + (j0 + q) * c_stride + i0 + lanes * r, simd::padd(even[r][q], zero));
 }
 
-// Rows [i0, i0 + lanes·P) of C: four columns at a time, then one (those chains in order).
+// Rows [i0, i0 + lanes·P) of C (column j at c + j·c_stride): four columns at a time, then
+// one (those chains in order).
 template <typename T, int P, bool kSplit>
 void row_block(const double* packed, Eigen::Index rows, const double* b, Eigen::Index b_stride, Eigen::Index depth,
-               Eigen::Index cols, double* c, Eigen::Index i0) {
+               Eigen::Index cols, double* c, Eigen::Index c_stride, Eigen::Index i0) {
   Eigen::Index j = 0;
-  for (; j + 4 <= cols; j += 4) tile<T, P, 4, kSplit>(packed, rows, b, b_stride, depth, c, i0, j);
-  for (; j < cols; ++j) tile<T, P, 1, false>(packed, rows, b, b_stride, depth, c, i0, j);
+  for (; j + 4 <= cols; j += 4) tile<T, P, 4, kSplit>(packed, rows, b, b_stride, depth, c, c_stride, i0, j);
+  for (; j < cols; ++j) tile<T, P, 1, false>(packed, rows, b, b_stride, depth, c, c_stride, i0, j);
 }
 
 // Where Eigen's product is the general one (a matrix, not a matrix-vector or the
@@ -71,23 +73,25 @@ bool same_sums_as_eigen(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth
 }  // namespace
 
 void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b,
-                        Eigen::MatrixXd& c) {
+                        Eigen::MatrixXd& c, Eigen::Index zero_rows) {
   const Eigen::Index depth = a.rows(), rows = a.cols(), cols = b.cols();
+  c.resize(rows + zero_rows, cols);
+  c.bottomRows(zero_rows).setZero();
   if (!same_sums_as_eigen(rows, cols, depth) || b.rows() != depth) {
-    c.noalias() = a.transpose() * b;
+    // (Eigen's sums do not depend on the destination's stride.)
+    c.topRows(rows).noalias() = a.transpose() * b;
     return;
   }
   const Eigen::MatrixXd packed = a.transpose();
-  c.resize(rows, cols);
   const double* p = packed.data();
   Eigen::Index i0 = 0;
   const double* bp = b.data();
-  const Eigen::Index stride = b.outerStride();
-  for (; i0 + 12 <= rows; i0 += 12) row_block<Packet, 3, false>(p, rows, bp, stride, depth, cols, c.data(), i0);
-  if (i0 + 8 <= rows) row_block<Packet, 2, false>(p, rows, bp, stride, depth, cols, c.data(), i0), i0 += 8;
-  if (i0 + 4 <= rows) row_block<Packet, 1, true>(p, rows, bp, stride, depth, cols, c.data(), i0), i0 += 4;
+  const Eigen::Index stride = b.outerStride(), c_stride = c.rows();
+  for (; i0 + 12 <= rows; i0 += 12) row_block<Packet, 3, false>(p, rows, bp, stride, depth, cols, c.data(), c_stride, i0);
+  if (i0 + 8 <= rows) row_block<Packet, 2, false>(p, rows, bp, stride, depth, cols, c.data(), c_stride, i0), i0 += 8;
+  if (i0 + 4 <= rows) row_block<Packet, 1, true>(p, rows, bp, stride, depth, cols, c.data(), c_stride, i0), i0 += 4;
   // Two rows left (θ's mixture of a 6-DOF arm): Eigen's half-packet kernel.
-  if (i0 + 2 <= rows) row_block<HalfPacket, 1, true>(p, rows, bp, stride, depth, cols, c.data(), i0);
+  if (i0 + 2 <= rows) row_block<HalfPacket, 1, true>(p, rows, bp, stride, depth, cols, c.data(), c_stride, i0);
 }
 
 }  // namespace pi2kcca::detail

@@ -18,8 +18,9 @@
 
 namespace pi2kcca::detail {
 
-/// c = aᵀ b, resized to a.cols() × b.cols(); c must not be a or b.
+/// c = aᵀ b, resized to a.cols() × b.cols(), then `zero_rows` rows of zeros below it
+/// (the noise of rollouts without noise, batched with noisy ones); c must not be a or b.
 void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b,
-                        Eigen::MatrixXd& c);
+                        Eigen::MatrixXd& c, Eigen::Index zero_rows = 0);
 
 }  // namespace pi2kcca::detail

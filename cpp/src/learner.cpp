@@ -73,6 +73,8 @@ class Run {
       paths_.assign(dofs_, Eigen::VectorXd::Zero(basis_));
     }
     movement_.check(grid_);
+    mean_in_batch_ = movement_.noise_free_is_zero_noise_rollout() && !guidance_ &&
+                     o_.noise == NoiseMode::per_rollout;
   }
 
   History execute() {
@@ -87,13 +89,13 @@ class Run {
     h.exploration.resize(u_count + 1, dofs_);
     h.trate.resize(u_count);
     h.correlations = Eigen::MatrixXd::Constant(u_count, dofs_, std::nan(""));
-    record_mean(h, 0);
+    // θ_u's noise-free rollout runs alone unless update u + 1's batch takes it.
+    const auto alone = [&](int u) { return !mean_in_batch_ || u == u_count; };
+    if (alone(0)) roll_out_mean(h, 0);
     for (int u = 1; u <= u_count; ++u) {
-      const int fresh = sample_and_evaluate(u, h.log);
+      const int fresh = sample_and_evaluate(u, h);
       update(u, fresh, h);
-      record_mean(h, u);
-      const double before = h.cost[u - 1];
-      h.trate[u - 1] = before != 0.0 ? (before - h.cost[u]) / before : 0.0;
+      if (alone(u)) roll_out_mean(h, u);
       conclude_guidance(u, h);
     }
     if (guidance_) h.dependence = guidance_->dependence();
@@ -104,12 +106,18 @@ class Run {
   }
 
  private:
-  // Noise-free rollout of θ: the learning-curve cost J_u and its terms.
-  void record_mean(History& h, int u) {
+  // Noise-free rollout of θ on its own (where it does not go with the next batch).
+  void roll_out_mean(History& h, int u) {
     notes_.clear();
     detail::transposed_product(theta_, grid_.basis_t, theta_mixture_);
     movement_.noise_free_costs(grid_, theta_mixture_, mean_.costs, notes_);
     log_notes(u, h.log);
+    record_mean(h, u);
+  }
+
+  // The noise-free rollout of θ_u, whose costs are in mean_: the learning-curve cost J_u,
+  // its terms and T_rate of update u.
+  void record_mean(History& h, int u) {
     // With ε = 0 (all coefficients zero) the control cost is ½ r Σ_d θ_dᵀθ_d at every step
     // (and the costs' control column is already 0 without a control cost).
     if (const double r = task_.weights().control; r != 0.0) {
@@ -122,6 +130,10 @@ class Run {
     h.exploration.row(u) = explorer().magnitude().transpose();
     Eigen::MatrixXd w = theta_.transpose();
     h.weights.push_back(std::move(w));
+    if (u > 0) {
+      const double before = h.cost[u - 1];
+      h.trate[u - 1] = before != 0.0 ? (before - h.cost[u]) / before : 0.0;
+    }
   }
 
   // PI²-KCCA (Fig. 2): this update's mode, and the PCM and correlations in force after it.
@@ -158,21 +170,29 @@ class Run {
   }
 
   // Draws the update's noise, rolls out, evaluates state and control costs, appends the
-  // re-used elites. Returns the number of fresh rollouts.
-  int sample_and_evaluate(int u, std::vector<std::string>& log) {
+  // re-used elites. Returns the number of fresh rollouts. With the noise-free rollout in
+  // the batch, it is rolled out too, as the batch's last (noise zero), and recorded as
+  // update u − 1's.
+  int sample_and_evaluate(int u, History& h) {
+    std::vector<std::string>& log = h.log;
     const int r_fresh = o_.rollouts;
     const int r_total = r_fresh + static_cast<int>(elites_.size());
     Workspace& w = batch_;
     if (o_.noise == NoiseMode::per_rollout) {
       explorer().sample(rng_, r_fresh, w.eps);
       if (guidance_) guidance_->explore(u, explorer(), w.eps, log);
+      if (mean_in_batch_) detail::transposed_product(theta_, grid_.basis_t, theta_mixture_);
       // The noise's projections g_iᵀε onto every step's basis are both its part of the
       // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
       // the one large product of an update serves both. The movement adds θ's part as it
       // rolls out.
-      detail::transposed_product(w.eps, grid_.basis_t, w.projections);
+      detail::transposed_product(w.eps, grid_.basis_t, w.projections, mean_in_batch_ ? dofs_ : 0);
       notes_.clear();
       movement_.evaluate_parts(grid_, w.projections, theta_mixture_, w.costs, notes_);
+      if (mean_in_batch_) {
+        take_batched_mean(r_fresh);
+        record_mean(h, u - 1);
+      }
     } else {
       sample_per_step(u, r_fresh, log);
       notes_.clear();
@@ -182,9 +202,19 @@ class Run {
     check_finite(w.costs.terms, u, "rollout");
     if (!elites_.empty()) append_elites(r_fresh, r_total);
     compute_coefficients(r_total);
-    add_control_cost(r_total);
+    add_control_cost();
     check_finite(w.costs.terms, u, "rollout");
     return r_fresh;
+  }
+
+  // The batch's last rollout, the noise-free one: its cost terms into mean_, the batch cut
+  // to the fresh rollouts (the projections keep its zero rows below theirs: every later
+  // use reads the rows of the rollouts it has).
+  void take_batched_mean(int r_fresh) {
+    Workspace& w = batch_;
+    mean_.costs.terms = w.costs.terms.row(r_fresh);
+    w.costs.per_step.conservativeResize(Eigen::NoChange, r_fresh);
+    w.costs.terms.conservativeResize(r_fresh, Eigen::NoChange);
   }
 
   // ε_{t,k} for every step (eqs. 4–6), guided step by step when PI²-KCCA asks for it,
@@ -249,7 +279,7 @@ class Run {
 
   // eq. 4's control cost of every rollout (control_costs), kept in w.control so that
   // keep_elites can take it out again.
-  void add_control_cost(int r_total) {
+  void add_control_cost() {
     Workspace& w = batch_;
     // Without a control cost the coefficients may be unset; the control term stays 0, and
     // w.control stays empty (keep_elites has nothing to take out).
@@ -280,7 +310,7 @@ class Run {
     const bool per_rollout = o_.noise == NoiseMode::per_rollout;
     // δθ per DOF (K × D; in memory the stacked δθ, D·K). PI²: eq. 6 with projection and time
     // averaging, every DOF at once for per-rollout noise.
-    Eigen::MatrixXd deltas = !episodic && per_rollout ? pi2_parameter_updates(grid_, p, w.projections, dofs_)
+    Eigen::MatrixXd deltas = !episodic && per_rollout ? pi2_parameter_updates(grid_, p, w.projections.topRows(static_cast<Eigen::Index>(r_total) * dofs_), dofs_)
                                                       : Eigen::MatrixXd(basis_, dofs_);
     Eigen::MatrixXd eps_d(basis_, r_total);
     for (int d = 0; d < dofs_; ++d) {
@@ -398,8 +428,14 @@ class Run {
   std::vector<Eigen::VectorXd> paths_;          // evolution path per covariance (per DOF, or one)
   Eigen::MatrixXd theta_;  // K × D
   // g_iᵀθ per step (D × steps), formed once per θ: the noise-free rollout's mixture and the
-  // mean part of the next batch's (record_mean always runs between an update and the next).
+  // mean part of the next batch's (roll_out_mean runs between an update and the next, or
+  // the batch forms it).
   Eigen::MatrixXd theta_mixture_;
+  // The noise-free rollout of θ_u goes with update u + 1's batch (of θ_u + ε), as one more
+  // rollout of zero noise, instead of alone: where the movement's noise-free costs are
+  // those of such a rollout, per-rollout noise, and no guidance (which needs J_u before it
+  // draws the next batch). Alone it cost about a third of a 10-rollout batch.
+  bool mean_in_batch_ = false;
   Workspace batch_, mean_;
   std::vector<Elite> elites_;
   std::vector<std::string> notes_;  // the movement's notes on one batch

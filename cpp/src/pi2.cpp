@@ -169,7 +169,7 @@ std::vector<Eigen::Index> packet_starts(Eigen::Index n) {
 // multiply-add's latency).
 template <int Dofs, int Steps>
 void sum_steps(const double* __restrict p, Eigen::Index steps, Eigen::Index rollouts,
-               const Eigen::MatrixXd& projections, Eigen::Index first, double* __restrict c) {
+               const Eigen::Ref<const Eigen::MatrixXd>& projections, Eigen::Index first, double* __restrict c) {
   constexpr int packets = (Dofs + kLanes - 1) / kLanes;
   const auto start = [](int j) { return std::min(j * kLanes, Dofs - kLanes); };
   Packet sum[Steps][packets];  // (a plain array: std::array would drop the packets' alignment attribute)
@@ -193,7 +193,7 @@ void sum_steps(const double* __restrict p, Eigen::Index steps, Eigen::Index roll
 // fused multiply-adds over k whichever register lane holds it, so the bits do not depend
 // on the CPU's vector width.
 template <int Dofs>
-void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::MatrixXd& projections,
+void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::Ref<const Eigen::MatrixXd>& projections,
                        double* __restrict c, Eigen::Index dofs) {
   const Eigen::Index steps = probabilities.rows(), rollouts = probabilities.cols();
   const double* __restrict p = probabilities.data();
@@ -271,7 +271,7 @@ void average_over_time(const Eigen::MatrixXd& averaging, const double* __restric
 }  // namespace
 
 Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
-                                      const Eigen::MatrixXd& projections, int dofs) {
+                                      const Eigen::Ref<const Eigen::MatrixXd>& projections, int dofs) {
   const Eigen::Index steps = grid.n_steps(), rollouts = probabilities.cols();
   require_shape(probabilities, steps, rollouts, "probabilities");
   require_shape(projections, rollouts * dofs, steps, "projections");

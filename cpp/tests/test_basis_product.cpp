@@ -45,6 +45,25 @@ TEST(BasisProduct, IsEigensProductBitForBit) {
       }
 }
 
+// Rows of zeros asked for below the product (the noise-free rollout's in a batch): the
+// product above them is the one without, bit for bit, on the kernel's shapes and on those
+// it hands to Eigen, and the rows below are +0.
+TEST(BasisProduct, ZeroRowsBelowLeaveTheProductAsItIs) {
+  std::mt19937_64 rng(5);
+  for (const Eigen::Index rows : {1, 4, 6, 10, 60, 62})
+    for (const Eigen::Index zero_rows : {1, 2, 6}) {
+      const Eigen::MatrixXd a = spread(10, rows, rng), b = spread(10, 500, rng);
+      Eigen::MatrixXd without, with = Eigen::MatrixXd::Constant(3, 3, 7.0);  // resized and overwritten
+      transposed_product(a, b, without);
+      transposed_product(a, b, with, zero_rows);
+      ASSERT_EQ(with.rows(), rows + zero_rows);
+      ASSERT_EQ(with.cols(), 500);
+      EXPECT_EQ(differing_bits(with.topRows(rows), without), 0) << rows << " + " << zero_rows;
+      EXPECT_EQ(differing_bits(with.bottomRows(zero_rows), Eigen::MatrixXd::Zero(zero_rows, 500)), 0)
+          << rows << " + " << zero_rows;
+    }
+}
+
 // Large products, which Eigen blocks into panels by cache size (k too, beyond a few
 // hundred basis functions): still the same sums.
 TEST(BasisProduct, IsEigensProductForLargeBatches) {

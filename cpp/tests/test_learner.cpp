@@ -7,6 +7,7 @@
 
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/learner.hpp"
+#include "pi2kcca/movement.hpp"
 #include "pi2kcca/pi2.hpp"
 #include "scara_task.hpp"
 #include "toy_problem.hpp"
@@ -91,6 +92,38 @@ TEST(Learner, HistoryHasOneEntryPerUpdate) {
   }
   // Plain PI² decays exploration on its schedule: Σ_u = decay^u Σ_0, so σ_u = σ_0·decay^{u/2}.
   EXPECT_NEAR(h.exploration(4, 0), 20.0 * std::pow(0.99, 2.0), 1e-9);
+}
+
+// Without guidance the learner rolls θ_u's noise-free rollout out with update u + 1's batch
+// (a rollout of zero noise): J_u and its terms must be what the movement's noise-free
+// rollout of θ_u alone gives, bit for bit, whatever the batch around it (elites, a control
+// cost, the coupled learner's noise). The last is rolled out alone (the only one, without updates).
+TEST(Learner, NoiseFreeCostsInTheBatchAreTheNoiseFreeRolloutsOwn) {
+  const Robot robot = scara_robot();
+  const Dmp dmp = scara_demo_dmp();
+  const Task task = scara_via_one_task(robot);
+  const JointMovement movement(dmp, task);
+  struct Case {
+    Method method;
+    int reuse, updates;
+  };
+  for (const Case c : {Case{Method::pi2_cma, 0, 6}, Case{Method::pi2, 3, 6}, Case{Method::pi2bb, 0, 6},
+                       Case{Method::pi2_coupled, 0, 6}, Case{Method::pi2_cma, 0, 1}, Case{Method::pi2_cma, 0, 0}}) {
+    LearnerOptions o = scara_options(c.method);
+    o.updates = c.updates;
+    o.reuse = c.reuse;
+    const History h = Learner(dmp, task, o).run(11);
+    const PhaseGrid grid = dmp.grid(o.dt, o.n_steps);
+    for (int u = 0; u <= o.updates; ++u) {
+      // θ's mixture by Eigen's product, which the learner's basis product equals bit for bit.
+      const Eigen::MatrixXd theta_mixture = h.weights[static_cast<std::size_t>(u)] * grid.basis_t;
+      CostBatch alone;
+      std::vector<std::string> notes;
+      movement.noise_free_costs(grid, theta_mixture, alone, notes);
+      for (int t = 0; t < n_cost_terms; ++t)
+        EXPECT_EQ(h.cost_terms(u, t), alone.terms(0, t)) << method_name(c.method) << " update " << u << " term " << t;
+    }
+  }
 }
 
 // Trate's sign on a run whose cost both falls and rises (the toy PI^BB run with one-hot P

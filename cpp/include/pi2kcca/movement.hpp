@@ -52,6 +52,10 @@ class Movement {
   /// evaluate. The learning curve's cost J_u.
   virtual void noise_free_costs(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& theta_mixture,
                                 CostBatch& out, std::vector<std::string>& notes) const = 0;
+  /// True when noise_free_costs gives, bit for bit, the costs that evaluate_parts gives a
+  /// rollout whose noise rows are zero, and neither notes anything: the learner may then
+  /// roll the noise-free rollout out as one more rollout of a batch.
+  virtual bool noise_free_is_zero_noise_rollout() const { return false; }
 };
 
 /// A joint-space DMP with a Task on its joints: the DMP's rollouts are the joint trajectories.
@@ -77,6 +81,9 @@ class JointMovement final : public Movement {
                         CostBatch& out, std::vector<std::string>& notes) const override {
     evaluate(grid, theta_mixture, out, notes);  // a batch of one rollout
   }
+  // θ's mixture + 0 is θ's, and each rollout of a batch is integrated and costed on its
+  // own channels by the same arithmetic (tested against noise_free_costs bit for bit).
+  bool noise_free_is_zero_noise_rollout() const override { return true; }
 
  private:
   Dmp dmp_;

@@ -49,7 +49,7 @@ Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixX
 /// projection/(g_iᵀg_i); the sum over rollouts is taken first, and the division by g_iᵀg_i
 /// comes with the time average (PhaseGrid::projected_averaging).
 Eigen::MatrixXd pi2_parameter_updates(const PhaseGrid& grid, const Eigen::MatrixXd& probabilities,
-                                      const Eigen::MatrixXd& projections, int dofs);
+                                      const Eigen::Ref<const Eigen::MatrixXd>& projections, int dofs);
 
 /// Per-rollout weight P̄_k = Σ_i (N−i) P_{i,k} / Σ_i (N−i): the time-averaged probability
 /// PI²-CMA uses for its covariance (R).
