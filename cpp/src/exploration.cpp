@@ -6,6 +6,7 @@
 
 #include "pi2kcca/checks.hpp"
 #include "pi2kcca/symmetric_eigen.hpp"
+#include "triangular_product.hpp"
 
 namespace pi2kcca {
 
@@ -122,7 +123,7 @@ Eigen::VectorXd Exploration::magnitude() const {
 void GaussianExploration::sample_dof(std::mt19937_64& rng, int dof,
                                      Eigen::Ref<Eigen::MatrixXd> eps) const {
   standard_normal(rng, eps);
-  eps = cholesky_[dof].triangularView<Eigen::Lower>() * eps;
+  detail::lower_triangular_product(cholesky_[dof], eps);
 }
 
 void GaussianExploration::sample(std::mt19937_64& rng, int rollouts, Eigen::MatrixXd& eps) const {

@@ -2,13 +2,14 @@
 // shape: those it computes itself (an even number of rows) and those it hands to Eigen.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <random>
 
 #include "basis_product.hpp"
+#include "differing_bits.hpp"
 
 namespace {
 
+using pi2kcca::testing::differing_bits;
 using pi2kcca::detail::transposed_product;
 
 // Entries of either sign and of spread magnitudes (the order of the sums shows in the
@@ -22,12 +23,6 @@ Eigen::MatrixXd spread(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rn
     m.data()[i] = p == 0 ? 0.0 : p == 1 ? -0.0 : std::ldexp(unit(rng), exponent(rng));
   }
   return m;
-}
-
-long differing_bits(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
-  long count = 0;
-  for (Eigen::Index i = 0; i < x.size(); ++i) count += std::memcmp(x.data() + i, y.data() + i, sizeof(double)) != 0;
-  return count;
 }
 
 TEST(BasisProduct, IsEigensProductBitForBit) {
