@@ -30,7 +30,8 @@ Eigen::MatrixXd gram_of_columns(const Eigen::MatrixXd& g) {
 
 }  // namespace
 
-KccaView::KccaView(const Eigen::MatrixXd& centred_gram, double ridge) : ridge_(ridge) {
+KccaView::KccaView(const Eigen::MatrixXd& centred_gram, double ridge, Eigen::LLT<Eigen::MatrixXd>& factor)
+    : ridge_(ridge), shifted_factor_(factor) {
   const double cut = kTruncation * ridge;
   const Eigen::Index cap = low_rank_cap(centred_gram.rows());
   const Eigen::MatrixXd g = pivoted_cholesky(centred_gram, cut, cap);

@@ -15,7 +15,10 @@ namespace pi2kcca::detail {
 
 class KccaView {
  public:
-  KccaView(const Eigen::MatrixXd& centred_gram, double ridge);
+  /// `factor` holds the full-rank form's Cholesky factor: storage the caller keeps (one
+  /// per view alive at a time), so that it can serve the next fit without a fresh n × n
+  /// allocation.
+  KccaView(const Eigen::MatrixXd& centred_gram, double ridge, Eigen::LLT<Eigen::MatrixXd>& factor);
 
   bool low_rank() const { return low_rank_; }
   /// Kernel eigen-directions kept (low rank) or n − 1 (full rank: the centred kernel's
@@ -35,7 +38,7 @@ class KccaView {
   bool low_rank_ = false;
   Eigen::MatrixXd basis_;
   Eigen::ArrayXd eigenvalues_;
-  Eigen::LLT<Eigen::MatrixXd> shifted_factor_;
+  Eigen::LLT<Eigen::MatrixXd>& shifted_factor_;
 };
 
 }  // namespace pi2kcca::detail

@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -156,6 +157,27 @@ TEST(KccaFastPath, IsDeterministic) {
   EXPECT_EQ(a.correlations, b.correlations);
   EXPECT_EQ(a.alpha, b.alpha);
   EXPECT_EQ(a.beta, b.beta);
+}
+
+// A thread keeps its fits' kernels and Cholesky factors for the next fit (up to 1024
+// samples): a fit after others of other sizes and kinds (low rank, full rank, one past
+// the kept size), or on a fresh thread, is the fit made first.
+TEST(KccaFastPath, KeptStorageCarriesNothingIntoTheNextFit) {
+  std::mt19937 rng(29);
+  const Views full = related_views(90, 10, 10, rng), low = related_views(150, 1, 1, rng),
+              large = related_views(1030, 10, 10, rng);
+  const KccaOptions o = options_with(1e-2, 2, KccaSolver::fast);
+  const KccaModel first = fit_kcca(full.x, full.y, o);
+  for (const Views* other : {&low, &large, &full}) {
+    fit_kcca(other->x, other->y, o);
+    const KccaModel again = fit_kcca(full.x, full.y, o);
+    EXPECT_EQ(again.correlations, first.correlations);
+    EXPECT_EQ(again.alpha, first.alpha);
+    EXPECT_EQ(again.beta, first.beta);
+  }
+  KccaModel elsewhere;
+  std::thread([&] { elsewhere = fit_kcca(full.x, full.y, o); }).join();
+  EXPECT_EQ(elsewhere.alpha, first.alpha);
 }
 
 TEST(KccaFastPath, ConstantViewBesideAFullRankOneHasNoCorrelation) {
