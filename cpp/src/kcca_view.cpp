@@ -22,7 +22,7 @@ constexpr double kTruncation = 1e-12;
 // a ten-dimensional fit; a cap of n/2 loses more than it gains (docs/design.md §6).
 Eigen::Index low_rank_cap(Eigen::Index n) { return std::min(n / 2, std::max<Eigen::Index>(32, n / 4)); }
 
-Eigen::MatrixXd gram_of_columns(const Eigen::MatrixXd& g) {
+Eigen::MatrixXd gram_of_columns(const Eigen::Ref<const Eigen::MatrixXd>& g) {
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(g.cols(), g.cols());
   gram.selfadjointView<Eigen::Lower>().rankUpdate(g.transpose());
   return gram;
@@ -33,8 +33,17 @@ Eigen::MatrixXd gram_of_columns(const Eigen::MatrixXd& g) {
 KccaView::KccaView(const Eigen::MatrixXd& centred_gram, double ridge, Eigen::LLT<Eigen::MatrixXd>& factor)
     : ridge_(ridge), shifted_factor_(factor) {
   const double cut = kTruncation * ridge;
-  const Eigen::Index cap = low_rank_cap(centred_gram.rows());
-  const Eigen::MatrixXd g = pivoted_cholesky(centred_gram, cut, cap);
+  const Eigen::Index n = centred_gram.rows(), cap = low_rank_cap(n);
+  // The attempt's n × cap columns: this thread's for the next view and fit (up to 1024
+  // samples, 4 MB), as the kernels and the factors are, else the view's own. Allocated
+  // afresh, they were mapped anew and faulted in at every fit (docs/design.md §6).
+  constexpr Eigen::Index kKeptAttemptSamples = 1024;
+  thread_local Eigen::VectorXd kept;
+  Eigen::VectorXd own;
+  Eigen::VectorXd& storage = n <= kKeptAttemptSamples ? kept : own;
+  if (storage.size() < n * cap) storage.resize(n * cap);
+  Eigen::Map<Eigen::MatrixXd> attempt(storage.data(), n, cap);
+  const auto g = attempt.leftCols(pivoted_cholesky(centred_gram, cut, attempt));
   low_rank_ = g.cols() < cap;
   if (low_rank_) {
     // GᵀG = VΛVᵀ ⇒ K̃ ≈ (GV)Λ⁻¹(GV)ᵀ with GV = UΛ^½. A constant view has K̃ = 0 and no

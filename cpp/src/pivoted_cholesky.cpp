@@ -8,15 +8,13 @@
 
 namespace pi2kcca::detail {
 
-Eigen::MatrixXd pivoted_cholesky(const Eigen::MatrixXd& a, double trace_tolerance, Eigen::Index max_rank) {
+Eigen::Index pivoted_cholesky(const Eigen::MatrixXd& a, double trace_tolerance, Eigen::Ref<Eigen::MatrixXd> g) {
   const Eigen::Index n = a.rows();
   Eigen::VectorXd residual = a.diagonal();
   // Below this a "pivot" is rounding noise (e.g. the centred kernels' null vector 1).
   const double rounding_floor =
       static_cast<double>(n) * std::numeric_limits<double>::epsilon() * residual.cwiseAbs().maxCoeff();
-  max_rank = std::min(max_rank, n);
-  // Gaussian kernels of low-dimensional samples need few columns: grow by doubling.
-  Eigen::MatrixXd g(n, std::min<Eigen::Index>(max_rank, 32));
+  const Eigen::Index max_rank = std::min(g.cols(), n);
   Eigen::VectorXd pivot_row(n);  // contiguous copy of G(i, 0:rank) for the product below
   Eigen::Index rank = 0;
   for (; rank < max_rank; ++rank) {
@@ -24,7 +22,6 @@ Eigen::MatrixXd pivoted_cholesky(const Eigen::MatrixXd& a, double trace_toleranc
     Eigen::Index i = 0;
     const double pivot = residual.maxCoeff(&i);
     if (pivot <= rounding_floor) break;
-    if (rank == g.cols()) g.conservativeResize(Eigen::NoChange, std::min(2 * rank, max_rank));
     pivot_row.head(rank) = g.row(i).head(rank).transpose();
     auto column = g.col(rank);
     column = a.col(i);
@@ -34,7 +31,7 @@ Eigen::MatrixXd pivoted_cholesky(const Eigen::MatrixXd& a, double trace_toleranc
     residual = residual.cwiseMax(0.0);
     residual(i) = 0.0;
   }
-  return g.leftCols(rank);
+  return rank;
 }
 
 }  // namespace pi2kcca::detail
