@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -37,6 +38,41 @@ struct Workspace {
   Eigen::MatrixXd step_probabilities;         // P(τ_{t,k}) of the last update (per-step guidance)
 };
 
+// A run's two workspaces, kept per thread for its next run: allocated afresh for every
+// run, their largest block (the noise projections, 264 KB for 11 rollouts × 6 DOF × 500
+// steps) was mapped by glibc and faulted in anew at every run, depending on where glibc's
+// adaptive thresholds stood (a 1-update run took twice as long; docs/design.md §6). Every
+// buffer is sized and written before it is read in an update, so nothing carries over. A
+// run started while another holds the thread's (a run inside a movement's callback) gets
+// its own.
+struct RunWorkspaces {
+  Workspace batch, mean;
+};
+
+class WorkspaceLease {
+ public:
+  WorkspaceLease() : owned_(in_use() ? std::make_unique<RunWorkspaces>() : nullptr) {
+    if (!owned_) in_use() = true;
+  }
+  ~WorkspaceLease() {
+    if (!owned_) in_use() = false;
+  }
+  WorkspaceLease(const WorkspaceLease&) = delete;
+  WorkspaceLease& operator=(const WorkspaceLease&) = delete;
+  RunWorkspaces& get() { return owned_ ? *owned_ : kept(); }
+
+ private:
+  static RunWorkspaces& kept() {
+    thread_local RunWorkspaces workspaces;
+    return workspaces;
+  }
+  static bool& in_use() {
+    thread_local bool taken = false;
+    return taken;
+  }
+  std::unique_ptr<RunWorkspaces> owned_;
+};
+
 Eigen::VectorXd per_dof(const Eigen::VectorXd& sigma, int dofs) {
   return sigma.size() == 1 ? Eigen::VectorXd::Constant(dofs, sigma[0]) : sigma;
 }
@@ -50,12 +86,12 @@ bool adapts_covariance(const LearnerOptions& o) {
 
 class Run {
  public:
-  Run(const Movement& movement, const LearnerOptions& options, std::uint64_t seed)
+  Run(const Movement& movement, const LearnerOptions& options, const PhaseGrid& grid, std::uint64_t seed)
       : movement_(movement),
         task_(movement.task()),
         o_(options),
         rng_(seed),
-        grid_(movement.grid(options.dt, options.n_steps)),
+        grid_(grid),
         dofs_(movement.n_dofs()),
         basis_(movement.n_basis()),
         exploration_(per_dof(options.sigma, movement.n_dofs()), movement.n_basis()),
@@ -420,7 +456,7 @@ class Run {
   const Task& task_;
   const LearnerOptions& o_;
   std::mt19937_64 rng_;
-  PhaseGrid grid_;
+  const PhaseGrid& grid_;  // the learner's
   int dofs_, basis_;
   GaussianExploration exploration_;             // per-DOF methods
   std::optional<CoupledExploration> coupled_;   // pi2-coupled, pi2-block
@@ -436,7 +472,9 @@ class Run {
   // those of such a rollout, per-rollout noise, and no guidance (which needs J_u before it
   // draws the next batch). Alone it cost about a third of a 10-rollout batch.
   bool mean_in_batch_ = false;
-  Workspace batch_, mean_;
+  WorkspaceLease workspaces_;
+  Workspace& batch_ = workspaces_.get().batch;
+  Workspace& mean_ = workspaces_.get().mean;
   std::vector<Elite> elites_;
   std::vector<std::string> notes_;  // the movement's notes on one batch
   std::optional<KccaGuidance> guidance_;  // with guidance (pi2-kcca*, or the guidance option)
@@ -451,10 +489,12 @@ Learner::Learner(std::shared_ptr<const Movement> movement, LearnerOptions option
     : movement_(std::move(movement)), options_(std::move(options)) {
   if (!movement_) throw InvalidArgument("the learner needs a movement");
   options_.validate(movement_->n_dofs());
+  // Once for every run: building it took about a quarter of a 1-update UR5 run.
+  grid_ = movement_->grid(options_.dt, options_.n_steps);
 }
 
 History Learner::run(std::uint64_t seed) const {
-  History h = Run(*movement_, options_, seed).execute();
+  History h = Run(*movement_, options_, grid_, seed).execute();
   h.seed = seed;
   return h;
 }

@@ -61,6 +61,36 @@ TEST(Learner, SameSeedSameHistoryBitForBit) {
   EXPECT_NE(a.cost, c.cost);
 }
 
+// A thread's runs share their workspaces (learner.cpp): a run after runs of other sizes
+// and kinds (per-step noise, elites, another problem, an exception halfway) is the run
+// made first, bit for bit.
+TEST(Learner, RunsAfterOtherRunsOnTheThreadAreTheSame) {
+  const Robot robot = scara_robot();
+  LearnerOptions o = scara_options(Method::pi2_cma);
+  o.updates = 8;
+  const Learner learner(scara_demo_dmp(), scara_via_one_task(robot), o);
+  const History first = learner.run(4);
+  LearnerOptions per_step = scara_options(Method::pi2);
+  per_step.updates = 3;
+  per_step.noise = NoiseMode::per_step;
+  Learner(scara_demo_dmp(), scara_via_one_task(robot), per_step).run(1);
+  LearnerOptions elites = scara_options(Method::pi2);
+  elites.updates = 3;
+  elites.reuse = 2;
+  elites.rollouts = 7;
+  Learner(scara_demo_dmp(), scara_via_one_task(robot), elites).run(1);
+  Learner(toy_dmp(), toy_terminal_task(0.5), toy_options(Method::pi2bb, 5)).run(2);
+  LearnerOptions failing = scara_options(Method::pi2_cma);
+  failing.updates = 3;
+  failing.sigma = Eigen::VectorXd::Constant(1, 1e300);  // its rollouts overflow
+  EXPECT_ANY_THROW(Learner(scara_demo_dmp(), scara_via_one_task(robot), failing).run(3));
+  const History again = learner.run(4);
+  EXPECT_EQ(again.cost, first.cost);
+  EXPECT_EQ(again.cost_terms, first.cost_terms);
+  EXPECT_EQ(again.exploration, first.exploration);
+  for (size_t u = 0; u < first.weights.size(); ++u) EXPECT_EQ(again.weights[u], first.weights[u]);
+}
+
 TEST(Learner, PerStepNoiseLearnsToo) {
   const Robot robot = scara_robot();
   LearnerOptions o = scara_options(Method::pi2);

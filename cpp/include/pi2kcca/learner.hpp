@@ -114,6 +114,7 @@ class Learner {
  private:
   std::shared_ptr<const Movement> movement_;
   LearnerOptions options_;
+  PhaseGrid grid_;  // the movement's grid for options_.dt and n_steps, the same for every run
 };
 
 }  // namespace pi2kcca
