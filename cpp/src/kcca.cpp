@@ -42,15 +42,11 @@ struct KernelStorage {
   Eigen::ArrayXd packed;
 };
 
-// Fits of up to this many samples keep this thread's storage for the next fit (2 × 8 MB
-// and 4 MB at most): an n × n matrix allocated afresh for every fit arrives as untouched
-// pages, whose faults were about a third of a 1-D fit at n = 500 (docs/design.md §6).
-// Larger fits use, and free, their own.
-constexpr Eigen::Index kKeptKernelSamples = 1024;
-
+// This thread's storage up to detail::kKeptStorageSamples (2 × 8 MB and 4 MB at most),
+// else the fit's own.
 KernelStorage& kernel_storage(Eigen::Index n, KernelStorage& own) {
   thread_local KernelStorage kept;
-  return n <= kKeptKernelSamples ? kept : own;
+  return n <= detail::kKeptStorageSamples ? kept : own;
 }
 
 // The training kernel of `samples` into `kernel`; returns its width, `given` or (0) the

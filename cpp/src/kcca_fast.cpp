@@ -151,14 +151,13 @@ SingularTriplets triplets_by_lanczos(const KccaView& x, const KccaView& y, Eigen
 
 KccaDual solve_kcca_fast(const Eigen::MatrixXd& centred_x, const Eigen::MatrixXd& centred_y, double ridge,
                          int n_components) {
-  // The views' n × n Cholesky factors stay with the thread for its next fit, as the
-  // kernels do (kcca.cpp): freed at the end of each fit, they were the larger part of the
-  // memory glibc gave back to the system then and faulted in again at the next (about 20
-  // page faults a 10-D fit at n = 100, docs/design.md §6). Up to 1024 samples (2 × 8 MB).
-  constexpr Eigen::Index kKeptFactorSamples = 1024;
+  // The views' n × n Cholesky factors stay with the thread (kKeptStorageSamples): freed at
+  // the end of each fit, they were the larger part of the memory glibc gave back to the
+  // system then and faulted in again at the next (about 20 page faults a 10-D fit at
+  // n = 100, docs/design.md §6).
   thread_local Eigen::LLT<Eigen::MatrixXd> kept[2];
   Eigen::LLT<Eigen::MatrixXd> own[2];
-  Eigen::LLT<Eigen::MatrixXd>* factors = centred_x.rows() <= kKeptFactorSamples ? kept : own;
+  Eigen::LLT<Eigen::MatrixXd>* factors = centred_x.rows() <= kKeptStorageSamples ? kept : own;
   const KccaView x(centred_x, ridge, factors[0]);
   const KccaView y(centred_y, ridge, factors[1]);
   const SingularTriplets t = x.low_rank() && y.low_rank()

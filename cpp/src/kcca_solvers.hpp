@@ -11,6 +11,13 @@ struct KccaDual {
   int rank_x = 0, rank_y = 0;
 };
 
+/// Fits of up to this many samples keep their large buffers (the kernels, the views'
+/// Cholesky factors, the pivoted Cholesky attempt) with the thread for its next fit:
+/// allocated afresh for every fit they arrived as untouched pages, or pages glibc had
+/// given back, whose faults were up to a third of a fit (docs/design.md §6). Larger fits
+/// use, and free, their own.
+inline constexpr Eigen::Index kKeptStorageSamples = 1024;
+
 KccaDual solve_kcca_fast(const Eigen::MatrixXd& centred_x, const Eigen::MatrixXd& centred_y,
                          double ridge, int n_components);
 

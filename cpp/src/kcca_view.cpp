@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 
+#include "kcca_solvers.hpp"
 #include "pi2kcca/checks.hpp"
 #include "pivoted_cholesky.hpp"
 
@@ -34,13 +35,12 @@ KccaView::KccaView(const Eigen::MatrixXd& centred_gram, double ridge, Eigen::LLT
     : ridge_(ridge), shifted_factor_(factor) {
   const double cut = kTruncation * ridge;
   const Eigen::Index n = centred_gram.rows(), cap = low_rank_cap(n);
-  // The attempt's n × cap columns: this thread's for the next view and fit (up to 1024
-  // samples, 4 MB), as the kernels and the factors are, else the view's own. Allocated
-  // afresh, they were mapped anew and faulted in at every fit (docs/design.md §6).
-  constexpr Eigen::Index kKeptAttemptSamples = 1024;
+  // The attempt's n × cap columns: this thread's for the next view and fit
+  // (kKeptStorageSamples, 4 MB at most), else the view's own. Allocated afresh, they were
+  // mapped anew and faulted in at every fit (docs/design.md §6).
   thread_local Eigen::VectorXd kept;
   Eigen::VectorXd own;
-  Eigen::VectorXd& storage = n <= kKeptAttemptSamples ? kept : own;
+  Eigen::VectorXd& storage = n <= kKeptStorageSamples ? kept : own;
   if (storage.size() < n * cap) storage.resize(n * cap);
   Eigen::Map<Eigen::MatrixXd> attempt(storage.data(), n, cap);
   const auto g = attempt.leftCols(pivoted_cholesky(centred_gram, cut, attempt));

@@ -111,9 +111,9 @@ namespace {
 
 // Every entry finite: x·0 is 0 for finite x and NaN for ±inf and NaN, and zeros sum
 // without overflow. The view is walked in memory order: a Jacobian written into a
-// row-major numpy array is a view whose columns step a row apart, where Eigen's
-// allFinite, column by column, took about 400 instructions for a 6 × 6 (more than the
-// binding's whole call overhead).
+// row-major numpy array is a view whose columns step a row apart, which Eigen's
+// allFinite walks column by column (this walk takes about 140 instructions fewer per
+// Python Jacobian call, 5 552 → 5 414).
 template <typename Matrix>
 bool all_entries_finite(const Matrix& m) {
   double zero = 0.0;
