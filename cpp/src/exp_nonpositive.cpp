@@ -30,7 +30,7 @@ double power_of_two(double shifted) {
 // in the subnormal range are rounded once, at the end. Where both apply they give the same
 // bits (a product by a power of two is exact while it stays normal).
 template <bool Subnormal>
-void exp_of_clamped(double* __restrict values, Eigen::Index n) {
+[[gnu::always_inline]] inline double exp_of_clamped(double x) {
   constexpr double kLog2e = 0x1.71547652b82fep+0;
   constexpr double kLn2High = 0x1.62e42feep-1, kLn2Low = 0x1.a39ef35793c76p-33;
   constexpr double kInverseFactorials[] = {
@@ -38,37 +38,77 @@ void exp_of_clamped(double* __restrict values, Eigen::Index n) {
       0x1.71de3a556c734p-19, 0x1.a01a01a01a01ap-16, 0x1.a01a01a01a01ap-13, 0x1.6c16c16c16c17p-10,
       0x1.1111111111111p-7,  0x1.5555555555555p-5,  0x1.5555555555555p-3,  0.5,
       1.0,                   1.0};  // 1/13!, 1/12!, …, 1/1!, 1/0!
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double x = values[i];
-    const double shifted = std::fma(x, kLog2e, kShift);
-    const double k = shifted - kShift;
-    const double r = std::fma(-k, kLn2Low, std::fma(-k, kLn2High, x));
-    double p = kInverseFactorials[0];
-    for (int j = 1; j < 14; ++j) p = std::fma(p, r, kInverseFactorials[j]);
-    if constexpr (Subnormal) {
-      const double half = std::fma(k, 0.5, kShift);
-      const double rest = (k - (half - kShift)) + kShift;
-      values[i] = p * power_of_two(half) * power_of_two(rest);
-    } else {
-      values[i] = p * power_of_two(shifted);
-    }
+  const double shifted = std::fma(x, kLog2e, kShift);
+  const double k = shifted - kShift;
+  const double r = std::fma(-k, kLn2Low, std::fma(-k, kLn2High, x));
+  double p = kInverseFactorials[0];
+#pragma GCC unroll 16  // (a loop left would keep the exponentials' loops from being vectorised)
+  for (int j = 1; j < 14; ++j) p = std::fma(p, r, kInverseFactorials[j]);
+  if constexpr (Subnormal) {
+    const double half = std::fma(k, 0.5, kShift);
+    const double rest = (k - (half - kShift)) + kShift;
+    return p * power_of_two(half) * power_of_two(rest);
+  } else {
+    return p * power_of_two(shifted);
   }
+}
+
+// One column's exponentials in place; Take 1 writes them to row_sums too, 2 adds them.
+template <bool Subnormal, int Take>
+void exp_column(double* __restrict column, Eigen::Index rows, double* __restrict row_sums) {
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const double e = exp_of_clamped<Subnormal>(column[i]);
+    column[i] = e;
+    if constexpr (Take == 1) row_sums[i] = e;
+    if constexpr (Take == 2) row_sums[i] += e;
+  }
+}
+
+// The exponentials of a column-major rows × cols array in place, and with Sums their sums
+// along each row in column order (row_sums[i] = e(i, 0) + e(i, 1) + …), formed as each
+// column's exponentials are: one pass instead of two.
+template <bool Subnormal, bool Sums>
+void exp_columns(double* values, Eigen::Index rows, Eigen::Index cols, double* row_sums) {
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    double* column = values + j * rows;
+    if constexpr (!Sums)
+      exp_column<Subnormal, 0>(column, rows, row_sums);
+    else if (j == 0)
+      exp_column<Subnormal, 1>(column, rows, row_sums);
+    else
+      exp_column<Subnormal, 2>(column, rows, row_sums);
+  }
+}
+
+// Below −746, e^x is below half the smallest subnormal and rounds to 0, which the clamped
+// value gives as well; whether any argument is below −708 (a subnormal result) picks the
+// loop. One pass for both (with a branch in it, the loops of exp_columns with their
+// std::fma calls would not be vectorised).
+bool clamp_to_lowest(double* __restrict values, Eigen::Index n) {
+  constexpr double kLowest = -746.0, kLowestNormal = -708.0;
+  Eigen::Index subnormal = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double v = values[i];
+    values[i] = v < kLowest ? kLowest : v;
+    subnormal += v < kLowestNormal;  // (v below −708 is its clamped value below −708)
+  }
+  return subnormal > 0;
+}
+
+template <bool Sums>
+void exp_array(double* values, Eigen::Index rows, Eigen::Index cols, double* row_sums) {
+  if (clamp_to_lowest(values, rows * cols))
+    exp_columns<true, Sums>(values, rows, cols, row_sums);
+  else
+    exp_columns<false, Sums>(values, rows, cols, row_sums);
 }
 
 }  // namespace
 
-void exp_nonpositive(double* values, Eigen::Index n) {
-  // Below −746, e^x is below half the smallest subnormal and rounds to 0, which the
-  // clamped value gives as well. (A loop of its own: with a branch in it, the loops of
-  // exp_of_clamped with their std::fma calls would not be vectorised.)
-  constexpr double kLowest = -746.0, kLowestNormal = -708.0;
-  for (Eigen::Index i = 0; i < n; ++i) values[i] = values[i] < kLowest ? kLowest : values[i];
-  Eigen::Index subnormal = 0;
-  for (Eigen::Index i = 0; i < n; ++i) subnormal += values[i] < kLowestNormal;
-  if (subnormal > 0)
-    exp_of_clamped<true>(values, n);
-  else
-    exp_of_clamped<false>(values, n);
+void exp_nonpositive(double* values, Eigen::Index n) { exp_array<false>(values, n, 1, nullptr); }
+
+void exp_nonpositive_with_row_sums(double* values, Eigen::Index rows, Eigen::Index cols, double* row_sums) {
+  exp_array<true>(values, rows, cols, row_sums);
 }
 
 }  // namespace pi2kcca::detail

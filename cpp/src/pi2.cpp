@@ -90,11 +90,8 @@ Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) 
   for (Eigen::Index k = 0; k < rollouts; ++k)
     for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] = (s[k * steps + i] - lo[i]) * scale[i];
   if (edge != 0) exponents_at_range_edges(cost_to_go, h, lo, p);
-  detail::exp_nonpositive(p, probabilities.size());
-  // lo's storage now takes the row sums, then their inverses.
-  for (Eigen::Index i = 0; i < steps; ++i) lo[i] = p[i];
-  for (Eigen::Index k = 1; k < rollouts; ++k)
-    for (Eigen::Index i = 0; i < steps; ++i) lo[i] += p[k * steps + i];
+  // lo's storage now takes the row sums (formed with the exponentials), then their inverses.
+  detail::exp_nonpositive_with_row_sums(p, steps, rollouts, lo);
   for (Eigen::Index i = 0; i < steps; ++i) lo[i] = 1.0 / lo[i];
   for (Eigen::Index k = 0; k < rollouts; ++k)
     for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] *= lo[i];

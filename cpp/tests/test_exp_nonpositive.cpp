@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "exp_nonpositive.hpp"
@@ -76,4 +77,28 @@ TEST(ExpNonpositive, NormalResultsDoNotDependOnTheOtherArguments) {
   with_tiny.push_back(-720.0);
   const std::vector<double> alone = exponentials(x), together = exponentials(with_tiny);
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(alone[i], together[i]) << "x = " << x[i];
+}
+
+// The exponentials of a rows × cols array with its row sums: the same bits as the plain
+// exponentials, and each row's sum the one added up here in column order, for shapes with
+// and without packet remainders, one and several columns, and a subnormal argument.
+TEST(ExpNonpositive, RowSumsAreTheColumnOrderSumsOfTheSameExponentials) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uniform(-30.0, 0.0);
+  for (const auto& [rows, cols] : {std::pair<int, int>{1, 1}, {7, 1}, {500, 10}, {13, 3}, {4, 11}}) {
+    for (bool subnormal : {false, true}) {
+      std::vector<double> x(static_cast<std::size_t>(rows) * cols);
+      for (double& v : x) v = uniform(rng);
+      if (subnormal) x.back() = -720.0;
+      const std::vector<double> plain = exponentials(x);
+      std::vector<double> fused = x, sums(static_cast<std::size_t>(rows), -1.0);
+      pi2kcca::detail::exp_nonpositive_with_row_sums(fused.data(), rows, cols, sums.data());
+      ASSERT_EQ(fused, plain) << rows << " x " << cols;
+      for (int i = 0; i < rows; ++i) {
+        double sum = plain[i];
+        for (int j = 1; j < cols; ++j) sum += plain[static_cast<std::size_t>(j) * rows + i];
+        EXPECT_EQ(sums[i], sum) << rows << " x " << cols << ", row " << i;
+      }
+    }
+  }
 }
