@@ -53,14 +53,17 @@ template <bool Subnormal>
   }
 }
 
-// One column's exponentials in place; Take 1 writes them to row_sums too, 2 adds them.
-template <bool Subnormal, int Take>
+// What a column's exponentials do to the row sums: nothing, start them, add to them.
+enum class RowSums { none, start, add };
+
+// One column's exponentials in place, and their part of the row sums.
+template <bool Subnormal, RowSums Sums>
 void exp_column(double* __restrict column, Eigen::Index rows, double* __restrict row_sums) {
   for (Eigen::Index i = 0; i < rows; ++i) {
     const double e = exp_of_clamped<Subnormal>(column[i]);
     column[i] = e;
-    if constexpr (Take == 1) row_sums[i] = e;
-    if constexpr (Take == 2) row_sums[i] += e;
+    if constexpr (Sums == RowSums::start) row_sums[i] = e;
+    if constexpr (Sums == RowSums::add) row_sums[i] += e;
   }
 }
 
@@ -72,11 +75,11 @@ void exp_columns(double* values, Eigen::Index rows, Eigen::Index cols, double* r
   for (Eigen::Index j = 0; j < cols; ++j) {
     double* column = values + j * rows;
     if constexpr (!Sums)
-      exp_column<Subnormal, 0>(column, rows, row_sums);
+      exp_column<Subnormal, RowSums::none>(column, rows, row_sums);
     else if (j == 0)
-      exp_column<Subnormal, 1>(column, rows, row_sums);
+      exp_column<Subnormal, RowSums::start>(column, rows, row_sums);
     else
-      exp_column<Subnormal, 2>(column, rows, row_sums);
+      exp_column<Subnormal, RowSums::add>(column, rows, row_sums);
   }
 }
 
