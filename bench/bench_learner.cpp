@@ -139,7 +139,7 @@ double projections_seconds(bool by_eigen) {
         if (by_eigen)
           projections.noalias() = eps.transpose() * grid.basis_t;
         else
-          detail::transposed_product(eps, grid.basis_t, projections);
+          detail::transposed_product(eps, grid.basis_t, grid.basis_support, projections);
       },
       1000);
   bench::keep(projections.sum());

@@ -151,7 +151,7 @@ struct WeightMixture {
   Eigen::MatrixXd all;  // (R·D) × steps
 
   WeightMixture(const PhaseGrid& grid, const Eigen::Ref<const Eigen::MatrixXd>& weights) {
-    detail::transposed_product(weights, grid.basis_t, all);
+    detail::transposed_product(weights, grid.basis_t, grid.basis_support, all);
   }
   StepMixture operator()(int n) const { return {all.col(n).data(), nullptr}; }
 };

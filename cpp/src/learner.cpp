@@ -145,7 +145,7 @@ class Run {
   // Noise-free rollout of θ on its own (where it does not go with the next batch).
   void roll_out_mean(History& h, int u) {
     notes_.clear();
-    detail::transposed_product(theta_, grid_.basis_t, theta_mixture_);
+    detail::transposed_product(theta_, grid_.basis_t, grid_.basis_support, theta_mixture_);
     movement_.noise_free_costs(grid_, theta_mixture_, mean_.costs, notes_);
     log_notes(u, h.log);
     record_mean(h, u);
@@ -217,12 +217,12 @@ class Run {
     if (o_.noise == NoiseMode::per_rollout) {
       explorer().sample(rng_, r_fresh, w.eps);
       if (guidance_) guidance_->explore(u, explorer(), w.eps, log);
-      if (mean_in_batch_) detail::transposed_product(theta_, grid_.basis_t, theta_mixture_);
+      if (mean_in_batch_) detail::transposed_product(theta_, grid_.basis_t, grid_.basis_support, theta_mixture_);
       // The noise's projections g_iᵀε onto every step's basis are both its part of the
       // rollouts' forcing mixture g_iᵀθ + g_iᵀε and what PI²'s update projects (eq. 6):
       // the one large product of an update serves both. The movement adds θ's part as it
       // rolls out.
-      detail::transposed_product(w.eps, grid_.basis_t, w.projections, mean_in_batch_ ? dofs_ : 0);
+      detail::transposed_product(w.eps, grid_.basis_t, grid_.basis_support, w.projections, mean_in_batch_ ? dofs_ : 0);
       notes_.clear();
       movement_.evaluate_parts(grid_, w.projections, theta_mixture_, w.costs, notes_);
       if (mean_in_batch_) {

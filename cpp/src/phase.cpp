@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "basis_product.hpp"
 #include "pi2kcca/checks.hpp"
 
 namespace pi2kcca {
@@ -63,6 +64,7 @@ PhaseGrid PhaseGrid::from_activations(double tau, double dt, Eigen::VectorXd tim
   // the step's total (which is 1) is below the sum's rounding and is dropped.
   g.basis_t = (g.basis_t.array() < 1e-16).select(0.0, g.basis_t);
   g.basis_norms = g.basis_t.colwise().squaredNorm().transpose();
+  g.basis_support = detail::column_support(g.basis_t);
   // (N−i)ψ_j(t_i), normalised per basis function j, times g_{i,j}.
   const Eigen::ArrayXd remaining = Eigen::ArrayXd::LinSpaced(steps, steps, 1);
   Eigen::MatrixXd w = (g.activations.array().colwise() * remaining).matrix();

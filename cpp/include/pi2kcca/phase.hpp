@@ -30,6 +30,9 @@ struct PhaseGrid {
   Eigen::MatrixXd activations;   ///< ψ_i(s(t_n)), unnormalised (n_steps × K)
   Eigen::MatrixXd basis_t;       ///< ψ_i/Σψ, transposed (K × n_steps): the forcing regressors
   Eigen::VectorXd basis_norms;   ///< g_nᵀg_n of each step's column of basis_t (n_steps): eq. 6's M's denominator
+  /// For each step, the basis functions [first, end) outside which its column of basis_t
+  /// is 0 (2 × n_steps; [0, 0) for a column of zeros): the mixture products skip the rest.
+  Eigen::Matrix2Xi basis_support;
   /// PI²'s time averaging as one linear map (K × n_steps): entry (j, i) is
   /// (N−i)ψ_j(t_i)·g_{i,j} / Σ_i (N−i)ψ_j(t_i), so that δθ = averaging·c for the per-step
   /// projected updates δθ_{t_i} = c_i·g_i (see pi2_parameter_update).
