@@ -126,7 +126,7 @@ void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen:
     throw InvalidArgument("basis product: the support has " + std::to_string(support.cols()) + " columns, B " +
                           std::to_string(cols));
   c.resize(rows + zero_rows, cols);
-  c.bottomRows(zero_rows).setZero();
+  if (zero_rows > 0) c.bottomRows(zero_rows).setZero();  // (a block of no rows still walks every column)
   if (!same_sums_as_eigen(rows, cols, depth) || b.rows() != depth) {
     // (Eigen's sums do not depend on the destination's stride.)
     c.topRows(rows).noalias() = a.transpose() * b;
@@ -137,11 +137,11 @@ void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen:
   const double* bp = b.data();
   const Eigen::Index stride = b.outerStride(), c_stride = c.rows();
   // The column groups' windows, once for every row block.
-  std::vector<Window> windows;
-  windows.reserve(static_cast<std::size_t>(cols / 4 + cols % 4));
+  std::vector<Window> windows(static_cast<std::size_t>(cols / 4 + cols % 4));
+  auto window = windows.begin();
   Eigen::Index j = 0;
-  for (; j + 4 <= cols; j += 4) windows.push_back(group_window(support, j, 4));
-  for (; j < cols; ++j) windows.push_back(group_window(support, j, 1));
+  for (; j + 4 <= cols; j += 4) *window++ = group_window(support, j, 4);
+  for (; j < cols; ++j) *window++ = group_window(support, j, 1);
   Eigen::Index i0 = 0;
   for (; i0 + 12 <= rows; i0 += 12)
     row_block<Packet, 3, false>(p, rows, bp, stride, depth, windows, cols, c.data(), c_stride, i0);

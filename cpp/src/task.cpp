@@ -114,7 +114,9 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
       acc_gain_(task.weights_.acceleration * grid.dt),
       limit_gain_(task.weights_.joint_limits * grid.dt),
       goal_(goal),
-      out_(out) {
+      out_(out),
+      state_costs_(detail::with_fixed_dofs(
+          dofs, [](auto fixed) { return &CostStream::add_state_costs<decltype(fixed)::value>; })) {
   out.terms.setZero(rollouts, n_cost_terms);
   out.per_step.resize(grid.n_steps(), rollouts);
   by_step_.resize(rollouts, grid.n_steps());
@@ -123,6 +125,7 @@ Task::CostStream::CostStream(const Task& task, int rollouts, int dofs, const Pha
   for (const ViaPoint& via : task.via_points_) via_steps_.emplace_back(task.via_step(via, grid), &via);
   std::stable_sort(via_steps_.begin(), via_steps_.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  next_event_ = via_steps_.empty() ? last_ : std::min(via_steps_.front().first, last_);
 }
 
 namespace {
@@ -156,66 +159,74 @@ void transpose_into(const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
 
 void Task::CostStream::step(int n, const double* position, const double* velocity,
                             const double* acceleration) {
-  // Plain loops over the step's channels (channel r·D + d): this runs once per time step
-  // of every rollout, so it allocates nothing.
+  // This runs once per time step of every rollout: it allocates nothing, and it looks at
+  // the via-points and the terminal cost only at their steps.
   double* costs = by_step_.col(n).data();
-  detail::with_fixed_dofs(dofs_, [&](auto fixed) {
-    const Eigen::Index dofs = fixed.value > 0 ? fixed.value : dofs_;
-    // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): each rollout's sum a chain of fused
-    // multiply-adds over its DOFs in order. A packet of rollouts at a time: their rows of
-    // DOFs (r·D + d) are loaded a packet of DOFs each and transposed, so that each lane
-    // carries one rollout's chain (DOFs beyond whole packets gathered at stride D); the
-    // rollouts left over one by one.
-    namespace simd = Eigen::internal;
-    using detail::kLanes;
-    using detail::Packet;
-    int r = 0;
-    for (; r + kLanes <= rollouts_; r += kLanes) {
-      const double* rows = acceleration + r * dofs;
-      Packet squares = simd::pset1<Packet>(0.0);
-      Eigen::Index d = 0;
-      for (; d + kLanes <= dofs; d += kLanes) {
-        // (A block of SIMD registers: GCC notes that a template argument drops the vector
-        // type's alignment attribute, which Eigen's own kernels do too.)
+  (this->*state_costs_)(costs, position, acceleration);
+  if (n == next_event_) add_event_costs(n, position, velocity, costs);
+}
+
+template <int Dofs>
+void Task::CostStream::add_state_costs(double* costs, const double* position, const double* acceleration) {
+  // Plain loops over the step's channels (channel r·D + d).
+  const Eigen::Index dofs = Dofs > 0 ? Dofs : dofs_;
+  // q_j = w_acc·Σ_dof ÿ²·dt (eq. 4's state cost): each rollout's sum a chain of fused
+  // multiply-adds over its DOFs in order. A packet of rollouts at a time: their rows of
+  // DOFs (r·D + d) are loaded a packet of DOFs each and transposed, so that each lane
+  // carries one rollout's chain (DOFs beyond whole packets gathered at stride D); the
+  // rollouts left over one by one.
+  namespace simd = Eigen::internal;
+  using detail::kLanes;
+  using detail::Packet;
+  int r = 0;
+  for (; r + kLanes <= rollouts_; r += kLanes) {
+    const double* rows = acceleration + r * dofs;
+    Packet squares = simd::pset1<Packet>(0.0);
+    Eigen::Index d = 0;
+    for (; d + kLanes <= dofs; d += kLanes) {
+      // (A block of SIMD registers: GCC notes that a template argument drops the vector
+      // type's alignment attribute, which Eigen's own kernels do too.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wignored-attributes"
-        simd::PacketBlock<Packet, kLanes> block;
+      simd::PacketBlock<Packet, kLanes> block;
 #pragma GCC diagnostic pop
-        for (int q = 0; q < kLanes; ++q) block.packet[q] = simd::ploadu<Packet>(rows + q * dofs + d);
-        simd::ptranspose(block);
-        for (int l = 0; l < kLanes; ++l) squares = simd::pmadd(block.packet[l], block.packet[l], squares);
-      }
-      for (; d < dofs; ++d) {
-        const Packet a = simd::pgather<double, Packet>(rows + d, dofs);
-        squares = simd::pmadd(a, a, squares);
-      }
-      const Packet step_cost = simd::pmul(simd::pset1<Packet>(acc_gain_), squares);
-      simd::pstoreu(costs + r, step_cost);
-      simd::pstoreu(acceleration_total_.data() + r,
-                    simd::padd(simd::ploadu<Packet>(acceleration_total_.data() + r), step_cost));
+      for (int q = 0; q < kLanes; ++q) block.packet[q] = simd::ploadu<Packet>(rows + q * dofs + d);
+      simd::ptranspose(block);
+      for (int l = 0; l < kLanes; ++l) squares = simd::pmadd(block.packet[l], block.packet[l], squares);
     }
-    for (; r < rollouts_; ++r) {
-      double squares = 0.0;
-      for (Eigen::Index d = 0; d < dofs; ++d) {
-        const double a = acceleration[r * dofs + d];
-        squares = detail::multiply_add(a, a, squares);
-      }
-      costs[r] = acc_gain_ * squares;
-      acceleration_total_[r] += costs[r];
+    for (; d < dofs; ++d) {
+      const Packet a = simd::pgather<double, Packet>(rows + d, dofs);
+      squares = simd::pmadd(a, a, squares);
     }
-    if (limit_gain_ <= 0.0) return;
-    for (r = 0; r < rollouts_; ++r) {
-      // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
-      const double* q = position + r * dofs;
-      double outside = 0.0;
-      for (Eigen::Index d = 0; d < dofs; ++d) {
-        const double beyond = std::max({q[d] - task_.upper_[d], task_.lower_[d] - q[d], 0.0});
-        outside = detail::multiply_add(beyond, beyond, outside);
-      }
-      costs[r] += limit_gain_ * outside;
-      limits_total_[r] += limit_gain_ * outside;
+    const Packet step_cost = simd::pmul(simd::pset1<Packet>(acc_gain_), squares);
+    simd::pstoreu(costs + r, step_cost);
+    simd::pstoreu(acceleration_total_.data() + r,
+                  simd::padd(simd::ploadu<Packet>(acceleration_total_.data() + r), step_cost));
+  }
+  for (; r < rollouts_; ++r) {
+    double squares = 0.0;
+    for (Eigen::Index d = 0; d < dofs; ++d) {
+      const double a = acceleration[r * dofs + d];
+      squares = detail::multiply_add(a, a, squares);
     }
-  });
+    costs[r] = acc_gain_ * squares;
+    acceleration_total_[r] += costs[r];
+  }
+  if (limit_gain_ <= 0.0) return;
+  for (r = 0; r < rollouts_; ++r) {
+    // Squared distance outside [lower, upper] per DOF, summed, times w_lim·dt.
+    const double* q = position + r * dofs;
+    double outside = 0.0;
+    for (Eigen::Index d = 0; d < dofs; ++d) {
+      const double beyond = std::max({q[d] - task_.upper_[d], task_.lower_[d] - q[d], 0.0});
+      outside = detail::multiply_add(beyond, beyond, outside);
+    }
+    costs[r] += limit_gain_ * outside;
+    limits_total_[r] += limit_gain_ * outside;
+  }
+}
+
+void Task::CostStream::add_event_costs(int n, const double* position, const double* velocity, double* costs) {
   using Channels = Eigen::Map<const Eigen::MatrixXd>;  // D × R: a column per rollout
   const Channels pos(position, dofs_, rollouts_);
   for (; next_via_ < via_steps_.size() && via_steps_[next_via_].first == n; ++next_via_) {
@@ -242,6 +253,7 @@ void Task::CostStream::step(int n, const double* position, const double* velocit
     // step n ends, would be R stores a row apart, which cost each step more.
     transpose_into(by_step_, out_.per_step);
   }
+  next_event_ = next_via_ < via_steps_.size() ? std::min(via_steps_[next_via_].first, last_) : last_;
 }
 
 }  // namespace pi2kcca

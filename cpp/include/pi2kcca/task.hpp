@@ -83,13 +83,24 @@ class Task {
     void step(int n, const double* position, const double* velocity, const double* acceleration);
 
    private:
+    // Every step's acceleration and joint-limit costs into `costs`, for a DOF count fixed at
+    // compile time (0: dofs_).
+    template <int Dofs>
+    void add_state_costs(double* costs, const double* position, const double* acceleration);
+    // The via-point and terminal costs of step n, which is next_event_; then the next one.
+    // Out of line, so that step() keeps no frame for what it seldom calls.
+    [[gnu::noinline]] void add_event_costs(int n, const double* position, const double* velocity, double* costs);
+
     const Task& task_;
     const int rollouts_, dofs_, last_;
     const double acc_gain_, limit_gain_;
     const Eigen::VectorXd& goal_;
     CostBatch& out_;
+    // add_state_costs for this DOF count, chosen once: the steps pay no dispatch.
+    void (CostStream::*state_costs_)(double*, const double*, const double*);
     std::vector<std::pair<int, const ViaPoint*>> via_steps_;  // sorted by step
     size_t next_via_ = 0;
+    int next_event_ = 0;       // the next step with a via-point or the terminal cost
     Eigen::MatrixXd by_step_;  // R × steps: each step's costs, a column as the step ends
     Eigen::VectorXd acceleration_total_, limits_total_;  // R each
   };
