@@ -157,15 +157,6 @@ void transpose_into(const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
 
 }  // namespace
 
-void Task::CostStream::step(int n, const double* position, const double* velocity,
-                            const double* acceleration) {
-  // This runs once per time step of every rollout: it allocates nothing, and it looks at
-  // the via-points and the terminal cost only at their steps.
-  double* costs = by_step_.col(n).data();
-  (this->*state_costs_)(costs, position, acceleration);
-  if (n == next_event_) add_event_costs(n, position, velocity, costs);
-}
-
 template <int Dofs>
 void Task::CostStream::add_state_costs(double* costs, const double* position, const double* acceleration) {
   // Plain loops over the step's channels (channel r·D + d).

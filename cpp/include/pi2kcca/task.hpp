@@ -80,7 +80,14 @@ class Task {
    public:
     CostStream(const Task& task, int rollouts, int dofs, const PhaseGrid& grid,
                const Eigen::VectorXd& goal, CostBatch& out);
-    void step(int n, const double* position, const double* velocity, const double* acceleration);
+    void step(int n, const double* position, const double* velocity, const double* acceleration) {
+      // This runs once per time step of every rollout (inline, so that the stream's
+      // visitor calls the state costs directly): it allocates nothing, and it looks at the
+      // via-points and the terminal cost only at their steps.
+      double* costs = by_step_.col(n).data();
+      (this->*state_costs_)(costs, position, acceleration);
+      if (n == next_event_) add_event_costs(n, position, velocity, costs);
+    }
 
    private:
     // Every step's acceleration and joint-limit costs into `costs`, for a DOF count fixed at
