@@ -14,7 +14,9 @@ namespace simd = Eigen::internal;
 using HalfPacket = simd::unpacket_traits<Packet>::half;  // two doubles where Packet has four
 
 // The k's [first, end) of a group of B's columns outside which all of the group's entries
-// are 0: the union of their supports (an empty one, 0 everywhere, adds nothing).
+// are 0: the union of their supports (an empty one, 0 everywhere, adds nothing), within
+// B's `depth` rows (a support that reaches beyond them covers them all, and is never
+// read beyond them).
 //
 // Leaving out the terms of a 0 in B does not change an entry of C: a chain from +0 holds
 // the same value with or without a term of exact value 0 (its sum is exact), a term of
@@ -24,10 +26,12 @@ struct Window {
   Eigen::Index first, end;
 };
 
-Window group_window(const Eigen::Ref<const Eigen::Matrix2Xi>& support, Eigen::Index j0, Eigen::Index columns) {
+Window group_window(const Eigen::Ref<const Eigen::Matrix2Xi>& support, Eigen::Index depth, Eigen::Index j0,
+                    Eigen::Index columns) {
   Window w{0, 0};
   for (Eigen::Index j = j0; j < j0 + columns; ++j) {
-    const Eigen::Index first = support(0, j), end = support(1, j);
+    const Eigen::Index first = std::max<Eigen::Index>(support(0, j), 0);
+    const Eigen::Index end = std::min<Eigen::Index>(support(1, j), depth);
     if (first >= end) continue;
     w = w.first < w.end ? Window{std::min(w.first, first), std::max(w.end, end)} : Window{first, end};
   }
@@ -140,8 +144,8 @@ void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen:
   std::vector<Window> windows(static_cast<std::size_t>(cols / 4 + cols % 4));
   auto window = windows.begin();
   Eigen::Index j = 0;
-  for (; j + 4 <= cols; j += 4) *window++ = group_window(support, j, 4);
-  for (; j < cols; ++j) *window++ = group_window(support, j, 1);
+  for (; j + 4 <= cols; j += 4) *window++ = group_window(support, depth, j, 4);
+  for (; j < cols; ++j) *window++ = group_window(support, depth, j, 1);
   Eigen::Index i0 = 0;
   for (; i0 + 12 <= rows; i0 += 12)
     row_block<Packet, 3, false>(p, rows, bp, stride, depth, windows, cols, c.data(), c_stride, i0);

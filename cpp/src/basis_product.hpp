@@ -26,8 +26,9 @@ Eigen::Matrix2Xi column_support(const Eigen::Ref<const Eigen::MatrixXd>& b);
 
 /// c = aᵀ b, resized to a.cols() × b.cols(), then `zero_rows` rows of zeros below it
 /// (the noise of rollouts without noise, batched with noisy ones); c must not be a or b.
-/// `support` is column_support(b) (or covers it): the products of b's zeros outside it are
-/// left out, which changes no bit of c (a finite). Throws InvalidArgument if it does not
+/// `support` is column_support(b) (or covers it; rows beyond b's are taken as b's first or
+/// last): the products of b's zeros outside it are left out, which changes no bit of c (a
+/// finite). Throws InvalidArgument if it does not
 /// have b's columns.
 void transposed_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b,
                         const Eigen::Ref<const Eigen::Matrix2Xi>& support, Eigen::MatrixXd& c,

@@ -162,6 +162,20 @@ TEST(BasisProduct, GridSupportBoundsEachStepsBasis) {
   EXPECT_GT(outside, grid.basis_t.size() / 5);
 }
 
+// A support that reaches beyond B's rows covers them all: the same bits, nothing read
+// beyond them.
+TEST(BasisProduct, ASupportBeyondTheRowsCoversThem) {
+  std::mt19937_64 rng(17);
+  const Eigen::MatrixXd a = spread(10, 12, rng), b = spread(10, 9, rng);
+  Eigen::Matrix2Xi beyond(2, 9);
+  beyond.row(0).setConstant(-3);
+  beyond.row(1).setConstant(15);
+  Eigen::MatrixXd by_eigen, product;
+  by_eigen.noalias() = a.transpose() * b;
+  transposed_product(a, b, beyond, product);
+  EXPECT_EQ(differing_bits(product, by_eigen), 0);
+}
+
 TEST(BasisProduct, RejectsASupportOfOtherColumns) {
   const Eigen::MatrixXd a = Eigen::MatrixXd::Ones(10, 6), b = Eigen::MatrixXd::Ones(10, 20);
   Eigen::MatrixXd c;
