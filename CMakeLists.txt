@@ -48,6 +48,9 @@ if(PI2KCCA_NATIVE)
     target_compile_options(pi2kcca PUBLIC -march=native
                            $<$<BOOL:${PI2KCCA_HAS_NO_AVX512}>:-mno-avx512f>)
     target_compile_definitions(pi2kcca PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+    # Element-wise loops get a second, AVX-512 copy chosen at load time where the CPU has
+    # it (cpp/src/wide_vector_clones.hpp): the same bits, twice the lanes.
+    target_compile_definitions(pi2kcca PRIVATE PI2KCCA_WIDE_CLONES)
   endif()
 endif()
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "wide_vector_clones.hpp"
+
 namespace pi2kcca::detail {
 namespace {
 
@@ -108,9 +110,10 @@ void exp_array(double* values, Eigen::Index rows, Eigen::Index cols, double* row
 
 }  // namespace
 
-void exp_nonpositive(double* values, Eigen::Index n) { exp_array<false>(values, n, 1, nullptr); }
+PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive(double* values, Eigen::Index n) { exp_array<false>(values, n, 1, nullptr); }
 
-void exp_nonpositive_with_row_sums(double* values, Eigen::Index rows, Eigen::Index cols, double* row_sums) {
+PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive_with_row_sums(double* values, Eigen::Index rows, Eigen::Index cols,
+                                                                double* row_sums) {
   exp_array<true>(values, rows, cols, row_sums);
 }
 

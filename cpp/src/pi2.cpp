@@ -9,6 +9,7 @@
 #include "exp_nonpositive.hpp"
 #include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
+#include "wide_vector_clones.hpp"
 
 namespace pi2kcca {
 
@@ -56,7 +57,7 @@ Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
   return s;
 }
 
-Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) {
+PI2KCCA_WIDE_VECTOR_CLONES Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) {
   require_positive(h, "h");
   if (cost_to_go.rows() == 0 || cost_to_go.cols() == 0)
     throw InvalidArgument("probabilities need at least one step and one rollout");

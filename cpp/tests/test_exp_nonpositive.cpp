@@ -79,6 +79,24 @@ TEST(ExpNonpositive, NormalResultsDoNotDependOnTheOtherArguments) {
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(alone[i], together[i]) << "x = " << x[i];
 }
 
+// Each result is the same bits whether its argument goes through the vectorised loop's
+// body (packets of 4 or, in the AVX-512 copy, 8) or alone through its scalar remainder:
+// the arithmetic is element by element, so the vector width cannot change it.
+TEST(ExpNonpositive, ResultsDoNotDependOnTheVectorWidth) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uniform(-745.0, 0.0);
+  for (const std::size_t n : {1, 3, 4, 7, 8, 9, 15, 16, 17, 33, 1000}) {
+    std::vector<double> x(n);
+    for (double& v : x) v = uniform(rng);
+    const std::vector<double> together = exponentials(x);
+    for (std::size_t i = 0; i < n; ++i) {
+      double alone = x[i];
+      pi2kcca::detail::exp_nonpositive(&alone, 1);
+      EXPECT_EQ(together[i], alone) << "x = " << x[i] << " of " << n;
+    }
+  }
+}
+
 // The exponentials of a rows × cols array with its row sums: the same bits as the plain
 // exponentials, and each row's sum the one added up here in column order, for shapes with
 // and without packet remainders, one and several columns, and a subnormal argument.

@@ -1,0 +1,15 @@
+#pragma once
+// PI2KCCA_WIDE_VECTOR_CLONES marks a function whose arithmetic is element by element (no
+// sum across vector lanes, every multiply-add an explicit std::fma or none): GCC compiles
+// it twice, for the build's target and for x86-64-v4 (AVX-512), with everything it calls
+// inlined into each copy (`flatten`), and the dynamic loader picks the copy the CPU runs.
+// The library's own target leaves AVX-512 out (CMakeLists.txt: Eigen's products would
+// change their blocking, and so their sums' bits), but an element-wise loop gives the same
+// bits at any vector width, so these loops take 8 doubles a step where the CPU has it
+// (docs/design.md §6: Eq. 5's exponentials in half the time). Elsewhere (another compiler
+// or CPU family, a build without PI2KCCA_NATIVE) the function is compiled once, as before.
+#if defined(PI2KCCA_WIDE_CLONES) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define PI2KCCA_WIDE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "default"), flatten))
+#else
+#define PI2KCCA_WIDE_VECTOR_CLONES
+#endif
