@@ -106,13 +106,15 @@ double update_step_seconds(int updates_before) {
     const Eigen::VectorXd p_rollout = time_averaged_probabilities(probabilities);
     theta += pi2_parameter_updates(grid, probabilities, projections, kDofs);
     Eigen::MatrixXd eps_d(p.dmp.n_basis(), kRollouts);
+    std::vector<Eigen::MatrixXd> blended;
     for (int d = 0; d < kDofs; ++d) {
       for (int r = 0; r < kRollouts; ++r) eps_d.col(r) = eps.col(r * kDofs + d);
       const double eta = o.cma.learning_rate;
-      const Eigen::MatrixXd blended =
-          (1.0 - eta) * exploration.covariance(d) + eta * weighted_covariance(eps_d, p_rollout);
-      exploration.set_covariance(d, clamp_eigenvalues(blended, o.cma.bounds));
+      blended.push_back((1.0 - eta) * exploration.covariance(d) + eta * weighted_covariance(eps_d, p_rollout));
     }
+    // The D clamps together, as the learner does (their eigendecompositions side by side).
+    const std::vector<Eigen::MatrixXd> clamped = clamp_eigenvalues(blended, o.cma.bounds);
+    for (int d = 0; d < kDofs; ++d) exploration.set_covariance(d, clamped[d]);
   };
   GaussianExploration state(o.sigma.replicate(kDofs, 1), p.dmp.n_basis());
   for (int u = 0; u < updates_before; ++u) update_step(state);

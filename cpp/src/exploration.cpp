@@ -31,8 +31,8 @@ Eigen::MatrixXd symmetrised(const Eigen::MatrixXd& covariance) {
   return 0.5 * (covariance + covariance.transpose());
 }
 
-Eigen::MatrixXd clamp_symmetric(const Eigen::MatrixXd& symmetric, const EigenvalueBounds& bounds) {
-  const SymmetricEigen eig(symmetric);
+// VΛ'Vᵀ of a symmetric Σ from its decomposition, the eigenvalues clamped to the bounds.
+Eigen::MatrixXd clamp_by(const Eigen::MatrixXd& symmetric, const SymmetricEigen& eig, const EigenvalueBounds& bounds) {
   const Eigen::VectorXd& lambda = eig.values();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
                                 bounds.absolute_min);
@@ -56,26 +56,48 @@ Eigen::MatrixXd clamp_symmetric(const Eigen::MatrixXd& symmetric, const Eigenval
   return clamped;
 }
 
+// Often no eigenvalue is out of bounds, which is proved without the eigendecomposition
+// (the costly part): if Σ − f·I has a Cholesky factor with f = max(relative_min·trace,
+// absolute_min), every λ > f > 0, so λ_max ≤ trace, the floor max(relative_min·λ_max,
+// absolute_min) ≤ f < λ_min, and trace ≤ absolute_max bounds λ_max.
+bool proved_within_bounds(const Eigen::MatrixXd& symmetric, const EigenvalueBounds& bounds) {
+  const double trace = symmetric.trace();
+  if (!(trace <= bounds.absolute_max)) return false;
+  const double sure_floor = std::max(bounds.relative_min * trace, bounds.absolute_min);
+  const Eigen::LLT<Eigen::MatrixXd> shifted(
+      symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
+  return shifted.info() == Eigen::Success;
+}
+
 }  // namespace
 
 Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
   const Eigen::MatrixXd symmetric = symmetrised(covariance);
-  // Often no eigenvalue is out of bounds and Σ is returned as it is, proved without the
-  // eigendecomposition (the costly part): if Σ − f·I has a Cholesky factor with
-  // f = max(relative_min·trace, absolute_min), every λ > f > 0, so λ_max ≤ trace, the floor
-  // max(relative_min·λ_max, absolute_min) ≤ f < λ_min, and trace ≤ absolute_max bounds λ_max.
-  const double trace = symmetric.trace();
-  if (trace <= bounds.absolute_max) {
-    const double sure_floor = std::max(bounds.relative_min * trace, bounds.absolute_min);
-    const Eigen::LLT<Eigen::MatrixXd> shifted(
-        symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
-    if (shifted.info() == Eigen::Success) return symmetric;
+  if (proved_within_bounds(symmetric, bounds)) return symmetric;
+  return clamp_by(symmetric, SymmetricEigen(symmetric), bounds);
+}
+
+std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd>& covariances,
+                                               const EigenvalueBounds& bounds) {
+  std::vector<Eigen::MatrixXd> clamped;
+  clamped.reserve(covariances.size());
+  std::vector<Eigen::MatrixXd> undecided;  // those not proved within bounds, decomposed together
+  std::vector<std::size_t> where;
+  for (std::size_t i = 0; i < covariances.size(); ++i) {
+    clamped.push_back(symmetrised(covariances[i]));
+    if (!proved_within_bounds(clamped.back(), bounds)) {
+      undecided.push_back(clamped.back());
+      where.push_back(i);
+    }
   }
-  return clamp_symmetric(symmetric, bounds);
+  const std::vector<SymmetricEigen> eigs = SymmetricEigen::of_each(undecided);
+  for (std::size_t j = 0; j < where.size(); ++j) clamped[where[j]] = clamp_by(undecided[j], eigs[j], bounds);
+  return clamped;
 }
 
 Eigen::MatrixXd clamp_eigenvalues_by_decomposition(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
-  return clamp_symmetric(symmetrised(covariance), bounds);
+  const Eigen::MatrixXd symmetric = symmetrised(covariance);
+  return clamp_by(symmetric, SymmetricEigen(symmetric), bounds);
 }
 
 void standard_normal(std::mt19937_64& rng, Eigen::Ref<Eigen::MatrixXd> z) {

@@ -349,6 +349,8 @@ class Run {
     Eigen::MatrixXd deltas = !episodic && per_rollout ? pi2_parameter_updates(grid_, p, w.projections.topRows(static_cast<Eigen::Index>(r_total) * dofs_), dofs_)
                                                       : Eigen::MatrixXd(basis_, dofs_);
     Eigen::MatrixXd eps_d(basis_, r_total);
+    const bool per_dof_covariances = adapts_covariance(o_) && !coupled_;
+    std::vector<Eigen::MatrixXd> blended;  // per DOF, clamped together below
     for (int d = 0; d < dofs_; ++d) {
       if (per_rollout)
         for (int r = 0; r < r_total; ++r) eps_d.col(r) = w.eps.col(r * dofs_ + d);
@@ -357,10 +359,13 @@ class Run {
         deltas.col(d) = episodic_delta(d, eps_d, p_rollout);
       else if (!per_rollout)
         deltas.col(d) = pi2_parameter_update(grid_, p, w.coefficients[d]);
-      if (adapts_covariance(o_) && !coupled_) adapt_covariance(d, eps_d, p, p_rollout, deltas.col(d));
+      if (per_dof_covariances) blended.push_back(blended_covariance(d, eps_d, p, p_rollout, deltas.col(d)));
       theta_.col(d) += deltas.col(d);
     }
-    if (!adapts_covariance(o_))
+    if (per_dof_covariances) {
+      const std::vector<Eigen::MatrixXd> clamped = clamp_eigenvalues(blended, o_.cma.bounds);
+      for (int d = 0; d < dofs_; ++d) exploration_.set_covariance(d, clamped[d]);
+    } else if (!adapts_covariance(o_))
       explorer().scale(o_.decay);
     else if (coupled_)
       adapt_coupled(p, p_rollout, deltas);
@@ -375,9 +380,10 @@ class Run {
     return delta / static_cast<double>(batch_.eps_steps.size());
   }
 
-  // Σ_new from the noise of this update, low-pass filtered and bounded (PI²-CMA).
-  void adapt_covariance(int d, const Eigen::MatrixXd& eps_d, const Eigen::MatrixXd& p,
-                        const Eigen::VectorXd& p_rollout, const Eigen::VectorXd& delta) {
+  // Σ_new from the noise of this update, low-pass filtered (PI²-CMA; the caller bounds its
+  // eigenvalues).
+  Eigen::MatrixXd blended_covariance(int d, const Eigen::MatrixXd& eps_d, const Eigen::MatrixXd& p,
+                                     const Eigen::VectorXd& p_rollout, const Eigen::VectorXd& delta) {
     const Eigen::MatrixXd estimate =
         o_.noise == NoiseMode::per_rollout ? weighted_covariance(eps_d, p_rollout)
                                            : per_step_estimate(basis_, p, p_rollout, [&](int n, Eigen::MatrixXd& e) {
@@ -385,9 +391,7 @@ class Run {
                                                  e.col(r) = batch_.eps_steps[n].col(r * dofs_ + d);
                                              });
     advance_path(d, delta, p_rollout);
-    const Eigen::MatrixXd blended =
-        blend_covariance(exploration_.covariance(d), estimate, o_.cma.learning_rate, o_.cma.path, paths_[d]);
-    exploration_.set_covariance(d, clamp_eigenvalues(blended, o_.cma.bounds));
+    return blend_covariance(exploration_.covariance(d), estimate, o_.cma.learning_rate, o_.cma.path, paths_[d]);
   }
 
   // pi2-coupled / pi2-block: the same estimate over the stacked noise of all DOFs, then

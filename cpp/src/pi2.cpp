@@ -57,18 +57,19 @@ Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
   return s;
 }
 
-PI2KCCA_WIDE_VECTOR_CLONES Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) {
-  require_positive(h, "h");
-  if (cost_to_go.rows() == 0 || cost_to_go.cols() == 0)
-    throw InvalidArgument("probabilities need at least one step and one rollout");
-  require_finite(cost_to_go, "costs");
-  // Column by column (contiguous, vectorised loops): the row minimum and range, then the
-  // exponents −h (S − min)/(max − min), their exponentials and the row sums.
-  const Eigen::Index steps = cost_to_go.rows(), rollouts = cost_to_go.cols();
-  const double* __restrict s = cost_to_go.data();
-  Eigen::ArrayXd lo_storage(steps), scale_storage(steps);
-  double* __restrict lo = lo_storage.data();
-  double* __restrict scale = scale_storage.data();
+namespace detail {
+
+// The passes of path_probabilities over the steps × rollouts costs s (column-major), each a
+// plain loop the compiler vectorises, element by element (an AVX-512 copy where the CPU has
+// it; wide_vector_clones.hpp). Of external linkage: GCC 12 makes no copies of a function of
+// this file only. None may throw: GCC 12 drops the exception path through a call to such a
+// function from the same file, and a throw through path_probabilities ended the program.
+//
+// Each row's minimum into lo and its −h/range into scale (0 where every rollout costs the
+// same: exp(0) everywhere); true if a row's range or −h/range left the double range. (Every
+// row divides, by 1 where the range is 0, so that the loop has no branch and vectorises.)
+PI2KCCA_WIDE_VECTOR_CLONES bool row_scales(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
+                                           double h, double* __restrict lo, double* __restrict scale) noexcept {
   for (Eigen::Index i = 0; i < steps; ++i) lo[i] = scale[i] = s[i];  // scale holds the maximum first
   for (Eigen::Index k = 1; k < rollouts; ++k)
     for (Eigen::Index i = 0; i < steps; ++i) {
@@ -76,26 +77,51 @@ PI2KCCA_WIDE_VECTOR_CLONES Eigen::MatrixXd path_probabilities(const Eigen::Matri
       lo[i] = x < lo[i] ? x : lo[i];
       scale[i] = x > scale[i] ? x : scale[i];
     }
-  // Rows where every rollout costs the same get equal weights: exp(0) everywhere. (Every
-  // row divides, by 1 where the range is 0, so that the loop has no branch and vectorises.)
   constexpr double largest = std::numeric_limits<double>::max();
-  int edge = 0;  // a row whose range or −h/range left the double range
+  int edge = 0;
   for (Eigen::Index i = 0; i < steps; ++i) {
     const double range = scale[i] - lo[i];
     const double quotient = -h / (range > 0.0 ? range : 1.0);
     edge |= static_cast<int>(!(range <= largest)) | static_cast<int>(!(quotient >= -largest));
     scale[i] = range > 0.0 ? quotient : 0.0;
   }
-  Eigen::MatrixXd probabilities(steps, rollouts);
-  double* __restrict p = probabilities.data();
+  return edge != 0;
+}
+
+// Eq. 5's exponents (S − min)·(−h/range) into p.
+PI2KCCA_WIDE_VECTOR_CLONES void exponents(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
+                                          const double* __restrict lo, const double* __restrict scale,
+                                          double* __restrict p) noexcept {
   for (Eigen::Index k = 0; k < rollouts; ++k)
     for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] = (s[k * steps + i] - lo[i]) * scale[i];
-  if (edge != 0) exponents_at_range_edges(cost_to_go, h, lo, p);
-  // lo's storage now takes the row sums (formed with the exponentials), then their inverses.
-  detail::exp_nonpositive_with_row_sums(p, steps, rollouts, lo);
-  for (Eigen::Index i = 0; i < steps; ++i) lo[i] = 1.0 / lo[i];
+}
+
+// Each row divided by its sum (sums holds the sums, then their inverses).
+PI2KCCA_WIDE_VECTOR_CLONES void normalise_rows(double* __restrict p, Eigen::Index steps, Eigen::Index rollouts,
+                                               double* __restrict sums) noexcept {
+  for (Eigen::Index i = 0; i < steps; ++i) sums[i] = 1.0 / sums[i];
   for (Eigen::Index k = 0; k < rollouts; ++k)
-    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] *= lo[i];
+    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] *= sums[i];
+}
+
+}  // namespace detail
+
+Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) {
+  require_positive(h, "h");
+  if (cost_to_go.rows() == 0 || cost_to_go.cols() == 0)
+    throw InvalidArgument("probabilities need at least one step and one rollout");
+  require_finite(cost_to_go, "costs");
+  // Column by column (contiguous loops): the row minimum and range, then the exponents
+  // −h (S − min)/(max − min), their exponentials and the row sums, then the normalisation.
+  const Eigen::Index steps = cost_to_go.rows(), rollouts = cost_to_go.cols();
+  Eigen::ArrayXd lo(steps), scale(steps);
+  const bool edge = detail::row_scales(cost_to_go.data(), steps, rollouts, h, lo.data(), scale.data());
+  Eigen::MatrixXd probabilities(steps, rollouts);
+  detail::exponents(cost_to_go.data(), steps, rollouts, lo.data(), scale.data(), probabilities.data());
+  if (edge) exponents_at_range_edges(cost_to_go, h, lo.data(), probabilities.data());
+  // lo's storage now takes the row sums (formed with the exponentials).
+  detail::exp_nonpositive_with_row_sums(probabilities.data(), steps, rollouts, lo.data());
+  detail::normalise_rows(probabilities.data(), steps, rollouts, lo.data());
   return probabilities;
 }
 

@@ -5,9 +5,11 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "fixed_dofs.hpp"
 #include "pi2kcca/errors.hpp"
 #include "tridiagonal_eigenvectors.hpp"
 
@@ -227,7 +229,7 @@ struct Bulge {
   double x, z, z2, dk, ek;
 };
 
-Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Index lo, double shift) {
+Bulge start_bulge(const double* d, const double* e, Eigen::Index lo, double shift) {
   return {lo, d[lo] - shift, e[lo], e[lo] * e[lo], d[lo], e[lo]};
 }
 
@@ -236,7 +238,7 @@ Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Inde
 // z² and q = 1/r² (c² = x²q, cs = −xzq, s² = z²q) and the next bulge's square from z²
 // too: along the chain one division per rotation, the square root (for the next bulge and
 // the new off-diagonal entry) beside it. False once the step is done. Inlined, so that two
-// steps' chains interleave in qr_steps.
+// steps' chains interleave (run_step, iterate_together).
 //
 // `vectors`, if not null, holds T's eigenvectors so far as columns of `stride` rows (a multiple of
 // 4), which the rotation turns too: Z ← Z G, G = [c s; −s c] on columns (k, k+1). Those
@@ -258,9 +260,14 @@ Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Inde
   const double x2 = x * x, xz = x * z, r2 = x2 + z2;
   const double inv_r2 = 1.0 / r2, r = std::sqrt(r2), inv_r = r * inv_r2;
   const double dk = b.dk, dk1 = d[k + 1], ek = b.ek;
-  const double new_dk1 = inv_r2 * (z2 * dk - 2.0 * xz * ek + x2 * dk1);
-  const double new_ek = inv_r2 * ((x2 - z2) * ek - xz * (dk - dk1));
-  d[k] = inv_r2 * (x2 * dk + 2.0 * xz * ek + z2 * dk1);
+  // Which multiply-adds are fused (where the CPU has FMA) is pinned, here and in the
+  // vectors' rotation below, as GCC had chosen them: left to the compiler, the choice
+  // depended on the loop the chain was inlined into (in one, the two rotated diagonal
+  // entries were vectorised together, unfused), and so did the eigenvalues' last bits.
+  const double t = 2.0 * xz * ek;
+  const double new_dk1 = inv_r2 * detail::multiply_add(x2, dk1, detail::multiply_add(z2, dk, -t));
+  const double new_ek = inv_r2 * detail::multiply_add(x2 - z2, ek, -(xz * (dk - dk1)));
+  d[k] = inv_r2 * detail::multiply_add(z2, dk1, detail::multiply_add(x2, dk, t));
   d[k + 1] = new_dk1;
   e[k] = new_ek;
   if (k > lo) e[k - 1] = r * unscale;
@@ -278,8 +285,8 @@ Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Inde
     double* __restrict zk1 = zk + stride;
     for (Eigen::Index i = 0; i < stride; ++i) {
       const double left = zk[i], right = zk1[i];
-      zk[i] = c * left - s * right;
-      zk1[i] = s * left + c * right;
+      zk[i] = detail::multiply_add(c, left, -(s * right));
+      zk1[i] = detail::multiply_add(s, left, c * right);
     }
   }
   b.x = new_ek;
@@ -288,15 +295,9 @@ Bulge start_step(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Inde
   return true;
 }
 
-// Implicit QR steps on the unreduced block [lo, hi]; returns how many. One step has the
-// Wilkinson shift (the eigenvalue of T's trailing 2 × 2 nearer d[hi]). On blocks of four
-// or more rows, a second step with the 2 × 2's other eigenvalue follows three rows behind
-// the first: the two chains of dependent divisions are independent there (each rotation
-// touches rows k − 1 … k + 2 only, and the second step finds the rows it turns final), so
-// they run side by side, at about the time of one. Both eigenvalues of the 2 × 2 deflate
-// the block's last two rows together, as a Francis double step does.
-int qr_steps(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Index hi, double* vectors,
-             Eigen::Index stride) {
+// The Wilkinson shift of the unreduced block ending at hi (the eigenvalue of T's trailing
+// 2 × 2 nearer d[hi]) and that 2 × 2's other eigenvalue.
+std::pair<double, double> trailing_shifts(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Index hi) {
   const double half_gap = 0.5 * (d[hi - 1] - d[hi]);
   const double off = e[hi - 1];
   double near = d[hi], far = d[hi - 1];
@@ -306,31 +307,163 @@ int qr_steps(Eigen::VectorXd& d, Eigen::VectorXd& e, Eigen::Index lo, Eigen::Ind
   } else {
     const double root = std::hypot(half_gap, off);
     const double denominator = half_gap + (half_gap > 0.0 ? root : -root);
-    // off² / denominator without underflowing off².
-    const double pull = off * (off / denominator);
-    near -= pull;
-    far += pull;
+    // off² / denominator without underflowing off², subtracted and added fused (pinned, as
+    // in the chain).
+    const double ratio = off / denominator;
+    near = detail::multiply_add(-off, ratio, near);
+    far = detail::multiply_add(off, ratio, far);
   }
-  double* dp = d.data();
-  double* ep = e.data();
-  Bulge first = start_step(d, e, lo, near);
-  if (hi - lo < 3) {
-    while (chase(dp, ep, lo, hi, first, vectors, stride)) {
-    }
-    return 1;
+  return {near, far};
+}
+
+// A QR step in flight on the unreduced block [lo, hi] of T (d, e; T's eigenvectors too
+// where `vectors` is given): its chains' bulges and where they run. The loops that drive
+// steps keep it in local variables, so that a chain's values stay in registers from one
+// rotation to the next.
+struct QrStep {
+  bool started = false;  // false: T was diagonal, there is no step
+  bool paired = false;   // a second chain with the trailing 2 × 2's other eigenvalue
+  int lead = 0;          // rotations of the first chain before the second starts (3)
+  Eigen::Index lo = 0, hi = 0, stride = 0;
+  double far = 0.0;      // the second chain's shift
+  double* d = nullptr;
+  double* e = nullptr;
+  double* vectors = nullptr;
+  Bulge first{}, second{};
+};
+
+// One rotation of each of the step's chains (of the first alone for its first three
+// rotations, after which the second starts); false once the step is done.
+[[gnu::always_inline]] inline bool rotate(QrStep& s) {
+  if (!s.paired) return chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
+  if (s.lead < 3) {
+    chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
+    if (++s.lead == 3) s.second = start_bulge(s.d, s.e, s.lo, s.far);
+    return true;
   }
-  for (int i = 0; i < 3; ++i) chase(dp, ep, lo, hi, first, vectors, stride);
-  Bulge second = start_step(d, e, lo, far);
-  for (bool busy = true; busy;) {
-    const bool ahead = chase(dp, ep, lo, hi, first, vectors, stride);
-    busy = chase(dp, ep, lo, hi, second, vectors, stride) || ahead;
-  }
-  return 2;
+  const bool ahead = chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
+  return chase(s.d, s.e, s.lo, s.hi, s.second, s.vectors, s.stride) || ahead;
 }
 
 }  // namespace
 
-SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.rows()) {
+// The implicit QR iteration on T, deflating from the bottom: negligible off-diagonal
+// entries are dropped, then QR steps run on the last unreduced block [lo, hi] until it is
+// diagonal. One step has the Wilkinson shift. On blocks of four or more rows, a second step
+// with the trailing 2 × 2's other eigenvalue follows three rows behind the first: the two
+// chains of dependent divisions are independent there (each rotation touches rows k − 1 …
+// k + 2 only, and the second step finds the rows it turns final), so they run side by
+// side, at about the time of one. Both eigenvalues of the 2 × 2 deflate the block's last
+// two rows together, as a Francis double step does. The steps themselves are run by the
+// caller (`rotate`), alone or beside other matrices' steps (of_each): every matrix gets
+// the same rotations in the same order either way.
+class SymmetricEigen::QrIteration {
+ public:
+  explicit QrIteration(SymmetricEigen& eig)
+      : d_(eig.tridiagonal_values_), sub_(eig.n_), n_(eig.n_), hi_(eig.n_ - 1), max_steps_(30L * eig.n_) {
+    sub_ << eig.off_diagonal_, 0.0;
+    stride_ = eig.reduced_.rows();
+    if (n_ <= rotated_up_to) {
+      eig.tridiagonal_vectors_ = Eigen::MatrixXd::Identity(stride_, n_);
+      vectors_ = eig.tridiagonal_vectors_.data();
+    }
+  }
+
+  // Deflates and starts the next QR step (not started once T is diagonal). Throws
+  // NumericalError after 30 steps per eigenvalue. Inlined into the loop of a matrix alone
+  // (its 60 × 60 decomposition then takes 5 % less time); out of line beside others
+  // (next_step_of), where it comes between their rotations.
+  [[gnu::always_inline]] QrStep next_step() {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    constexpr double tiny = std::numeric_limits<double>::min();
+    // The first pass looks at every off-diagonal entry; after that only the block the last
+    // step changed can have new negligible ones.
+    for (Eigen::Index i = changed_lo_; i < hi_; ++i)
+      if (std::abs(sub_[i]) <= eps * (std::abs(d_[i]) + std::abs(d_[i + 1])) || std::abs(sub_[i]) < tiny)
+        sub_[i] = 0.0;
+    while (hi_ > 0 && sub_[hi_ - 1] == 0.0) --hi_;
+    QrStep step;
+    if (hi_ == 0) return step;
+    if (steps_ > max_steps_)
+      throw NumericalError("symmetric eigendecomposition did not converge (" + std::to_string(n_) + " x " +
+                           std::to_string(n_) + ")");
+    Eigen::Index lo = hi_ - 1;
+    while (lo > 0 && sub_[lo - 1] != 0.0) --lo;
+    changed_lo_ = lo;
+    const auto [near, far] = trailing_shifts(d_, sub_, hi_);
+    step.started = true;
+    step.paired = hi_ - lo >= 3;
+    step.lo = lo;
+    step.hi = hi_;
+    step.stride = stride_;
+    step.far = far;
+    step.d = d_.data();
+    step.e = sub_.data();
+    step.vectors = vectors_;
+    step.first = start_bulge(step.d, step.e, lo, near);
+    steps_ += step.paired ? 2 : 1;
+    return step;
+  }
+
+ private:
+  Eigen::VectorXd& d_;   // T's diagonal, becoming the eigenvalues
+  Eigen::VectorXd sub_;  // T's off-diagonal, and a 0 after it
+  Eigen::Index n_, hi_, changed_lo_ = 0, stride_ = 0;
+  double* vectors_ = nullptr;  // T's eigenvectors, rotated along (up to rotated_up_to)
+  long steps_ = 0, max_steps_;
+};
+
+namespace {
+
+// A step alone, as its chains go: the first three rotations ahead, then both together.
+[[gnu::always_inline]] inline void run_step(QrStep s) {
+  if (!s.paired) {
+    while (chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride)) {
+    }
+    return;
+  }
+  for (int i = 0; i < 3; ++i) chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
+  s.second = start_bulge(s.d, s.e, s.lo, s.far);
+  for (bool busy = true; busy;) {
+    const bool ahead = chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
+    busy = chase(s.d, s.e, s.lo, s.hi, s.second, s.vectors, s.stride) || ahead;
+  }
+}
+
+// The QR iterations of M matrices side by side, one rotation of each matrix's step in
+// turn: their chains are independent, so the CPU overlaps them. The rotations run until
+// one of the steps ends, and only then is the next step set up (outside the rotations'
+// loop, whose values would otherwise not stay in registers around the call).
+template <typename Iteration>
+[[gnu::noinline]] QrStep next_step_of(Iteration& iteration) {
+  return iteration.next_step();
+}
+
+template <int M, typename Iteration>
+void iterate_together(Iteration* iterations) {
+  QrStep step[M];
+  for (int m = 0; m < M; ++m) step[m] = next_step_of(iterations[m]);
+  for (;;) {
+    bool ended[M] = {};
+    bool any_live = false;
+    for (int m = 0; m < M; ++m) any_live = any_live || step[m].started;
+    if (!any_live) return;
+    for (bool rotating = true; rotating;) {
+#pragma GCC unroll 4
+      for (int m = 0; m < M; ++m)
+        if (step[m].started && !rotate(step[m])) {
+          ended[m] = true;
+          rotating = false;
+        }
+    }
+    for (int m = 0; m < M; ++m)
+      if (ended[m]) step[m] = next_step_of(iterations[m]);
+  }
+}
+
+}  // namespace
+
+SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric, ReductionOnly) : n_(symmetric.rows()) {
   if (n_ == 0 || symmetric.cols() != n_)
     throw InvalidArgument("SymmetricEigen needs a non-empty square matrix, got (" +
                           std::to_string(symmetric.rows()) + ", " + std::to_string(symmetric.cols()) + ")");
@@ -359,41 +492,35 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : n_(symmetric.
   off_diagonal_.resize(n);
   tridiagonalize(reduced_, diagonal_, off_diagonal_, beta_);
   off_diagonal_.conservativeResize(n - 1);
-  // Deflate from the bottom: drop negligible off-diagonal entries, then run QR steps on
-  // the last unreduced block until it is diagonal. T itself is kept for the inverse
-  // iteration of vectors() (above rotated_up_to).
+  // T itself is kept for the inverse iteration of vectors() (above rotated_up_to); the QR
+  // iteration turns a copy of its diagonal into the eigenvalues.
   tridiagonal_values_ = diagonal_;
-  Eigen::VectorXd sub(n);
-  sub << off_diagonal_, 0.0;
-  constexpr double eps = std::numeric_limits<double>::epsilon();
-  constexpr double tiny = std::numeric_limits<double>::min();
-  Eigen::Index hi = n - 1;
-  long steps = 0;
-  const long max_steps = 30L * n;
-  Eigen::VectorXd& d = tridiagonal_values_;
-  // The first pass looks at every off-diagonal entry; after that only the block the last
-  // steps changed can have new negligible ones.
-  Eigen::Index changed_lo = 0;
-  const Eigen::Index stride = reduced_.rows();
-  double* vectors = nullptr;
-  if (n <= rotated_up_to) {
-    tridiagonal_vectors_ = Eigen::MatrixXd::Identity(stride, n);
-    vectors = tridiagonal_vectors_.data();
-  }
-  while (hi > 0) {
-    for (Eigen::Index i = changed_lo; i < hi; ++i)
-      if (std::abs(sub[i]) <= eps * (std::abs(d[i]) + std::abs(d[i + 1])) || std::abs(sub[i]) < tiny) sub[i] = 0.0;
-    while (hi > 0 && sub[hi - 1] == 0.0) --hi;
-    if (hi == 0) break;
-    if (steps > max_steps)
-      throw NumericalError("symmetric eigendecomposition did not converge (" + std::to_string(n) + " x " +
-                           std::to_string(n) + ")");
-    Eigen::Index lo = hi - 1;
-    while (lo > 0 && sub[lo - 1] != 0.0) --lo;
-    steps += qr_steps(d, sub, lo, hi, vectors, stride);
-    changed_lo = lo;
-  }
+}
+
+SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : SymmetricEigen(symmetric, ReductionOnly{}) {
+  if (scale_ == 0.0) return;
+  QrIteration qr(*this);
+  for (QrStep step = qr.next_step(); step.started; step = qr.next_step()) run_step(step);
   values_ = scale_ * tridiagonal_values_;
+}
+
+std::vector<SymmetricEigen> SymmetricEigen::of_each(const std::vector<Eigen::MatrixXd>& symmetric) {
+  std::vector<SymmetricEigen> eigs;
+  eigs.reserve(symmetric.size());  // (the iterations below hold references into them)
+  for (const Eigen::MatrixXd& m : symmetric) eigs.push_back(SymmetricEigen(m, ReductionOnly{}));
+  std::vector<QrIteration> iterations;
+  iterations.reserve(eigs.size());
+  for (SymmetricEigen& eig : eigs)
+    if (eig.scale_ != 0.0) iterations.emplace_back(eig);
+  // Three at a time: six 10 × 10 decompositions take 9 % less time than one by one (two at a
+  // time 6 %, all six 9 %; docs/design.md §6).
+  std::size_t i = 0;
+  for (; i + 3 <= iterations.size(); i += 3) iterate_together<3>(&iterations[i]);
+  if (iterations.size() - i == 2) iterate_together<2>(&iterations[i]);
+  if (iterations.size() - i == 1) iterate_together<1>(&iterations[i]);
+  for (SymmetricEigen& eig : eigs)
+    if (eig.scale_ != 0.0) eig.values_ = eig.scale_ * eig.tridiagonal_values_;
+  return eigs;
 }
 
 Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) const {

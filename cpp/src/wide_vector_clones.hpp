@@ -8,6 +8,9 @@
 // bits at any vector width, so these loops take 8 doubles a step where the CPU has it
 // (docs/design.md §6: Eq. 5's exponentials in half the time). Elsewhere (another compiler
 // or CPU family, a build without PI2KCCA_NATIVE) the function is compiled once, as before.
+// With GCC 12 such a function must have external linkage (of one file only, it is not
+// copied) and must not throw (a call to it from the same file loses its exception path:
+// the throw ends the program).
 #if defined(PI2KCCA_WIDE_CLONES) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PI2KCCA_WIDE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "default"), flatten))
 #else

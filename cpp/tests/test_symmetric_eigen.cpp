@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "differing_bits.hpp"
 #include "pi2kcca/coupled_exploration.hpp"
 #include "pi2kcca/errors.hpp"
 #include "pi2kcca/exploration.hpp"
@@ -159,6 +160,33 @@ TEST(SymmetricEigen, ReadsOnlyTheLowerTriangle) {
   }
 }
 
+// Decomposed together, every case (1 × 1 to 60 × 60, zero, diagonal, clusters, coupled
+// blends) is the same bits as alone, eigenvalues and eigenvectors, whichever iterations
+// run beside it: the list once in order and once reversed.
+TEST(SymmetricEigen, OfEachIsEachAloneBitForBit) {
+  std::vector<Eigen::MatrixXd> matrices;
+  for (const auto& [what, a] : cases()) matrices.push_back(a);
+  const std::size_t count = matrices.size();
+  for (std::size_t i = count; i-- > 0;) matrices.push_back(matrices[i]);
+  const std::vector<SymmetricEigen> together = SymmetricEigen::of_each(matrices);
+  ASSERT_EQ(together.size(), matrices.size());
+  for (std::size_t i = 0; i < matrices.size(); ++i) {
+    const SymmetricEigen alone(matrices[i]);
+    const std::vector<Eigen::Index> all = all_indices(matrices[i].rows());
+    EXPECT_EQ(pi2kcca::testing::differing_bits(together[i].values(), alone.values()), 0) << cases()[i % count].first;
+    EXPECT_EQ(pi2kcca::testing::differing_bits(together[i].vectors(all), alone.vectors(all)), 0) << cases()[i % count].first;
+  }
+  // Lists of 1 to 7 (the iterations go three at a time, then the two or one left).
+  for (std::size_t size = 1; size <= 7; ++size) {
+    const std::vector<Eigen::MatrixXd> some(matrices.end() - static_cast<long>(size), matrices.end());
+    const std::vector<SymmetricEigen> eigs = SymmetricEigen::of_each(some);
+    for (std::size_t i = 0; i < size; ++i)
+      EXPECT_EQ(pi2kcca::testing::differing_bits(eigs[i].values(), SymmetricEigen(some[i]).values()), 0) << size << ", " << i;
+  }
+  EXPECT_TRUE(SymmetricEigen::of_each({}).empty());
+  EXPECT_THROW(SymmetricEigen::of_each({Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd(2, 3)}), InvalidArgument);
+}
+
 TEST(SymmetricEigen, RejectsBadInput) {
   EXPECT_THROW(SymmetricEigen(Eigen::MatrixXd(3, 2)), InvalidArgument);
   EXPECT_THROW(SymmetricEigen(Eigen::MatrixXd()), InvalidArgument);
@@ -237,6 +265,41 @@ TEST(EigenvalueClamp, LeavesAnInBoundsMatrixUnchanged) {
   EXPECT_EQ(clamp_eigenvalues(spd, decomposed), sym);
   // Without the certificate, the decomposition proves the same and returns the same.
   EXPECT_EQ(clamp_eigenvalues_by_decomposition(spd, certified), sym);
+}
+
+// PI²-CMA's D per-DOF clamps of one update, clamped together, are each the same bits as
+// clamped alone: 40 updates of six 10 × 10 covariances blended with estimates of rank 10
+// (the Cholesky test proves most of them in bounds) or of rank 3 (their other directions
+// decay until the clamp binds).
+TEST(EigenvalueClamp, TogetherIsEachAloneBitForBit) {
+  std::mt19937_64 rng(12);
+  const EigenvalueBounds b;
+  std::vector<Eigen::MatrixXd> sigma(6, 400.0 * Eigen::MatrixXd::Identity(10, 10)), explored;
+  for (int d = 0; d < 6; ++d) {  // the directions each DOF's noise spans
+    const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(random_normal(10, 10, rng)).householderQ();
+    explored.push_back(d % 2 == 0 ? q : Eigen::MatrixXd(q.leftCols(3)));
+  }
+  int moved = 0, unmoved = 0;
+  for (int u = 0; u < 40; ++u) {
+    std::vector<Eigen::MatrixXd> blended;
+    for (int d = 0; d < 6; ++d) {
+      const Eigen::MatrixXd eps = 20.0 * explored[d] * random_normal(static_cast<int>(explored[d].cols()), 10, rng);
+      const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(10, 1.0, 10.0 + d).normalized().cwiseAbs2();
+      blended.push_back(0.5 * sigma[d] + 0.5 * weighted_covariance(eps, w));
+    }
+    const std::vector<Eigen::MatrixXd> together = clamp_eigenvalues(blended, b);
+    ASSERT_EQ(together.size(), blended.size());
+    for (int d = 0; d < 6; ++d) {
+      EXPECT_EQ(pi2kcca::testing::differing_bits(together[d], clamp_eigenvalues(blended[d], b)), 0) << u << ", " << d;
+      (together[d] == 0.5 * (blended[d] + blended[d].transpose()) ? unmoved : moved) += 1;
+    }
+    sigma = together;
+  }
+  EXPECT_GT(moved, 60);  // both kinds were there
+  EXPECT_GT(unmoved, 60);
+  EXPECT_TRUE(clamp_eigenvalues(std::vector<Eigen::MatrixXd>{}, b).empty());
+  EXPECT_THROW(clamp_eigenvalues(std::vector<Eigen::MatrixXd>{Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd(2, 3)}, b),
+               InvalidArgument);
 }
 
 TEST(EigenvalueClamp, RejectsBadInput) {

@@ -23,6 +23,11 @@ struct EigenvalueBounds {
 /// Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the eigenvalues that move (symmetric_eigen); Σ itself
 /// when none moves, proved without the eigendecomposition where a Cholesky test can.
 Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
+/// clamp_eigenvalues of each covariance, bit for bit, with the eigendecompositions of those
+/// the Cholesky test does not settle run together (SymmetricEigen::of_each): PI²-CMA's D
+/// per-DOF covariances of one update.
+std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd>& covariances,
+                                               const EigenvalueBounds& bounds);
 /// The same clamp without the Cholesky test: for matrices that it never proves in bounds
 /// (pi2-coupled's masked blends are indefinite), where it only costs; on those the result
 /// is clamp_eigenvalues' bit for bit. (Where the test does hold, an eigenvalue within

@@ -21,6 +21,11 @@ class SymmetricEigen {
   /// Throws InvalidArgument for a non-square, empty or non-finite matrix and NumericalError if the QR
   /// iteration does not converge (30 steps per eigenvalue).
   explicit SymmetricEigen(const Eigen::MatrixXd& symmetric);
+  /// SymmetricEigen(m) of each matrix, bit for bit, with their QR iterations run side by
+  /// side (one rotation of each in turn): each iteration is a chain of dependent divisions
+  /// and square roots that leaves the CPU idle while it waits, so several independent ones
+  /// fill that time (PI²-CMA's D per-DOF covariances). Throws as the constructor does.
+  static std::vector<SymmetricEigen> of_each(const std::vector<Eigen::MatrixXd>& symmetric);
   /// λ, in no particular order.
   const Eigen::VectorXd& values() const { return values_; }
   /// Orthonormal eigenvectors of values()[which[0]], values()[which[1]], … as columns
@@ -30,6 +35,11 @@ class SymmetricEigen {
   Eigen::MatrixXd vectors(const std::vector<Eigen::Index>& which) const;
 
  private:
+  class QrIteration;  // the QR iteration on T (symmetric_eigen.cpp)
+  struct ReductionOnly {};
+  // Validation, scaling and the reduction to T; the QR iteration is left to the caller.
+  SymmetricEigen(const Eigen::MatrixXd& symmetric, ReductionOnly);
+
   Eigen::Index n_;
   double scale_;               // a power of two: Σ / scale_ has entries of at most 1 (below 2 beyond 2¹⁰²³); T is that one's
   Eigen::MatrixXd reduced_;    // v_k below the diagonal of column k; rows padded to a multiple of 4
