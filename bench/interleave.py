@@ -108,11 +108,22 @@ def run_case(program: Program, case: str) -> dict:
 
 
 def machine() -> str:
+    """Cores, CPU model (with its family and model numbers, which tell apart CPUs of one
+    marketing name, and whether it has AVX-512), operating system."""
     model = ""
     cpuinfo = Path("/proc/cpuinfo")
     if cpuinfo.exists():
-        model = next((line.split(":", 1)[1].strip() for line in cpuinfo.read_text().splitlines()
-                      if line.startswith("model name")), "")
+        fields: dict[str, str] = {}
+        for line in cpuinfo.read_text().splitlines():
+            key, _, value = line.partition(":")
+            fields.setdefault(key.strip(), value.strip())
+        model = fields.get("model name", "")
+        details = [f"{name} {fields[key]}" for name, key in (("family", "cpu family"), ("model", "model"))
+                   if key in fields]
+        if "avx512f" in fields.get("flags", "").split():
+            details.append("AVX-512")
+        if model and details:
+            model += f" ({', '.join(details)})"
     return f"{os.cpu_count()} cores{', ' + model if model else ''}, {platform.system()} {platform.release()}"
 
 
