@@ -15,12 +15,12 @@ DMPBBO_ROLLOUTS = (Quoted("dmpbbo C++ Euler", 4.80e-3), Quoted("dmpbbo analytica
 DMPBBO_UPDATER = (Quoted("dmpbbo 1.1 C++ covariance-adapting updater, 60 × 60 covariance", 88e-6),
                   Quoted("its Python updater", 97e-6))
 QUOTED_NOTE = ("† Quoted, not measured in this run: dmpbbo has no PyPI package, so its figures were measured "
-               "outside this benchmark on the project's 2-core machine of 2026-12-15 (an AMD EPYC of CPU family "
-               "25, without AVX-512) — a batch of 10 rollouts of the same size with each of its integration "
-               "methods, and its covariance-adapting updater (C++ and Python) for 10 rollouts with one 60 × 60 "
-               "covariance. On a faster machine the ratios against them flatter pi2kcca: on the family-26 "
-               "machine of 2026-12-24 the rows whose code had not changed (KCCA, kinematics, the C++ rollouts) "
-               "and the measured peers ran 1.6–2.1× faster than on that one.")
+               "outside this benchmark on the project's 2-core machine of 2026-12-15 (an AMD EPYC of another "
+               "model than the family-26 one of 2026-12-24) — a batch of 10 rollouts of the same size with each "
+               "of its integration methods, and its covariance-adapting updater (C++ and Python) for 10 rollouts "
+               "with one 60 × 60 covariance. On a faster machine the ratios against them flatter pi2kcca: on the "
+               "family-26 machine the rows whose code had not changed (KCCA, kinematics, the C++ rollouts) and "
+               "the measured peers ran 1.5–2.1× faster than on that one.")
 
 
 def _kcca_rows():
