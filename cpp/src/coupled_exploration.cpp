@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "pi2kcca/checks.hpp"
 
@@ -38,10 +39,12 @@ Eigen::MatrixXd coupled_covariance_step(const Eigen::MatrixXd& covariance, const
                                         const Eigen::VectorXd& path, const EigenvalueBounds& bounds) {
   require_shape(estimate, covariance.rows(), covariance.cols(), "covariance estimate");
   require_shape(mask, covariance.rows(), covariance.cols(), "coupling mask");
-  const Eigen::MatrixXd blended = blend_covariance(covariance, estimate, eta, path_options, path);
-  // The masked blend is seldom positive definite (on the UR5 never: the clamp binds at
-  // every update), so clamp_eigenvalues' Cholesky test would only cost.
-  return clamp_eigenvalues_by_decomposition(mask.cwiseProduct(blended), bounds);
+  // The masked blend, in the blend's own storage. It is seldom positive definite (on the
+  // UR5 never: the clamp binds at every update), so clamp_eigenvalues' Cholesky test would
+  // only cost.
+  Eigen::MatrixXd masked = blend_covariance(covariance, estimate, eta, path_options, path);
+  masked.array() *= mask.array();
+  return clamp_eigenvalues_by_decomposition(std::move(masked), bounds);
 }
 
 CoupledExploration::CoupledExploration(const Eigen::VectorXd& sigma, int n_basis)

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "pi2kcca/checks.hpp"
@@ -21,18 +22,28 @@ void EigenvalueBounds::validate() const {
 
 namespace {
 
-// The covariance checked and symmetrised, as both clamps take it.
-Eigen::MatrixXd symmetrised(const Eigen::MatrixXd& covariance) {
+// The covariance checked and symmetrised, 0.5·(Σ + Σᵀ) entry by entry, in its own storage
+// (each pair's sum is the same either way round).
+Eigen::MatrixXd symmetrised(Eigen::MatrixXd covariance) {
   if (covariance.rows() == 0 || covariance.rows() != covariance.cols())
     throw InvalidArgument("covariance must be a non-empty square matrix, got (" +
                           std::to_string(covariance.rows()) + ", " +
                           std::to_string(covariance.cols()) + ")");
   require_finite(covariance, "covariance");
-  return 0.5 * (covariance + covariance.transpose());
+  const Eigen::Index n = covariance.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j; i < n; ++i) covariance(i, j) = covariance(j, i) = 0.5 * (covariance(i, j) + covariance(j, i));
+  return covariance;
 }
 
-// VΛ'Vᵀ of a symmetric Σ from its decomposition, the eigenvalues clamped to the bounds.
-Eigen::MatrixXd clamp_by(const Eigen::MatrixXd& symmetric, const SymmetricEigen& eig, const EigenvalueBounds& bounds) {
+// The clamp's change to Σ over the eigenvalues that move, Σ_i (λ'_i − λ_i) v_i v_iᵀ =
+// scaled·vᵀ, whose eigenvectors alone are formed (fewer products than the whole rebuild
+// VΛ'Vᵀ). No columns where none moves.
+struct Correction {
+  Eigen::MatrixXd v, scaled;
+};
+
+Correction correction_of(const SymmetricEigen& eig, const EigenvalueBounds& bounds) {
   const Eigen::VectorXd& lambda = eig.values();
   const double floor = std::max(bounds.relative_min * std::max(lambda.maxCoeff(), 0.0),
                                 bounds.absolute_min);
@@ -40,64 +51,81 @@ Eigen::MatrixXd clamp_by(const Eigen::MatrixXd& symmetric, const SymmetricEigen&
   std::vector<Eigen::Index> moved;
   for (Eigen::Index i = 0; i < lambda.size(); ++i)
     if (lambda[i] < floor || lambda[i] > ceiling) moved.push_back(i);
-  if (moved.empty()) return symmetric;
-  // VΛ'Vᵀ = Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the moved eigenvalues only, whose
-  // eigenvectors alone are formed: fewer products than the whole rebuild.
-  const Eigen::MatrixXd v = eig.vectors(moved);
-  Eigen::MatrixXd scaled(v.rows(), v.cols());
-  for (Eigen::Index j = 0; j < v.cols(); ++j) {
+  if (moved.empty()) return {};
+  Correction c{eig.vectors(moved), Eigen::MatrixXd(lambda.size(), static_cast<Eigen::Index>(moved.size()))};
+  for (Eigen::Index j = 0; j < c.v.cols(); ++j) {
     const double l = lambda[moved[j]];
-    scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * v.col(j);
+    c.scaled.col(j) = (std::min(std::max(l, floor), ceiling) - l) * c.v.col(j);
   }
-  // The correction is symmetric: its lower triangle alone (half the product), mirrored.
-  Eigen::MatrixXd clamped = symmetric;
-  clamped.triangularView<Eigen::Lower>() += scaled * v.transpose();
-  clamped.triangularView<Eigen::StrictlyUpper>() = clamped.transpose();
-  return clamped;
+  return c;
+}
+
+// Σ plus the correction, in Σ's own storage: the correction is symmetric, so its lower
+// triangle alone (half the product), mirrored. Σ itself where nothing moved.
+Eigen::MatrixXd corrected(Eigen::MatrixXd symmetric, const Correction& c) {
+  if (c.v.cols() == 0) return symmetric;
+  symmetric.triangularView<Eigen::Lower>() += c.scaled * c.v.transpose();
+  symmetric.triangularView<Eigen::StrictlyUpper>() = symmetric.transpose();
+  return symmetric;
+}
+
+// VΛ'Vᵀ of a symmetric Σ, the eigenvalues clamped to the bounds. The decomposition is
+// freed before Σ is corrected: of pi2-coupled's 60 × 60 temporaries, one fewer is alive at
+// once (below the heap's top pad, so that glibc no longer gives the top back and faults it
+// in again at every update; docs/design.md §6).
+Eigen::MatrixXd clamped(Eigen::MatrixXd symmetric, const EigenvalueBounds& bounds) {
+  Correction c;
+  {
+    const SymmetricEigen eig(symmetric);
+    c = correction_of(eig, bounds);
+  }
+  return corrected(std::move(symmetric), c);
 }
 
 // Often no eigenvalue is out of bounds, which is proved without the eigendecomposition
 // (the costly part): if Σ − f·I has a Cholesky factor with f = max(relative_min·trace,
 // absolute_min), every λ > f > 0, so λ_max ≤ trace, the floor max(relative_min·λ_max,
-// absolute_min) ≤ f < λ_min, and trace ≤ absolute_max bounds λ_max.
+// absolute_min) ≤ f < λ_min, and trace ≤ absolute_max bounds λ_max. (Σ − f·I is formed
+// once and factored in place.)
 bool proved_within_bounds(const Eigen::MatrixXd& symmetric, const EigenvalueBounds& bounds) {
   const double trace = symmetric.trace();
   if (!(trace <= bounds.absolute_max)) return false;
   const double sure_floor = std::max(bounds.relative_min * trace, bounds.absolute_min);
-  const Eigen::LLT<Eigen::MatrixXd> shifted(
-      symmetric - sure_floor * Eigen::MatrixXd::Identity(symmetric.rows(), symmetric.cols()));
-  return shifted.info() == Eigen::Success;
+  Eigen::MatrixXd shifted = symmetric;
+  shifted.diagonal().array() -= sure_floor;
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factor(shifted);
+  return factor.info() == Eigen::Success;
 }
 
 }  // namespace
 
-Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
-  const Eigen::MatrixXd symmetric = symmetrised(covariance);
+Eigen::MatrixXd clamp_eigenvalues(Eigen::MatrixXd covariance, const EigenvalueBounds& bounds) {
+  Eigen::MatrixXd symmetric = symmetrised(std::move(covariance));
   if (proved_within_bounds(symmetric, bounds)) return symmetric;
-  return clamp_by(symmetric, SymmetricEigen(symmetric), bounds);
+  return clamped(std::move(symmetric), bounds);
 }
 
 std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd>& covariances,
                                                const EigenvalueBounds& bounds) {
-  std::vector<Eigen::MatrixXd> clamped;
-  clamped.reserve(covariances.size());
+  std::vector<Eigen::MatrixXd> result;
+  result.reserve(covariances.size());
   std::vector<Eigen::MatrixXd> undecided;  // those not proved within bounds, decomposed together
   std::vector<std::size_t> where;
   for (std::size_t i = 0; i < covariances.size(); ++i) {
-    clamped.push_back(symmetrised(covariances[i]));
-    if (!proved_within_bounds(clamped.back(), bounds)) {
-      undecided.push_back(clamped.back());
+    result.push_back(symmetrised(covariances[i]));
+    if (!proved_within_bounds(result.back(), bounds)) {
+      undecided.push_back(std::move(result.back()));
       where.push_back(i);
     }
   }
   const std::vector<SymmetricEigen> eigs = SymmetricEigen::of_each(undecided);
-  for (std::size_t j = 0; j < where.size(); ++j) clamped[where[j]] = clamp_by(undecided[j], eigs[j], bounds);
-  return clamped;
+  for (std::size_t j = 0; j < where.size(); ++j)
+    result[where[j]] = corrected(std::move(undecided[j]), correction_of(eigs[j], bounds));
+  return result;
 }
 
-Eigen::MatrixXd clamp_eigenvalues_by_decomposition(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds) {
-  const Eigen::MatrixXd symmetric = symmetrised(covariance);
-  return clamp_by(symmetric, SymmetricEigen(symmetric), bounds);
+Eigen::MatrixXd clamp_eigenvalues_by_decomposition(Eigen::MatrixXd covariance, const EigenvalueBounds& bounds) {
+  return clamped(symmetrised(std::move(covariance)), bounds);
 }
 
 void standard_normal(std::mt19937_64& rng, Eigen::Ref<Eigen::MatrixXd> z) {

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "pi2kcca/errors.hpp"
 
@@ -21,18 +22,41 @@ namespace {
 // exchange); `swapped` (1 or 0) says whether step i exchanged rows i and i + 1, and
 // `multiplier` is L's entry.
 struct ShiftedFactors {
-  Eigen::MatrixXd inverse_pivot, upper1, upper2, multiplier, swapped;
+  Eigen::Map<Eigen::MatrixXd> inverse_pivot, upper1, upper2, multiplier, swapped;
 };
+
+// The k × n factors and the iterates x (k × n) and z (n × k) in storage kept with the
+// thread for the next call (grown to the largest k·n seen): allocated per call, pi2-coupled's
+// 60 × 60 clamps freed about 70 kB at the top of the heap at every update, and glibc gave
+// it back to the system and faulted it in again at the next (docs/design.md §6).
+struct Workspace {
+  ShiftedFactors factors;
+  Eigen::Map<Eigen::MatrixXd> x, z;
+};
+
+Workspace workspace(Eigen::Index k, Eigen::Index n) {
+  thread_local std::vector<double> storage;
+  const std::size_t block = static_cast<std::size_t>(k * n);
+  if (storage.size() < 7 * block) storage.resize(7 * block);
+  double* p = storage.data();
+  const auto next = [&](Eigen::Index rows, Eigen::Index cols) {
+    Eigen::Map<Eigen::MatrixXd> m(p, rows, cols);
+    p += block;
+    return m;
+  };
+  ShiftedFactors f{next(k, n), next(k, n), next(k, n), next(k, n), next(k, n)};
+  Eigen::Map<Eigen::MatrixXd> x = next(k, n), z = next(n, k);
+  return {f, x, z};
+}
 
 // A pivot below `tiny` (an exactly singular T − μI when μ is an eigenvalue of a split T)
 // becomes ±tiny: a perturbation of T of the size of its rounding.
 double guarded(double pivot, double tiny) { return std::abs(pivot) < tiny ? std::copysign(tiny, pivot) : pivot; }
 
-ShiftedFactors factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const Eigen::VectorXd& shifts, double tiny) {
+// Into f, k × n arrays (column n − 1 of all but inverse_pivot is never read).
+void factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const Eigen::VectorXd& shifts, double tiny,
+            ShiftedFactors& f) {
   const Eigen::Index n = d.size(), k = shifts.size();
-  ShiftedFactors f;
-  // Column n − 1 of all but inverse_pivot is never read.
-  for (Eigen::MatrixXd* m : {&f.inverse_pivot, &f.upper1, &f.upper2, &f.multiplier, &f.swapped}) m->resize(k, n);
   // The row being eliminated: its diagonal entry a and the one right of it, c.
   Eigen::VectorXd a = d[0] - shifts.array(), c = Eigen::VectorXd::Constant(k, n > 1 ? e[0] : 0.0);
   double* __restrict ap = a.data();
@@ -62,11 +86,10 @@ ShiftedFactors factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const 
   }
   double* __restrict last = f.inverse_pivot.col(n - 1).data();
   for (Eigen::Index j = 0; j < k; ++j) last[j] = 1.0 / guarded(ap[j], tiny);
-  return f;
 }
 
 // x ← (T − μ_j I)⁻¹ x for each shift j (row j of the k × n x): P, L, then U.
-void solve(const ShiftedFactors& f, Eigen::MatrixXd& x) {
+void solve(const ShiftedFactors& f, Eigen::Map<Eigen::MatrixXd>& x) {
   const Eigen::Index k = x.rows(), n = x.cols();
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
     double* __restrict xi = x.col(i).data();
@@ -96,7 +119,7 @@ void solve(const ShiftedFactors& f, Eigen::MatrixXd& x) {
 // shift j at j·n + i of a table computed once: different for every shift, so that equal
 // eigenvalues of a split T get independent vectors of their eigenspace. The table's length
 // is prime, so two shifts' starts coincide only for shifts 4099 apart.
-void fill_starts(Eigen::MatrixXd& x) {
+void fill_starts(Eigen::Map<Eigen::MatrixXd>& x) {
   static const std::vector<double> table = [] {
     std::vector<double> t(4099);
     for (std::uint64_t i = 0; i < t.size(); ++i) {
@@ -121,7 +144,7 @@ void fill_starts(Eigen::MatrixXd& x) {
 // and normalised: modified Gram–Schmidt, repeated once where it cancelled more than 1 % of
 // the column (vectors of one eigenspace, which start as independent random vectors of it;
 // the columns of well-separated eigenvalues lose only about ε‖T‖/gap and pass once).
-void orthonormalize(Eigen::MatrixXd& z, Eigen::Index first, Eigen::Index end) {
+void orthonormalize(Eigen::Map<Eigen::MatrixXd>& z, Eigen::Index first, Eigen::Index end) {
   for (Eigen::Index j = first + 1; j < end; ++j) {
     for (int pass = 0; pass < 2; ++pass) {
       for (Eigen::Index i = first; i < j; ++i) z.col(j) -= z.col(i).dot(z.col(j)) * z.col(i);
@@ -151,7 +174,9 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
                               (i + 1 < n ? std::abs(off_diagonal[i]) : 0.0));
   norm = std::max(norm, std::numeric_limits<double>::min());
   constexpr double eps = std::numeric_limits<double>::epsilon();
-  const ShiftedFactors f = factor(diagonal, off_diagonal, shifts, eps * norm);
+  Workspace w = workspace(k, n);
+  const ShiftedFactors& f = w.factors;
+  factor(diagonal, off_diagonal, shifts, eps * norm, w.factors);
 
   // Eigenvectors of eigenvalues closer than 10⁻³‖T‖ lose orthogonality of about ε‖T‖/gap
   // to each other: within such runs of neighbours they are orthogonalised after every
@@ -163,7 +188,8 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
       if (j - first > 1) groups.emplace_back(first, j);
       first = j;
     }
-  Eigen::MatrixXd x(k, n), z(n, k);
+  Eigen::Map<Eigen::MatrixXd>& x = w.x;
+  Eigen::Map<Eigen::MatrixXd>& z = w.z;
   fill_starts(x);
   // From a start x of ∞-norm at most 1 and 2-norm at most √n, the iterate y = (T − μI)⁻¹x
   // has residual ‖(T − μI) y/‖y‖‖ ≤ ‖x‖₂/‖y‖₂ ≤ √n/‖y‖∞: converged once

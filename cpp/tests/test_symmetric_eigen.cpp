@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "differing_bits.hpp"
@@ -185,6 +186,26 @@ TEST(SymmetricEigen, OfEachIsEachAloneBitForBit) {
   }
   EXPECT_TRUE(SymmetricEigen::of_each({}).empty());
   EXPECT_THROW(SymmetricEigen::of_each({Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd(2, 3)}), InvalidArgument);
+}
+
+// Above 16 × 16 the eigenvectors come from inverse iteration, whose workspace stays with the
+// thread between calls: the same bits after calls of other sizes and numbers of vectors, and
+// on another thread.
+TEST(SymmetricEigen, InverseIterationDoesNotDependOnEarlierCalls) {
+  std::mt19937_64 rng(9);
+  const auto symmetric = [&](int n) {
+    const Eigen::MatrixXd a = random_normal(n, n, rng);
+    return Eigen::MatrixXd(a + a.transpose());
+  };
+  const Eigen::MatrixXd big = symmetric(60), small = symmetric(20), middle = symmetric(33);
+  const std::vector<Eigen::Index> some = {0, 5, 7, 11, 19, 30, 41, 59};
+  const Eigen::MatrixXd first = SymmetricEigen(big).vectors(some);
+  EXPECT_EQ(SymmetricEigen(small).vectors(all_indices(20)).cols(), 20);
+  EXPECT_EQ(SymmetricEigen(middle).vectors({3}).cols(), 1);
+  EXPECT_EQ(pi2kcca::testing::differing_bits(SymmetricEigen(big).vectors(some), first), 0);
+  Eigen::MatrixXd elsewhere;
+  std::thread([&] { elsewhere = SymmetricEigen(big).vectors(some); }).join();
+  EXPECT_EQ(pi2kcca::testing::differing_bits(elsewhere, first), 0);
 }
 
 TEST(SymmetricEigen, RejectsBadInput) {

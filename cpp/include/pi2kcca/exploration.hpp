@@ -21,8 +21,9 @@ struct EigenvalueBounds {
 
 /// Σ with its eigenvalues clamped to `bounds` (input symmetrised first): VΛ'Vᵀ, formed as
 /// Σ + Σ_i (λ'_i − λ_i) v_i v_iᵀ over the eigenvalues that move (symmetric_eigen); Σ itself
-/// when none moves, proved without the eigendecomposition where a Cholesky test can.
-Eigen::MatrixXd clamp_eigenvalues(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
+/// when none moves, proved without the eigendecomposition where a Cholesky test can. Taken
+/// by value: a covariance handed over (std::move, a temporary) is clamped in its own storage.
+Eigen::MatrixXd clamp_eigenvalues(Eigen::MatrixXd covariance, const EigenvalueBounds& bounds);
 /// clamp_eigenvalues of each covariance, bit for bit, with the eigendecompositions of those
 /// the Cholesky test does not settle run together (SymmetricEigen::of_each): PI²-CMA's D
 /// per-DOF covariances of one update.
@@ -32,7 +33,7 @@ std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd
 /// (pi2-coupled's masked blends are indefinite), where it only costs; on those the result
 /// is clamp_eigenvalues' bit for bit. (Where the test does hold, an eigenvalue within
 /// rounding of the floor may still move here by that rounding.)
-Eigen::MatrixXd clamp_eigenvalues_by_decomposition(const Eigen::MatrixXd& covariance, const EigenvalueBounds& bounds);
+Eigen::MatrixXd clamp_eigenvalues_by_decomposition(Eigen::MatrixXd covariance, const EigenvalueBounds& bounds);
 
 /// What the learner and the guidance need of an exploration distribution over the D × K
 /// weights: per-DOF Gaussian (GaussianExploration) or one joint Gaussian over all of them
