@@ -20,7 +20,7 @@ QUOTED_NOTE = ("† Quoted, not measured in this run: dmpbbo has no PyPI package
                "of its integration methods, and its covariance-adapting updater (C++ and Python) for 10 rollouts "
                "with one 60 × 60 covariance. On a faster machine the ratios against them flatter pi2kcca: on the "
                "family-26 machine the rows whose code had not changed (KCCA, kinematics, the C++ rollouts) and "
-               "the measured peers ran 1.5–2.1× faster than on that one.")
+               "the measured peers ran 1.5–2.3× faster than on that one (two runs).")
 
 
 def _kcca_rows():
