@@ -110,7 +110,9 @@ void exp_array(double* values, Eigen::Index rows, Eigen::Index cols, double* row
 
 }  // namespace
 
-PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive(double* values, Eigen::Index n) { exp_array<false>(values, n, 1, nullptr); }
+PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive(double* values, Eigen::Index n) {
+  exp_array<false>(values, n, 1, nullptr);
+}
 
 PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive_with_row_sums(double* values, Eigen::Index rows, Eigen::Index cols,
                                                                 double* row_sums) {

@@ -32,7 +32,8 @@ Eigen::MatrixXd symmetrised(Eigen::MatrixXd covariance) {
   require_finite(covariance, "covariance");
   const Eigen::Index n = covariance.rows();
   for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = j; i < n; ++i) covariance(i, j) = covariance(j, i) = 0.5 * (covariance(i, j) + covariance(j, i));
+    for (Eigen::Index i = j; i < n; ++i)
+      covariance(i, j) = covariance(j, i) = 0.5 * (covariance(i, j) + covariance(j, i));
   return covariance;
 }
 

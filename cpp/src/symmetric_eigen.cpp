@@ -430,15 +430,17 @@ namespace {
   }
 }
 
-// The QR iterations of M matrices side by side, one rotation of each matrix's step in
-// turn: their chains are independent, so the CPU overlaps them. The rotations run until
-// one of the steps ends, and only then is the next step set up (outside the rotations'
-// loop, whose values would otherwise not stay in registers around the call).
+// An iteration's next step, out of line: called inside iterate_together's loop, the
+// inlined set-up kept the rotations' values from staying in registers (no vector register
+// survives a call).
 template <typename Iteration>
 [[gnu::noinline]] QrStep next_step_of(Iteration& iteration) {
   return iteration.next_step();
 }
 
+// The QR iterations of M matrices side by side, one rotation of each matrix's step in
+// turn: their chains are independent, so the CPU overlaps them. The rotations run until
+// one of the steps ends, and only then is the next step set up.
 template <int M, typename Iteration>
 void iterate_together(Iteration* iterations) {
   QrStep step[M];

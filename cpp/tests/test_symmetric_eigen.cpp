@@ -166,23 +166,30 @@ TEST(SymmetricEigen, ReadsOnlyTheLowerTriangle) {
 // run beside it: the list once in order and once reversed.
 TEST(SymmetricEigen, OfEachIsEachAloneBitForBit) {
   std::vector<Eigen::MatrixXd> matrices;
-  for (const auto& [what, a] : cases()) matrices.push_back(a);
-  const std::size_t count = matrices.size();
-  for (std::size_t i = count; i-- > 0;) matrices.push_back(matrices[i]);
+  std::vector<std::string> names;
+  for (const auto& [what, a] : cases()) {
+    matrices.push_back(a);
+    names.push_back(what);
+  }
+  for (std::size_t i = names.size(); i-- > 0;) {
+    matrices.push_back(matrices[i]);
+    names.push_back(names[i]);
+  }
   const std::vector<SymmetricEigen> together = SymmetricEigen::of_each(matrices);
   ASSERT_EQ(together.size(), matrices.size());
   for (std::size_t i = 0; i < matrices.size(); ++i) {
     const SymmetricEigen alone(matrices[i]);
     const std::vector<Eigen::Index> all = all_indices(matrices[i].rows());
-    EXPECT_EQ(pi2kcca::testing::differing_bits(together[i].values(), alone.values()), 0) << cases()[i % count].first;
-    EXPECT_EQ(pi2kcca::testing::differing_bits(together[i].vectors(all), alone.vectors(all)), 0) << cases()[i % count].first;
+    EXPECT_EQ(pi2kcca::testing::differing_bits(together[i].values(), alone.values()), 0) << names[i];
+    EXPECT_EQ(pi2kcca::testing::differing_bits(together[i].vectors(all), alone.vectors(all)), 0) << names[i];
   }
   // Lists of 1 to 7 (the iterations go three at a time, then the two or one left).
   for (std::size_t size = 1; size <= 7; ++size) {
     const std::vector<Eigen::MatrixXd> some(matrices.end() - static_cast<long>(size), matrices.end());
     const std::vector<SymmetricEigen> eigs = SymmetricEigen::of_each(some);
     for (std::size_t i = 0; i < size; ++i)
-      EXPECT_EQ(pi2kcca::testing::differing_bits(eigs[i].values(), SymmetricEigen(some[i]).values()), 0) << size << ", " << i;
+      EXPECT_EQ(pi2kcca::testing::differing_bits(eigs[i].values(), SymmetricEigen(some[i]).values()), 0)
+          << size << ", " << i;
   }
   EXPECT_TRUE(SymmetricEigen::of_each({}).empty());
   EXPECT_THROW(SymmetricEigen::of_each({Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd(2, 3)}), InvalidArgument);
@@ -319,8 +326,8 @@ TEST(EigenvalueClamp, TogetherIsEachAloneBitForBit) {
   EXPECT_GT(moved, 60);  // both kinds were there
   EXPECT_GT(unmoved, 60);
   EXPECT_TRUE(clamp_eigenvalues(std::vector<Eigen::MatrixXd>{}, b).empty());
-  EXPECT_THROW(clamp_eigenvalues(std::vector<Eigen::MatrixXd>{Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd(2, 3)}, b),
-               InvalidArgument);
+  const std::vector<Eigen::MatrixXd> one_bad = {Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd(2, 3)};
+  EXPECT_THROW(clamp_eigenvalues(one_bad, b), InvalidArgument);
 }
 
 TEST(EigenvalueClamp, RejectsBadInput) {
