@@ -6,6 +6,10 @@
 #include <limits>
 #include <vector>
 
+#ifdef __x86_64__
+#include <immintrin.h>
+#endif
+
 #include "exp_nonpositive.hpp"
 #include "fixed_dofs.hpp"
 #include "pi2kcca/checks.hpp"
@@ -25,6 +29,16 @@ void sum_to_go(const Eigen::MatrixXd& costs, Eigen::Index first, Eigen::MatrixXd
   std::array<double, Rollouts> sum{};
   for (Eigen::Index i = steps - 1; i >= 0; --i)
     for (int k = 0; k < Rollouts; ++k) s(i, first + k) = sum[k] += costs(i, first + k);
+}
+
+// sum_to_go<count> for the `count` (1 … 16) rollouts from `first`: all of a batch in one
+// pass, so that no pass of a few rollouts waits on its additions' latency alone.
+template <int Rollouts = 1>
+void sum_to_go_of(int count, const Eigen::MatrixXd& costs, Eigen::Index first, Eigen::MatrixXd& s) {
+  if constexpr (Rollouts < 16) {
+    if (count != Rollouts) return sum_to_go_of<Rollouts + 1>(count, costs, first, s);
+  }
+  sum_to_go<Rollouts>(costs, first, s);
 }
 
 // Eq. 5's exponents −h·(S − min)/range of the rows at the edges of the double range, where
@@ -49,11 +63,10 @@ void exponents_at_range_edges(const Eigen::MatrixXd& s, double h, const double* 
 Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
   Eigen::MatrixXd s(per_step_costs.rows(), per_step_costs.cols());
   const Eigen::Index rollouts = per_step_costs.cols();
+  // Passes of 8 rollouts, and the last up to 16 in one.
   Eigen::Index k = 0;
-  for (; k + 8 <= rollouts; k += 8) sum_to_go<8>(per_step_costs, k, s);
-  if (k + 4 <= rollouts) sum_to_go<4>(per_step_costs, k, s), k += 4;
-  if (k + 2 <= rollouts) sum_to_go<2>(per_step_costs, k, s), k += 2;
-  if (k < rollouts) sum_to_go<1>(per_step_costs, k, s);
+  for (; rollouts - k > 16; k += 8) sum_to_go<8>(per_step_costs, k, s);
+  if (k < rollouts) sum_to_go_of(static_cast<int>(rollouts - k), per_step_costs, k, s);
   return s;
 }
 
@@ -174,41 +187,95 @@ Eigen::VectorXd pi2_parameter_update(const PhaseGrid& grid, const Eigen::MatrixX
 
 namespace {
 
-using detail::Packet;
-using detail::kLanes;
+// The vector registers eq. 6's sums run in: Eigen's widest packet (Narrow), or 8 doubles
+// where the CPU has AVX-512 (Wide, inlined into PI2KCCA_WIDE_VECTOR_TARGET functions only:
+// the library's own target has no AVX-512, see wide_vector_clones.hpp). Every multiply-add
+// is one fused instruction where the CPU has FMA (which every AVX-512 CPU has), so a sum's
+// bits do not depend on which register, or lane of it, holds it.
+struct Narrow {
+  using V = detail::Packet;
+  static constexpr int lanes = detail::kLanes;
+  static V load(const double* p) { return Eigen::internal::ploadu<V>(p); }
+  static void store(double* p, V x) { Eigen::internal::pstoreu(p, x); }
+  static V broadcast(double x) { return Eigen::internal::pset1<V>(x); }
+  static V multiply_add(V a, V b, V c) { return Eigen::internal::pmadd(a, b, c); }
+};
 
-// Vectors of length n as whole packets at these starts: 0, kLanes, 2·kLanes, …, and for a
-// remainder one last packet ending at n (overlapping the one before, whose lanes it then
-// computes again, to the same bits). n ≥ kLanes.
-std::vector<Eigen::Index> packet_starts(Eigen::Index n) {
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+// (GCC warns that passing __m512d by value from code without AVX-512 changes the ABI: Wide's
+// functions and the templates over it are only ever inlined into AVX-512 functions.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+struct Wide {
+  using V = __m512d;
+  static constexpr int lanes = 8;
+  PI2KCCA_WIDE_VECTOR_TARGET static V load(const double* p) { return _mm512_loadu_pd(p); }
+  PI2KCCA_WIDE_VECTOR_TARGET static void store(double* p, V x) { _mm512_storeu_pd(p, x); }
+  PI2KCCA_WIDE_VECTOR_TARGET static V broadcast(double x) { return _mm512_set1_pd(x); }
+  PI2KCCA_WIDE_VECTOR_TARGET static V multiply_add(V a, V b, V c) { return _mm512_fmadd_pd(a, b, c); }
+};
+#endif
+
+// Vectors of length n as whole registers of `lanes` at these starts: 0, lanes, 2·lanes, …,
+// and for a remainder one last register ending at n (overlapping the one before, whose lanes
+// it then computes again, to the same bits). n ≥ lanes.
+std::vector<Eigen::Index> packet_starts(Eigen::Index n, int lanes) {
   std::vector<Eigen::Index> starts;
-  for (Eigen::Index j = 0; j + kLanes <= n; j += kLanes) starts.push_back(j);
-  if (n % kLanes != 0) starts.push_back(n - kLanes);
+  for (Eigen::Index j = 0; j + lanes <= n; j += lanes) starts.push_back(j);
+  if (n % lanes != 0) starts.push_back(n - lanes);
   return starts;
 }
 
-// c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} for the `Steps` steps from `first` (Dofs ≥ kLanes): the
-// step's D sums in packets of DOFs (packet_starts), the steps' chains of fused
-// multiply-adds over k side by side (one step's chain alone would wait on each
-// multiply-add's latency).
-template <int Dofs, int Steps>
-void sum_steps(const double* __restrict p, Eigen::Index steps, Eigen::Index rollouts,
-               const Eigen::Ref<const Eigen::MatrixXd>& projections, Eigen::Index first, double* __restrict c) {
-  constexpr int packets = (Dofs + kLanes - 1) / kLanes;
-  const auto start = [](int j) { return std::min(j * kLanes, Dofs - kLanes); };
-  Packet sum[Steps][packets];  // (a plain array: std::array would drop the packets' alignment attribute)
+// c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} for the `Steps` steps from `first`: the step's D sums
+// in registers of DOFs (packet_starts), the steps' chains of fused multiply-adds over k side
+// by side (one step's chain alone would wait on each multiply-add's latency). A step's
+// projections are the contiguous R·D channels from projections + i·stride. With fewer
+// DOFs than lanes (6 DOFs in 8 lanes) a step's sums take one register whose last lanes
+// read the channels after its rollout's and store into the next step's sums: the caller
+// leaves out the step whose last rollout has no channels after it and stores the next
+// step's sums after these.
+template <class Ops, int Dofs, int Steps>
+[[gnu::always_inline]] inline void sum_steps(const double* __restrict p, Eigen::Index steps, Eigen::Index rollouts,
+                                             const double* __restrict projections, Eigen::Index stride,
+                                             Eigen::Index first, double* __restrict c) {
+  using V = typename Ops::V;
+  constexpr int lanes = Ops::lanes;
+  constexpr int packets = Dofs >= lanes ? (Dofs + lanes - 1) / lanes : 1;
+  const auto start = [](int j) { return Dofs >= lanes ? std::min(j * lanes, Dofs - lanes) : 0; };
+  V sum[Steps][packets];  // (a plain array: std::array would drop the packets' alignment attribute)
   for (auto& step : sum)
-    for (Packet& x : step) x = Eigen::internal::pset1<Packet>(0.0);
+    for (V& x : step) x = Ops::broadcast(0.0);
   for (Eigen::Index k = 0; k < rollouts; ++k)
     for (int s = 0; s < Steps; ++s) {
-      const Packet w = Eigen::internal::pset1<Packet>(p[k * steps + first + s]);
-      const double* __restrict channel = projections.col(first + s).data() + k * Dofs;
-      for (int j = 0; j < packets; ++j)
-        sum[s][j] = Eigen::internal::pmadd(w, Eigen::internal::ploadu<Packet>(channel + start(j)), sum[s][j]);
+      const V w = Ops::broadcast(p[k * steps + first + s]);
+      const double* __restrict channel = projections + (first + s) * stride + k * Dofs;
+      for (int j = 0; j < packets; ++j) sum[s][j] = Ops::multiply_add(w, Ops::load(channel + start(j)), sum[s][j]);
     }
   for (int s = 0; s < Steps; ++s)
-    for (int j = 0; j < packets; ++j) Eigen::internal::pstoreu(c + (first + s) * Dofs + start(j), sum[s][j]);
+    for (int j = 0; j < packets; ++j) Ops::store(c + (first + s) * Dofs + start(j), sum[s][j]);
 }
+
+// sum_steps over the steps [first, end), four at a time.
+template <class Ops, int Dofs>
+[[gnu::always_inline]] inline void sum_step_range(const double* p, Eigen::Index steps, Eigen::Index rollouts,
+                                                  const double* projections, Eigen::Index stride, Eigen::Index first,
+                                                  Eigen::Index end, double* c) {
+  Eigen::Index i = first;
+  for (; i + 4 <= end; i += 4) sum_steps<Ops, Dofs, 4>(p, steps, rollouts, projections, stride, i, c);
+  for (; i < end; ++i) sum_steps<Ops, Dofs, 1>(p, steps, rollouts, projections, stride, i, c);
+}
+
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+// The steps in 8-lane registers, but for the last where D < 8 (sum_steps); returns how many.
+template <int Dofs>
+PI2KCCA_WIDE_VECTOR_TARGET [[gnu::flatten]] Eigen::Index wide_sum_steps(const double* p, Eigen::Index steps,
+                                                                        Eigen::Index rollouts,
+                                                                        const double* projections,
+                                                                        Eigen::Index stride, double* c) {
+  const Eigen::Index end = Dofs >= Wide::lanes ? steps : steps - 1;
+  sum_step_range<Wide, Dofs>(p, steps, rollouts, projections, stride, 0, end, c);
+  return end;
+}
+#endif
 
 // c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} into c (steps × D, a step's D entries contiguous): a
 // step's projections are one contiguous column. With the DOF count a
@@ -221,10 +288,14 @@ void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::Ref<co
                        double* __restrict c, Eigen::Index dofs) {
   const Eigen::Index steps = probabilities.rows(), rollouts = probabilities.cols();
   const double* __restrict p = probabilities.data();
-  if constexpr (Dofs >= kLanes) {
-    Eigen::Index i = 0;
-    for (; i + 4 <= steps; i += 4) sum_steps<Dofs, 4>(p, steps, rollouts, projections, i, c);
-    for (; i < steps; ++i) sum_steps<Dofs, 1>(p, steps, rollouts, projections, i, c);
+  if constexpr (Dofs >= detail::kLanes) {
+    const double* channels = projections.data();
+    const Eigen::Index stride = projections.outerStride();
+    Eigen::Index done = 0;
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+    if (detail::wide_vectors()) done = wide_sum_steps<Dofs>(p, steps, rollouts, channels, stride, c);
+#endif
+    sum_step_range<Narrow, Dofs>(p, steps, rollouts, channels, stride, done, steps, c);
   } else {
     for (Eigen::Index i = 0; i < steps; ++i) {
       const double* __restrict projection = projections.col(i).data();
@@ -244,42 +315,65 @@ void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::Ref<co
   }
 }
 
-// δθ_{j,d} = Σ_i averaging(j, i) c_{i,d} for the `Groups` packets of basis functions that
+// δθ_{j,d} = Σ_i averaging(j, i) c_{i,d} for the `Groups` registers of basis functions that
 // start at `starts`: one sweep over the steps with Groups·Dofs independent chains of fused
 // multiply-adds in registers (one chain alone would wait on each multiply-add's latency).
-template <int Dofs, int Groups>
-void average_packets(const Eigen::MatrixXd& averaging, const double* __restrict c, const Eigen::Index* starts,
-                     Eigen::MatrixXd& delta) {
-  const Eigen::Index basis = averaging.rows(), steps = averaging.cols();
-  const double* __restrict a = averaging.data();
-  Packet sum[Groups][Dofs];
+template <class Ops, int Dofs, int Groups>
+[[gnu::always_inline]] inline void average_packets(const double* __restrict a, Eigen::Index basis, Eigen::Index steps,
+                                                   const double* __restrict c, const Eigen::Index* starts,
+                                                   double* __restrict delta) {
+  using V = typename Ops::V;
+  V sum[Groups][Dofs];
   for (auto& group : sum)
-    for (Packet& s : group) s = Eigen::internal::pset1<Packet>(0.0);
+    for (V& s : group) s = Ops::broadcast(0.0);
   for (Eigen::Index i = 0; i < steps; ++i)
     for (int g = 0; g < Groups; ++g) {
-      const Packet column = Eigen::internal::ploadu<Packet>(a + i * basis + starts[g]);
-      for (int d = 0; d < Dofs; ++d)
-        sum[g][d] = Eigen::internal::pmadd(column, Eigen::internal::pset1<Packet>(c[i * Dofs + d]), sum[g][d]);
+      const V column = Ops::load(a + i * basis + starts[g]);
+      for (int d = 0; d < Dofs; ++d) sum[g][d] = Ops::multiply_add(column, Ops::broadcast(c[i * Dofs + d]), sum[g][d]);
     }
   for (int g = 0; g < Groups; ++g)
-    for (int d = 0; d < Dofs; ++d) Eigen::internal::pstoreu(&delta(starts[g], d), sum[g][d]);
+    for (int d = 0; d < Dofs; ++d) Ops::store(delta + d * basis + starts[g], sum[g][d]);
 }
 
+// average_packets over all the starts, two registers' groups at a time.
+template <class Ops, int Dofs>
+[[gnu::always_inline]] inline void average_all_packets(const double* a, Eigen::Index basis, Eigen::Index steps,
+                                                       const double* c, const std::vector<Eigen::Index>& starts,
+                                                       double* delta) {
+  std::size_t g = 0;
+  for (; g + 2 <= starts.size(); g += 2) average_packets<Ops, Dofs, 2>(a, basis, steps, c, &starts[g], delta);
+  if (g < starts.size()) average_packets<Ops, Dofs, 1>(a, basis, steps, c, &starts[g], delta);
+}
+
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+template <int Dofs>
+PI2KCCA_WIDE_VECTOR_TARGET [[gnu::flatten]] void wide_average(const double* a, Eigen::Index basis,
+                                                              Eigen::Index steps, const double* c,
+                                                              const std::vector<Eigen::Index>& starts,
+                                                              double* delta) {
+  average_all_packets<Wide, Dofs>(a, basis, steps, c, starts, delta);
+}
+#endif
+
 // δθ_{j,d} = Σ_i averaging(j, i) c_{i,d} (eq. 6's time average), each sum one chain of
-// fused multiply-adds in i: in packets of basis functions two at a time where the DOF
-// count is a compile-time constant of at most 6 (two packets' sums for every DOF in the
-// 16 vector registers) and the basis has a packet's length, else one by one (the same
-// chains, the same bits).
+// fused multiply-adds in i: in registers of basis functions, two at a time, where the DOF
+// count is a compile-time constant of at most 6 (two registers' sums for every DOF in the
+// 16 vector registers; AVX-512 has 32, of 8 lanes) and the basis fills a register, else one
+// by one (the same chains, the same bits).
 template <int Dofs>
 void average_over_time(const Eigen::MatrixXd& averaging, const double* __restrict c, Eigen::Index dofs,
                        Eigen::MatrixXd& delta) {
   const Eigen::Index basis = averaging.rows(), steps = averaging.cols();
   if constexpr (Dofs > 0 && Dofs * 2 <= 12) {
-    if (basis >= kLanes) {
-      const std::vector<Eigen::Index> starts = packet_starts(basis);
-      std::size_t g = 0;
-      for (; g + 2 <= starts.size(); g += 2) average_packets<Dofs, 2>(averaging, c, &starts[g], delta);
-      if (g < starts.size()) average_packets<Dofs, 1>(averaging, c, &starts[g], delta);
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+    if (basis >= Wide::lanes && detail::wide_vectors()) {
+      wide_average<Dofs>(averaging.data(), basis, steps, c, packet_starts(basis, Wide::lanes), delta.data());
+      return;
+    }
+#endif
+    if (basis >= Narrow::lanes) {
+      average_all_packets<Narrow, Dofs>(averaging.data(), basis, steps, c, packet_starts(basis, Narrow::lanes),
+                                        delta.data());
       return;
     }
   }

@@ -11,8 +11,29 @@
 // With GCC 12 such a function must have external linkage (of one file only, it is not
 // copied) and must not throw (a call to it from the same file loses its exception path:
 // the throw ends the program).
+//
+// PI2KCCA_WIDE_VECTOR_TARGET marks instead a function compiled for AVX-512 alone (named by
+// its features: GCC 12 lets the build's -mno-avx512f override an "arch=" here), to be
+// called only where wide_vectors() is true: for a loop whose 8-lane form lays its data into
+// registers differently from the 4-lane one (not a sum in another order), written out in
+// both forms. Such a function may be local to its file and may throw.
 #if defined(PI2KCCA_WIDE_CLONES) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PI2KCCA_WIDE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "default"), flatten))
+#define PI2KCCA_HAS_WIDE_VECTORS 1
+#define PI2KCCA_WIDE_VECTOR_TARGET __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx512cd")))
 #else
 #define PI2KCCA_WIDE_VECTOR_CLONES
 #endif
+
+namespace pi2kcca::detail {
+
+/// True where the build has PI2KCCA_WIDE_VECTOR_TARGET code and the CPU runs it.
+inline bool wide_vectors() {
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+  return __builtin_cpu_supports("x86-64-v4");
+#else
+  return false;
+#endif
+}
+
+}  // namespace pi2kcca::detail

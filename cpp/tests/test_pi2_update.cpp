@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 #include <random>
 
@@ -27,6 +28,15 @@ Eigen::MatrixXd clamped_by_eigendecomposition(const Eigen::MatrixXd& sigma, cons
   const double floor = std::max(b.relative_min * eig.eigenvalues().maxCoeff(), b.absolute_min);
   const Eigen::VectorXd lambda = eig.eigenvalues().cwiseMax(floor).cwiseMin(b.absolute_max);
   return eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+// a·b + c as the core's sums take it: fused where the CPU has FMA.
+double multiply_add(double a, double b, double c) {
+#ifdef FP_FAST_FMA
+  return std::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
 }
 
 }  // namespace
@@ -67,6 +77,48 @@ TEST(Pi2Updates, EveryDofFromProjectionsMatchesExplicitProjectionMatrices) {
       EXPECT_THROW(pi2_parameter_updates(grid, p, projections, dofs + 1), InvalidArgument);
       EXPECT_THROW(pi2_parameter_updates(grid, p.topRows(3), projections, dofs), InvalidArgument);
     }
+  }
+}
+
+// Every sum of eq. 6 is one chain of multiply-adds from zero, over the rollouts in order,
+// then over the steps in order for the time average, whichever register and lane holds it
+// (AVX-512's 8 lanes where the CPU has them, Eigen's packets else, plain doubles for few
+// DOFs): bit for bit the chains written out here. The projections are also taken as rows of
+// a taller matrix, the learner's view of its batch, so that a step's channels are followed
+// by others and an 8-lane register's lanes past the last DOF read real numbers.
+TEST(Pi2Updates, EverySumIsOneChainOfMultiplyAddsInOrder) {
+  for (int basis : {3, 4, 8, 10, 17}) {
+    DmpOptions options;
+    options.n_basis = basis;
+    const Dmp dmp(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1), 0.5, options);
+    const PhaseGrid grid = dmp.grid(0.01);
+    const Eigen::Index steps = grid.n_steps();
+    const Eigen::MatrixXd& averaging = grid.projected_averaging;
+    for (int rollouts : {1, 10, 13})
+      for (int dofs : {1, 2, 3, 4, 5, 6, 7, 8, 9, 12}) {
+        std::mt19937_64 rng(7);
+        Eigen::MatrixXd costs(steps, rollouts), batch(rollouts * dofs + 5, steps);
+        standard_normal(rng, costs);
+        standard_normal(rng, batch);
+        const Eigen::MatrixXd p = path_probabilities(cost_to_go(costs.cwiseAbs()), 10.0);
+        const auto projections = batch.topRows(rollouts * dofs);
+        const Eigen::MatrixXd deltas = pi2_parameter_updates(grid, p, projections, dofs);
+        Eigen::MatrixXd c(steps, dofs);
+        for (Eigen::Index i = 0; i < steps; ++i)
+          for (int d = 0; d < dofs; ++d) {
+            double sum = 0.0;
+            for (int k = 0; k < rollouts; ++k) sum = multiply_add(p(i, k), projections(k * dofs + d, i), sum);
+            c(i, d) = sum;
+          }
+        Eigen::MatrixXd expected(basis, dofs);
+        for (int j = 0; j < basis; ++j)
+          for (int d = 0; d < dofs; ++d) {
+            double sum = 0.0;
+            for (Eigen::Index i = 0; i < steps; ++i) sum = multiply_add(averaging(j, i), c(i, d), sum);
+            expected(j, d) = sum;
+          }
+        EXPECT_EQ(deltas, expected) << basis << " basis functions, " << rollouts << " rollouts, " << dofs << " DOFs";
+      }
   }
 }
 

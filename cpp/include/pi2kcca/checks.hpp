@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "pi2kcca/errors.hpp"
 
@@ -18,12 +19,24 @@ inline std::string show(double value) {
   return out.str();
 }
 
+namespace detail {
+/// True if none of the n doubles from `values` is ±inf or NaN (all_finite.cpp).
+bool all_finite(const double* values, Eigen::Index n) noexcept;
+}  // namespace detail
+
 /// Throws unless every entry of `m` is finite.
 template <typename Derived>
 void require_finite(const Eigen::DenseBase<Derived>& m, const std::string& what) {
-  // x·0 is 0 for every finite x and NaN for ±inf and NaN, so the sum is 0 exactly when all
-  // entries are finite: one vectorised reduction, where allFinite() compares entry by entry.
-  if (!((m.derived().array() * 0.0).sum() == 0.0)) throw InvalidArgument(what + " contains NaN or inf");
+  bool finite;
+  if constexpr (std::is_base_of_v<Eigen::PlainObjectBase<Derived>, Derived> &&
+                std::is_same_v<typename Derived::Scalar, double>) {
+    finite = detail::all_finite(m.derived().data(), m.size());  // contiguous storage
+  } else {
+    // x·0 is 0 for every finite x and NaN for ±inf and NaN, so the sum is 0 exactly when all
+    // entries are finite: one vectorised reduction, where allFinite() compares entry by entry.
+    finite = (m.derived().array() * 0.0).sum() == 0.0;
+  }
+  if (!finite) throw InvalidArgument(what + " contains NaN or inf");
 }
 
 /// Throws unless `m` has the given shape; -1 accepts any size in that dimension.
