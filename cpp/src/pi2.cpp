@@ -19,28 +19,6 @@ namespace pi2kcca {
 
 namespace {
 
-// S_i = S_{i+1} + cost_i for `Rollouts` rollouts from `first`, their sums carried together
-// in registers step by step: one sum after the other would wait on each addition's
-// latency, while the rollouts' additions are independent (the same additions, in the same
-// order per rollout).
-template <int Rollouts>
-void sum_to_go(const Eigen::MatrixXd& costs, Eigen::Index first, Eigen::MatrixXd& s) {
-  const Eigen::Index steps = costs.rows();
-  std::array<double, Rollouts> sum{};
-  for (Eigen::Index i = steps - 1; i >= 0; --i)
-    for (int k = 0; k < Rollouts; ++k) s(i, first + k) = sum[k] += costs(i, first + k);
-}
-
-// sum_to_go<count> for the `count` (1 … 16) rollouts from `first`: all of a batch in one
-// pass, so that no pass of a few rollouts waits on its additions' latency alone.
-template <int Rollouts = 1>
-void sum_to_go_of(int count, const Eigen::MatrixXd& costs, Eigen::Index first, Eigen::MatrixXd& s) {
-  if constexpr (Rollouts < 16) {
-    if (count != Rollouts) return sum_to_go_of<Rollouts + 1>(count, costs, first, s);
-  }
-  sum_to_go<Rollouts>(costs, first, s);
-}
-
 // Eq. 5's exponents −h·(S − min)/range of the rows at the edges of the double range, where
 // path_probabilities' −h/range·(S − min) would give NaN from finite costs, formed with the
 // division first: a range beyond the double range (costs of ±1e308) from halved costs, a
@@ -61,12 +39,27 @@ void exponents_at_range_edges(const Eigen::MatrixXd& s, double h, const double* 
 }  // namespace
 
 Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
-  Eigen::MatrixXd s(per_step_costs.rows(), per_step_costs.cols());
-  const Eigen::Index rollouts = per_step_costs.cols();
-  // Passes of 8 rollouts, and the last up to 16 in one.
-  Eigen::Index k = 0;
-  for (; rollouts - k > 16; k += 8) sum_to_go<8>(per_step_costs, k, s);
-  if (k < rollouts) sum_to_go_of(static_cast<int>(rollouts - k), per_step_costs, k, s);
+  // S_i = S_{i+1} + cost_i per rollout (S past the last step 0), in tiles of 8 steps from
+  // the end and, within a tile, one rollout's column after the other: a column's additions
+  // are a chain, but the columns' chains are independent and the CPU overlaps them, while
+  // every column's pointer stays in a register (carried across all the rollouts step by
+  // step, they did not fit). A tile starts from the sum its successor ended with.
+  const Eigen::Index steps = per_step_costs.rows(), rollouts = per_step_costs.cols();
+  Eigen::MatrixXd s(steps, rollouts);
+  constexpr Eigen::Index tile = 8;
+  // The last steps % 8 steps first, as a shorter tile; then whole tiles, unrolled.
+  const Eigen::Index whole = steps - steps % tile;
+  for (Eigen::Index k = 0; k < rollouts; ++k) {
+    double to_go = 0.0;
+    for (Eigen::Index i = steps - 1; i >= whole; --i) s(i, k) = to_go += per_step_costs(i, k);
+  }
+  for (Eigen::Index begin = whole - tile; begin >= 0; begin -= tile)
+    for (Eigen::Index k = 0; k < rollouts; ++k) {
+      const double* __restrict cost = per_step_costs.col(k).data() + begin;
+      double* __restrict sum = s.col(k).data() + begin;
+      double to_go = begin + tile < steps ? sum[tile] : 0.0;
+      for (int i = tile - 1; i >= 0; --i) sum[i] = to_go += cost[i];
+    }
   return s;
 }
 

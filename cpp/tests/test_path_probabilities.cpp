@@ -41,19 +41,27 @@ Eigen::MatrixXd reference_probabilities(const Eigen::MatrixXd& s, double h) {
 
 }  // namespace
 
+// Step counts below, at and around the tiles of 8 steps the sums are taken in; each
+// S_i is the sum of the remaining costs, and bit for bit S_{i+1} + cost_i added from the end.
 TEST(CostToGo, SumsTheRemainingStepsOfEveryRollout) {
-  for (Eigen::Index rollouts : {1, 2, 3, 5, 8, 11, 17}) {
-    const Eigen::MatrixXd costs = random_costs(7, rollouts, 3);
-    const Eigen::MatrixXd s = cost_to_go(costs);
-    ASSERT_EQ(s.rows(), 7);
-    ASSERT_EQ(s.cols(), rollouts);
-    for (Eigen::Index k = 0; k < rollouts; ++k)
-      for (Eigen::Index i = 0; i < 7; ++i) {
-        long double tail = 0.0L;
-        for (Eigen::Index j = i; j < 7; ++j) tail += costs(j, k);
-        EXPECT_NEAR(s(i, k), static_cast<double>(tail), 1e-13 * static_cast<double>(tail)) << rollouts << " rollouts";
+  for (Eigen::Index steps : {1, 7, 8, 9, 16, 23, 500})
+    for (Eigen::Index rollouts : {1, 2, 3, 5, 8, 11, 17}) {
+      const Eigen::MatrixXd costs = random_costs(steps, rollouts, 3);
+      const Eigen::MatrixXd s = cost_to_go(costs);
+      ASSERT_EQ(s.rows(), steps);
+      ASSERT_EQ(s.cols(), rollouts);
+      for (Eigen::Index k = 0; k < rollouts; ++k) {
+        double from_the_end = 0.0;
+        for (Eigen::Index i = steps - 1; i >= 0; --i) {
+          from_the_end += costs(i, k);
+          long double tail = 0.0L;
+          for (Eigen::Index j = i; j < steps; ++j) tail += costs(j, k);
+          EXPECT_NEAR(s(i, k), static_cast<double>(tail), 1e-12 * static_cast<double>(tail))
+              << steps << " steps, " << rollouts << " rollouts";
+          EXPECT_EQ(s(i, k), from_the_end) << steps << " steps, " << rollouts << " rollouts, step " << i;
+        }
       }
-  }
+    }
 }
 
 TEST(PathProbabilities, MatchEquationFiveWrittenOut) {
