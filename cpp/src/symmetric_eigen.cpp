@@ -12,6 +12,7 @@
 #include "fixed_dofs.hpp"
 #include "pi2kcca/errors.hpp"
 #include "tridiagonal_eigenvectors.hpp"
+#include "wide_vector_clones.hpp"
 
 namespace pi2kcca {
 namespace {
@@ -59,26 +60,36 @@ double reflector(Eigen::MatrixXd& a, Eigen::Index k, Eigen::VectorXd& sub, doubl
 // Four doubles in one vector register (GCC's and Clang's vector extension; the compiler
 // picks the instructions), loaded and stored unaligned.
 using Packet = double __attribute__((vector_size(32)));
-Packet load(const double* p) {
-  Packet x;
+// Eight, for the reduction's AVX-512 copy (tridiagonalize_wide). (GCC warns that such a
+// vector passed by value from code without AVX-512 changes the ABI: the functions over it
+// are only ever inlined into that copy.)
+using WidePacket = double __attribute__((vector_size(64)));
+#pragma GCC diagnostic ignored "-Wpsabi"
+template <typename V = Packet>
+V load(const double* p) {
+  V x;
   std::memcpy(&x, p, sizeof x);
   return x;
 }
-void store(double* p, Packet x) { std::memcpy(p, &x, sizeof x); }
+template <typename V>
+void store(double* p, V x) {
+  std::memcpy(p, &x, sizeof x);
+}
 
 // Rows [i0, i0 + 4P) of columns [first, end): A ← A − v wᵀ − w vᵀ (this step's update), and
 // of the updated entries p = Σ_j A(:, j) s_j (s = β v of the next step), with those rows
 // of v, w and p in registers: each entry is loaded and stored once for both (two sums of
 // alternate columns, so that the additions into p do not wait on each other).
-template <int P>
+template <typename V, int P>
 void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index i0, Eigen::Index first, Eigen::Index end,
                          const double* __restrict v, const double* __restrict w, const double* __restrict s,
                          double* __restrict p) {
-  Packet vr[P], wr[P], sum0[P], sum1[P];
+  constexpr int lanes = sizeof(V) / sizeof(double);
+  V vr[P], wr[P], sum0[P], sum1[P];
   for (int q = 0; q < P; ++q) {
-    vr[q] = load(v + i0 + 4 * q);
-    wr[q] = load(w + i0 + 4 * q);
-    sum0[q] = sum1[q] = Packet{};
+    vr[q] = load<V>(v + i0 + lanes * q);
+    wr[q] = load<V>(w + i0 + lanes * q);
+    sum0[q] = sum1[q] = V{};
   }
   Eigen::Index j = first;
   for (; j + 1 < end; j += 2) {
@@ -86,10 +97,10 @@ void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index i0, Eigen::Index first
     double* c1 = a.col(j + 1).data() + i0;
     const double w0 = w[j], v0 = v[j], s0 = s[j], w1 = w[j + 1], v1 = v[j + 1], s1 = s[j + 1];
     for (int q = 0; q < P; ++q) {
-      const Packet x0 = load(c0 + 4 * q) - (w0 * vr[q] + v0 * wr[q]);
-      const Packet x1 = load(c1 + 4 * q) - (w1 * vr[q] + v1 * wr[q]);
-      store(c0 + 4 * q, x0);
-      store(c1 + 4 * q, x1);
+      const V x0 = load<V>(c0 + lanes * q) - (w0 * vr[q] + v0 * wr[q]);
+      const V x1 = load<V>(c1 + lanes * q) - (w1 * vr[q] + v1 * wr[q]);
+      store(c0 + lanes * q, x0);
+      store(c1 + lanes * q, x1);
       sum0[q] += x0 * s0;
       sum1[q] += x1 * s1;
     }
@@ -98,20 +109,28 @@ void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index i0, Eigen::Index first
     double* c0 = a.col(j).data() + i0;
     const double w0 = w[j], v0 = v[j], s0 = s[j];
     for (int q = 0; q < P; ++q) {
-      const Packet x0 = load(c0 + 4 * q) - (w0 * vr[q] + v0 * wr[q]);
-      store(c0 + 4 * q, x0);
+      const V x0 = load<V>(c0 + lanes * q) - (w0 * vr[q] + v0 * wr[q]);
+      store(c0 + lanes * q, x0);
       sum0[q] += x0 * s0;
     }
   }
-  for (int q = 0; q < P; ++q) store(p + i0 + 4 * q, sum0[q] + sum1[q]);
+  for (int q = 0; q < P; ++q) store(p + i0 + lanes * q, sum0[q] + sum1[q]);
 }
 
-// update_and_multiply over rows [start, rows) (a multiple of 4 long) in blocks of 8.
+// update_and_multiply over rows [start, rows) (a multiple of 4 long) in blocks of 8: two
+// packets of 4, or where Wide (AVX-512) one of 8, whose lanes compute the same (each row's
+// entries and sums are its own).
+template <bool Wide>
 void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index start, Eigen::Index first, Eigen::Index end,
                          const double* v, const double* w, const double* s, double* p) {
   Eigen::Index i0 = start;
-  for (; i0 + 8 <= a.rows(); i0 += 8) update_and_multiply<2>(a, i0, first, end, v, w, s, p);
-  if (i0 < a.rows()) update_and_multiply<1>(a, i0, first, end, v, w, s, p);
+  for (; i0 + 8 <= a.rows(); i0 += 8) {
+    if constexpr (Wide)
+      update_and_multiply<WidePacket, 1>(a, i0, first, end, v, w, s, p);
+    else
+      update_and_multiply<Packet, 2>(a, i0, first, end, v, w, s, p);
+  }
+  if (i0 < a.rows()) update_and_multiply<Packet, 1>(a, i0, first, end, v, w, s, p);
 }
 
 // Householder reduction A = Q T Qᵀ (GVL 8.3.1). Step k reflects A(k+1:, k) onto α e₁ with
@@ -121,6 +140,7 @@ void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index start, Eigen::Index fi
 // update of step k and the product p of step k + 1 are one pass over the trailing columns:
 // column k + 1 is updated first and gives step k + 1's reflector, the others are updated
 // and multiplied by it while in registers.
+template <bool Wide>
 void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
   const Eigen::Index n = a.cols(), rows = a.rows();
   Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows), next_buf = Eigen::VectorXd::Zero(rows);
@@ -135,7 +155,7 @@ void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& 
   // Step 0's product alone (v = w = 0: the update changes nothing).
   double b = reflector(a, 0, sub, next);
   for (Eigen::Index j = 1; j < n; ++j) s[j] = b * next[j];
-  update_and_multiply(a, 0, 1, n, v, w.data(), s.data(), p.data());
+  update_and_multiply<Wide>(a, 0, 1, n, v, w.data(), s.data(), p.data());
   for (Eigen::Index k = 0; k + 2 < n; ++k) {
     std::swap(v, next);
     beta[k] = b;
@@ -162,10 +182,27 @@ void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& 
     } else {
       for (Eigen::Index j = k + 2; j < n; ++j) s[j] = 0.0;
     }
-    update_and_multiply(a, start, k + 2, n, v, w.data(), s.data(), p.data());
+    update_and_multiply<Wide>(a, start, k + 2, n, v, w.data(), s.data(), p.data());
   }
   diag = a.diagonal();
   sub[n - 2] = a(n - 1, n - 2);
+}
+
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+// The reduction in AVX-512's 8 lanes: its loops are element by element, the same
+// operations whichever lanes hold them (docs/design.md §6).
+PI2KCCA_WIDE_VECTOR_TARGET [[gnu::flatten]] void tridiagonalize_wide(Eigen::MatrixXd& a, Eigen::VectorXd& diag,
+                                                                     Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
+  tridiagonalize<true>(a, diag, sub, beta);
+}
+#endif
+
+// tridiagonalize in the widest vectors the CPU has.
+void tridiagonalize_widest(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
+#ifdef PI2KCCA_HAS_WIDE_VECTORS
+  if (detail::wide_vectors()) return tridiagonalize_wide(a, diag, sub, beta);
+#endif
+  tridiagonalize<false>(a, diag, sub, beta);
 }
 
 double horizontal_sum(Packet x) { return (x[0] + x[1]) + (x[2] + x[3]); }
@@ -492,7 +529,7 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric, ReductionOnly) 
   for (Eigen::Index j = 1; j < n; ++j)
     for (Eigen::Index i = 0; i < j; ++i) reduced_(i, j) = reduced_(j, i);
   off_diagonal_.resize(n);
-  tridiagonalize(reduced_, diagonal_, off_diagonal_, beta_);
+  tridiagonalize_widest(reduced_, diagonal_, off_diagonal_, beta_);
   off_diagonal_.conservativeResize(n - 1);
   // T itself is kept for the inverse iteration of vectors() (above rotated_up_to); the QR
   // iteration turns a copy of its diagonal into the eigenvalues.
