@@ -139,70 +139,112 @@ void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index start, Eigen::Index fi
 // above the diagonal that no later step reads). v is kept in A(k+1:, k), β in `beta`. The
 // update of step k and the product p of step k + 1 are one pass over the trailing columns:
 // column k + 1 is updated first and gives step k + 1's reflector, the others are updated
-// and multiplied by it while in registers.
+// and multiplied by it while in registers. The steps are taken one at a time (step()), so
+// that several matrices' reductions can take theirs in turn (tridiagonalize_each).
 template <bool Wide>
-void tridiagonalize(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
-  const Eigen::Index n = a.cols(), rows = a.rows();
-  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows), next_buf = Eigen::VectorXd::Zero(rows);
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(rows), s = Eigen::VectorXd::Zero(rows), p = Eigen::VectorXd::Zero(rows);
-  double* v = vbuf.data();
-  double* next = next_buf.data();
-  if (n < 3) {
-    diag = a.diagonal();
-    if (n == 2) sub[0] = a(1, 0);
-    return;
+class Reduction {
+ public:
+  Reduction(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta)
+      : a_(a), diag_(diag), sub_(sub), beta_(beta), n_(a.cols()), rows_(a.rows()),
+        vbuf_(Eigen::VectorXd::Zero(rows_)), next_buf_(Eigen::VectorXd::Zero(rows_)),
+        w_(Eigen::VectorXd::Zero(rows_)), s_(Eigen::VectorXd::Zero(rows_)), p_(Eigen::VectorXd::Zero(rows_)),
+        v_(vbuf_.data()), next_(next_buf_.data()) {
+    if (n_ < 3) {
+      diag_ = a_.diagonal();
+      if (n_ == 2) sub_[0] = a_(1, 0);
+      return;
+    }
+    // Step 0's product alone (v = w = 0: the update changes nothing).
+    b_ = reflector(a_, 0, sub_, next_);
+    for (Eigen::Index j = 1; j < n_; ++j) s_[j] = b_ * next_[j];
+    update_and_multiply<Wide>(a_, 0, 1, n_, v_, w_.data(), s_.data(), p_.data());
   }
-  // Step 0's product alone (v = w = 0: the update changes nothing).
-  double b = reflector(a, 0, sub, next);
-  for (Eigen::Index j = 1; j < n; ++j) s[j] = b * next[j];
-  update_and_multiply<Wide>(a, 0, 1, n, v, w.data(), s.data(), p.data());
-  for (Eigen::Index k = 0; k + 2 < n; ++k) {
-    std::swap(v, next);
-    beta[k] = b;
+
+  // Step k (the next); false once T is complete.
+  bool step() {
+    const Eigen::Index k = k_, n = n_, rows = rows_;
+    if (n < 3) return false;
+    if (k + 2 >= n) {
+      diag_ = a_.diagonal();
+      sub_[n - 2] = a_(n - 1, n - 2);
+      n_ = 0;  // done
+      return false;
+    }
+    std::swap(v_, next_);
+    const double* v = v_;
+    beta_[k] = b_;
     const Eigen::Index start = aligned_start(k + 1);
     // The restrict pointers' blocks end before p and column k + 1 are accessed otherwise.
     {
-      double* __restrict wp = w.data();
-      const double* __restrict pp = p.data();
+      double* __restrict wp = w_.data();
+      const double* __restrict pp = p_.data();
       for (Eigen::Index i = start; i <= k; ++i) wp[i] = 0.0;
-      const double half = 0.5 * b * column(pp + k + 1, n - k - 1).dot(column(v + k + 1, n - k - 1));
+      const double half = 0.5 * b_ * column(pp + k + 1, n - k - 1).dot(column(v + k + 1, n - k - 1));
       for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * v[i];
     }
     // Column k + 1 first: it gives the next step's reflector.
     {
-      double* __restrict col = a.col(k + 1).data();
-      const double* __restrict wp = w.data();
+      double* __restrict col = a_.col(k + 1).data();
+      const double* __restrict wp = w_.data();
       const double wj = wp[k + 1], vj = v[k + 1];
       for (Eigen::Index i = start; i < rows; i += 4)
         for (int l = 0; l < 4; ++l) col[i + l] -= wj * v[i + l] + vj * wp[i + l];
     }
     if (k + 3 < n) {
-      b = reflector(a, k + 1, sub, next);
-      for (Eigen::Index j = k + 2; j < n; ++j) s[j] = b * next[j];
+      b_ = reflector(a_, k + 1, sub_, next_);
+      for (Eigen::Index j = k + 2; j < n; ++j) s_[j] = b_ * next_[j];
     } else {
-      for (Eigen::Index j = k + 2; j < n; ++j) s[j] = 0.0;
+      for (Eigen::Index j = k + 2; j < n; ++j) s_[j] = 0.0;
     }
-    update_and_multiply<Wide>(a, start, k + 2, n, v, w.data(), s.data(), p.data());
+    update_and_multiply<Wide>(a_, start, k + 2, n, v, w_.data(), s_.data(), p_.data());
+    ++k_;
+    return true;
   }
-  diag = a.diagonal();
-  sub[n - 2] = a(n - 1, n - 2);
+
+ private:
+  Eigen::MatrixXd& a_;
+  Eigen::VectorXd &diag_, &sub_, &beta_;
+  Eigen::Index n_, rows_, k_ = 0;
+  Eigen::VectorXd vbuf_, next_buf_, w_, s_, p_;
+  double* v_;
+  double* next_;
+  double b_ = 0.0;
+};
+
+// What one reduction works on: A (reduced in place) and T's diagonal, off-diagonal and β.
+struct ReductionOf {
+  Eigen::MatrixXd* a;
+  Eigen::VectorXd *diag, *sub, *beta;
+};
+
+// The reductions of several matrices, one step of each in turn: each step is a chain of a
+// square root and divisions (the reflector) and of sums (pᵀv), which for a 10 × 10 leaves
+// the CPU waiting; the matrices' chains are independent, so the CPU overlaps them.
+template <bool Wide>
+void tridiagonalize_each(const std::vector<ReductionOf>& matrices) {
+  std::vector<Reduction<Wide>> reductions;
+  reductions.reserve(matrices.size());
+  for (const ReductionOf& m : matrices) reductions.emplace_back(*m.a, *m.diag, *m.sub, *m.beta);
+  for (bool busy = true; busy;) {
+    busy = false;
+    for (Reduction<Wide>& r : reductions) busy = r.step() || busy;
+  }
 }
 
 #ifdef PI2KCCA_HAS_WIDE_VECTORS
-// The reduction in AVX-512's 8 lanes: its loops are element by element, the same
+// The reductions in AVX-512's 8 lanes: their loops are element by element, the same
 // operations whichever lanes hold them (docs/design.md §6).
-PI2KCCA_WIDE_VECTOR_TARGET [[gnu::flatten]] void tridiagonalize_wide(Eigen::MatrixXd& a, Eigen::VectorXd& diag,
-                                                                     Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
-  tridiagonalize<true>(a, diag, sub, beta);
+PI2KCCA_WIDE_VECTOR_TARGET [[gnu::flatten]] void tridiagonalize_each_wide(const std::vector<ReductionOf>& matrices) {
+  tridiagonalize_each<true>(matrices);
 }
 #endif
 
-// tridiagonalize in the widest vectors the CPU has.
-void tridiagonalize_widest(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta) {
+// tridiagonalize_each in the widest vectors the CPU has.
+void tridiagonalize_each_widest(const std::vector<ReductionOf>& matrices) {
 #ifdef PI2KCCA_HAS_WIDE_VECTORS
-  if (detail::wide_vectors()) return tridiagonalize_wide(a, diag, sub, beta);
+  if (detail::wide_vectors()) return tridiagonalize_each_wide(matrices);
 #endif
-  tridiagonalize<false>(a, diag, sub, beta);
+  tridiagonalize_each<false>(matrices);
 }
 
 double horizontal_sum(Packet x) { return (x[0] + x[1]) + (x[2] + x[3]); }
@@ -502,7 +544,7 @@ void iterate_together(Iteration* iterations) {
 
 }  // namespace
 
-SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric, ReductionOnly) : n_(symmetric.rows()) {
+SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric, Unreduced) : n_(symmetric.rows()) {
   if (n_ == 0 || symmetric.cols() != n_)
     throw InvalidArgument("SymmetricEigen needs a non-empty square matrix, got (" +
                           std::to_string(symmetric.rows()) + ", " + std::to_string(symmetric.cols()) + ")");
@@ -529,15 +571,25 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric, ReductionOnly) 
   for (Eigen::Index j = 1; j < n; ++j)
     for (Eigen::Index i = 0; i < j; ++i) reduced_(i, j) = reduced_(j, i);
   off_diagonal_.resize(n);
-  tridiagonalize_widest(reduced_, diagonal_, off_diagonal_, beta_);
-  off_diagonal_.conservativeResize(n - 1);
-  // T itself is kept for the inverse iteration of vectors() (above rotated_up_to); the QR
-  // iteration turns a copy of its diagonal into the eigenvalues.
-  tridiagonal_values_ = diagonal_;
 }
 
-SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : SymmetricEigen(symmetric, ReductionOnly{}) {
+void SymmetricEigen::reduce_each(const std::vector<SymmetricEigen*>& eigs) {
+  std::vector<ReductionOf> matrices;
+  for (SymmetricEigen* eig : eigs)
+    if (eig->scale_ != 0.0) matrices.push_back({&eig->reduced_, &eig->diagonal_, &eig->off_diagonal_, &eig->beta_});
+  tridiagonalize_each_widest(matrices);
+  for (SymmetricEigen* eig : eigs) {
+    if (eig->scale_ == 0.0) continue;
+    eig->off_diagonal_.conservativeResize(eig->n_ - 1);
+    // T itself is kept for the inverse iteration of vectors() (above rotated_up_to); the QR
+    // iteration turns a copy of its diagonal into the eigenvalues.
+    eig->tridiagonal_values_ = eig->diagonal_;
+  }
+}
+
+SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : SymmetricEigen(symmetric, Unreduced{}) {
   if (scale_ == 0.0) return;
+  reduce_each({this});
   QrIteration qr(*this);
   for (QrStep step = qr.next_step(); step.started; step = qr.next_step()) run_step(step);
   values_ = scale_ * tridiagonal_values_;
@@ -546,7 +598,12 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : SymmetricEige
 std::vector<SymmetricEigen> SymmetricEigen::of_each(const std::vector<Eigen::MatrixXd>& symmetric) {
   std::vector<SymmetricEigen> eigs;
   eigs.reserve(symmetric.size());  // (the iterations below hold references into them)
-  for (const Eigen::MatrixXd& m : symmetric) eigs.push_back(SymmetricEigen(m, ReductionOnly{}));
+  std::vector<SymmetricEigen*> all;
+  for (const Eigen::MatrixXd& m : symmetric) {
+    eigs.push_back(SymmetricEigen(m, Unreduced{}));
+    all.push_back(&eigs.back());
+  }
+  reduce_each(all);
   std::vector<QrIteration> iterations;
   iterations.reserve(eigs.size());
   for (SymmetricEigen& eig : eigs)

@@ -36,9 +36,12 @@ class SymmetricEigen {
 
  private:
   class QrIteration;  // the QR iteration on T (symmetric_eigen.cpp)
-  struct ReductionOnly {};
-  // Validation, scaling and the reduction to T; the QR iteration is left to the caller.
-  SymmetricEigen(const Eigen::MatrixXd& symmetric, ReductionOnly);
+  struct Unreduced {};
+  // Validation and scaling; the reduction to T (reduce_each) and the QR iteration are left
+  // to the caller.
+  SymmetricEigen(const Eigen::MatrixXd& symmetric, Unreduced);
+  // The reductions to T of these (constructed Unreduced), one step of each in turn.
+  static void reduce_each(const std::vector<SymmetricEigen*>& eigs);
 
   Eigen::Index n_;
   double scale_;               // a power of two: Σ / scale_ has entries of at most 1 (below 2 beyond 2¹⁰²³); T is that one's
