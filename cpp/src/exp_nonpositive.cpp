@@ -55,68 +55,72 @@ template <bool Subnormal>
   }
 }
 
-// What a column's exponentials do to the row sums: nothing, start them, add to them.
-enum class RowSums { none, start, add };
-
-// One column's exponentials in place, and their part of the row sums.
-template <bool Subnormal, RowSums Sums>
-void exp_column(double* __restrict column, Eigen::Index rows, double* __restrict row_sums) {
-  for (Eigen::Index i = 0; i < rows; ++i) {
-    const double e = exp_of_clamped<Subnormal>(column[i]);
-    column[i] = e;
-    if constexpr (Sums == RowSums::start) row_sums[i] = e;
-    if constexpr (Sums == RowSums::add) row_sums[i] += e;
-  }
-}
-
-// The exponentials of a column-major rows × cols array in place, and with Sums their sums
-// along each row in column order (row_sums[i] = e(i, 0) + e(i, 1) + …), formed as each
-// column's exponentials are: one pass instead of two.
-template <bool Subnormal, bool Sums>
-void exp_columns(double* values, Eigen::Index rows, Eigen::Index cols, double* row_sums) {
+// The exponentials of a column-major rows × cols array in place, column by column.
+template <bool Subnormal>
+void exp_columns(double* values, Eigen::Index rows, Eigen::Index cols) {
   for (Eigen::Index j = 0; j < cols; ++j) {
-    double* column = values + j * rows;
-    if constexpr (!Sums)
-      exp_column<Subnormal, RowSums::none>(column, rows, row_sums);
-    else if (j == 0)
-      exp_column<Subnormal, RowSums::start>(column, rows, row_sums);
-    else
-      exp_column<Subnormal, RowSums::add>(column, rows, row_sums);
+    double* __restrict column = values + j * rows;
+    for (Eigen::Index i = 0; i < rows; ++i) column[i] = exp_of_clamped<Subnormal>(column[i]);
   }
 }
 
-// Below −746, e^x is below half the smallest subnormal and rounds to 0, which the clamped
-// value gives as well; whether any argument is below −708 (a subnormal result) picks the
-// loop. One pass for both (with a branch in it, the loops of exp_columns with their
-// std::fma calls would not be vectorised).
-bool clamp_to_lowest(double* __restrict values, Eigen::Index n) {
-  constexpr double kLowest = -746.0, kLowestNormal = -708.0;
-  Eigen::Index subnormal = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double v = values[i];
-    values[i] = v < kLowest ? kLowest : v;
-    subnormal += v < kLowestNormal;  // (v below −708 is its clamped value below −708)
+// Rows [i0, i0 + Rows) of exp_normalised_rows (Rows a compile-time count, so that a tile's
+// row sums stay in registers; 0: `rows_in_tile` of them, through memory).
+template <bool Subnormal, int Rows>
+void exp_normalised_tile(double* values, Eigen::Index rows, Eigen::Index cols, Eigen::Index i0,
+                         Eigen::Index rows_in_tile) {
+  constexpr int kMaxTile = 8;
+  const Eigen::Index m = Rows > 0 ? Rows : rows_in_tile;
+  double sums[kMaxTile] = {};
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    double* __restrict column = values + j * rows + i0;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double e = exp_of_clamped<Subnormal>(column[i]);
+      column[i] = e;
+      sums[i] = j == 0 ? e : sums[i] + e;
+    }
   }
-  return subnormal > 0;
+  for (Eigen::Index i = 0; i < m; ++i) sums[i] = 1.0 / sums[i];
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    double* __restrict column = values + j * rows + i0;
+    for (Eigen::Index i = 0; i < m; ++i) column[i] *= sums[i];
+  }
 }
 
-template <bool Sums>
-void exp_array(double* values, Eigen::Index rows, Eigen::Index cols, double* row_sums) {
-  if (clamp_to_lowest(values, rows * cols))
-    exp_columns<true, Sums>(values, rows, cols, row_sums);
-  else
-    exp_columns<false, Sums>(values, rows, cols, row_sums);
+template <bool Subnormal>
+void exp_normalised_tiles(double* values, Eigen::Index rows, Eigen::Index cols) {
+  Eigen::Index i0 = 0;
+  for (; i0 + 8 <= rows; i0 += 8) exp_normalised_tile<Subnormal, 8>(values, rows, cols, i0, 8);
+  if (i0 < rows) exp_normalised_tile<Subnormal, 0>(values, rows, cols, i0, rows - i0);
 }
 
 }  // namespace
 
-PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive(double* values, Eigen::Index n) {
-  exp_array<false>(values, n, 1, nullptr);
+// Every argument is raised in one pass before the exponentials, whose loops, with a branch
+// in them, would not be vectorised with their std::fma calls.
+PI2KCCA_WIDE_VECTOR_CLONES bool raise_to_lowest(double* __restrict values, Eigen::Index n) noexcept {
+  Eigen::Index subnormal = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double v = values[i];
+    values[i] = v < kLowestExponent ? kLowestExponent : v;
+    subnormal += v < kLowestNormalExponent;  // (v below −708 is its raised value below −708)
+  }
+  return subnormal > 0;
 }
 
-PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive_with_row_sums(double* values, Eigen::Index rows, Eigen::Index cols,
-                                                                double* row_sums) {
-  exp_array<true>(values, rows, cols, row_sums);
+PI2KCCA_WIDE_VECTOR_CLONES void exp_nonpositive(double* values, Eigen::Index n) {
+  if (raise_to_lowest(values, n))
+    exp_columns<true>(values, n, 1);
+  else
+    exp_columns<false>(values, n, 1);
+}
+
+PI2KCCA_WIDE_VECTOR_CLONES void exp_normalised_rows(double* values, Eigen::Index rows, Eigen::Index cols,
+                                                      bool subnormal) noexcept {
+  if (subnormal)
+    exp_normalised_tiles<true>(values, rows, cols);
+  else
+    exp_normalised_tiles<false>(values, rows, cols);
 }
 
 }  // namespace pi2kcca::detail

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -65,6 +67,9 @@ Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
 
 namespace detail {
 
+// What row_scales found besides the scales.
+constexpr unsigned kRangeEdge = 1, kNotFinite = 2;
+
 // The passes of path_probabilities over the steps × rollouts costs s (column-major), each a
 // plain loop the compiler vectorises, element by element (an AVX-512 copy where the CPU has
 // it; wide_vector_clones.hpp). Of external linkage: GCC 12 makes no copies of a function of
@@ -72,17 +77,31 @@ namespace detail {
 // function from the same file, and a throw through path_probabilities ended the program.
 //
 // Each row's minimum into lo and its −h/range into scale (0 where every rollout costs the
-// same: exp(0) everywhere); true if a row's range or −h/range left the double range. (Every
-// row divides, by 1 where the range is 0, so that the loop has no branch and vectorises.)
-PI2KCCA_WIDE_VECTOR_CLONES bool row_scales(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
-                                           double h, double* __restrict lo, double* __restrict scale) noexcept {
-  for (Eigen::Index i = 0; i < steps; ++i) lo[i] = scale[i] = s[i];  // scale holds the maximum first
+// same: exp(0) everywhere). Returns kRangeEdge if a row's range or −h/range left the double
+// range, kNotFinite if a cost is ±inf or NaN (its exponent bits all ones, or-ed in the same
+// pass; lo and scale are then meaningless). (Every row divides, by 1 where the range is 0,
+// so that the loop has no branch and vectorises.)
+PI2KCCA_WIDE_VECTOR_CLONES unsigned row_scales(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
+                                               double h, double* __restrict lo, double* __restrict scale) noexcept {
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
+  std::uint64_t non_finite = 0;
+  const auto check = [&](double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    non_finite |= static_cast<std::uint64_t>((bits & exponent) == exponent);
+  };
+  for (Eigen::Index i = 0; i < steps; ++i) {
+    lo[i] = scale[i] = s[i];  // scale holds the maximum first
+    check(s[i]);
+  }
   for (Eigen::Index k = 1; k < rollouts; ++k)
     for (Eigen::Index i = 0; i < steps; ++i) {
       const double x = s[k * steps + i];
       lo[i] = x < lo[i] ? x : lo[i];
       scale[i] = x > scale[i] ? x : scale[i];
+      check(x);
     }
+  if (non_finite != 0) return kNotFinite;
   constexpr double largest = std::numeric_limits<double>::max();
   int edge = 0;
   for (Eigen::Index i = 0; i < steps; ++i) {
@@ -91,23 +110,23 @@ PI2KCCA_WIDE_VECTOR_CLONES bool row_scales(const double* __restrict s, Eigen::In
     edge |= static_cast<int>(!(range <= largest)) | static_cast<int>(!(quotient >= -largest));
     scale[i] = range > 0.0 ? quotient : 0.0;
   }
-  return edge != 0;
+  return edge != 0 ? kRangeEdge : 0U;
 }
 
-// Eq. 5's exponents (S − min)·(−h/range) into p.
-PI2KCCA_WIDE_VECTOR_CLONES void exponents(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
-                                          const double* __restrict lo, const double* __restrict scale,
-                                          double* __restrict p) noexcept {
+// Eq. 5's exponents (S − min)·(−h/range) into p, raised to at least kLowestExponent as
+// exp_normalised_rows takes them (raise_to_lowest's pass done here, in the pass that writes
+// them); true if one is below kLowestNormalExponent.
+PI2KCCA_WIDE_VECTOR_CLONES bool raised_exponents(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
+                                                 const double* __restrict lo, const double* __restrict scale,
+                                                 double* __restrict p) noexcept {
+  Eigen::Index subnormal = 0;
   for (Eigen::Index k = 0; k < rollouts; ++k)
-    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] = (s[k * steps + i] - lo[i]) * scale[i];
-}
-
-// Each row divided by its sum (sums holds the sums, then their inverses).
-PI2KCCA_WIDE_VECTOR_CLONES void normalise_rows(double* __restrict p, Eigen::Index steps, Eigen::Index rollouts,
-                                               double* __restrict sums) noexcept {
-  for (Eigen::Index i = 0; i < steps; ++i) sums[i] = 1.0 / sums[i];
-  for (Eigen::Index k = 0; k < rollouts; ++k)
-    for (Eigen::Index i = 0; i < steps; ++i) p[k * steps + i] *= sums[i];
+    for (Eigen::Index i = 0; i < steps; ++i) {
+      const double x = (s[k * steps + i] - lo[i]) * scale[i];
+      p[k * steps + i] = x < kLowestExponent ? kLowestExponent : x;
+      subnormal += x < kLowestNormalExponent;
+    }
+  return subnormal > 0;
 }
 
 }  // namespace detail
@@ -116,18 +135,21 @@ Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) 
   require_positive(h, "h");
   if (cost_to_go.rows() == 0 || cost_to_go.cols() == 0)
     throw InvalidArgument("probabilities need at least one step and one rollout");
-  require_finite(cost_to_go, "costs");
-  // Column by column (contiguous loops): the row minimum and range, then the exponents
-  // −h (S − min)/(max − min), their exponentials and the row sums, then the normalisation.
+  // Column by column (contiguous loops): the row minimum and range (and the check that
+  // every cost is finite), then the exponents −h (S − min)/(max − min); then in tiles of
+  // rows their exponentials, the row sums and the normalisation.
   const Eigen::Index steps = cost_to_go.rows(), rollouts = cost_to_go.cols();
   Eigen::ArrayXd lo(steps), scale(steps);
-  const bool edge = detail::row_scales(cost_to_go.data(), steps, rollouts, h, lo.data(), scale.data());
+  const unsigned found = detail::row_scales(cost_to_go.data(), steps, rollouts, h, lo.data(), scale.data());
+  if (found == detail::kNotFinite) throw InvalidArgument("costs contains NaN or inf");
   Eigen::MatrixXd probabilities(steps, rollouts);
-  detail::exponents(cost_to_go.data(), steps, rollouts, lo.data(), scale.data(), probabilities.data());
-  if (edge) exponents_at_range_edges(cost_to_go, h, lo.data(), probabilities.data());
-  // lo's storage now takes the row sums (formed with the exponentials).
-  detail::exp_nonpositive_with_row_sums(probabilities.data(), steps, rollouts, lo.data());
-  detail::normalise_rows(probabilities.data(), steps, rollouts, lo.data());
+  double* p = probabilities.data();
+  bool subnormal = detail::raised_exponents(cost_to_go.data(), steps, rollouts, lo.data(), scale.data(), p);
+  if (found == detail::kRangeEdge) {
+    exponents_at_range_edges(cost_to_go, h, lo.data(), p);
+    subnormal = detail::raise_to_lowest(p, steps * rollouts);
+  }
+  detail::exp_normalised_rows(p, steps, rollouts, subnormal);
   return probabilities;
 }
 

@@ -97,25 +97,32 @@ TEST(ExpNonpositive, ResultsDoNotDependOnTheVectorWidth) {
   }
 }
 
-// The exponentials of a rows × cols array with its row sums: the same bits as the plain
-// exponentials, and each row's sum the one added up here in column order, for shapes with
-// and without packet remainders, one and several columns, and a subnormal argument.
-TEST(ExpNonpositive, RowSumsAreTheColumnOrderSumsOfTheSameExponentials) {
+// Eq. 5's normalised exponentials of a rows × cols array: each the plain exponential divided
+// by its row's sum, added up here in column order, by a product with its inverse, bit for
+// bit; for shapes within one tile of rows and across several with a remainder, one and
+// several columns, and a subnormal argument (the raise reporting it).
+TEST(ExpNonpositive, NormalisedRowsAreTheColumnOrderSumsOfTheSameExponentials) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> uniform(-30.0, 0.0);
-  for (const auto& [rows, cols] : {std::pair<int, int>{1, 1}, {7, 1}, {500, 10}, {13, 3}, {4, 11}}) {
+  for (const auto& [rows, cols] : {std::pair<int, int>{1, 1}, {7, 1}, {8, 2}, {500, 10}, {13, 3}, {4, 11}, {17, 5}}) {
     for (bool subnormal : {false, true}) {
       std::vector<double> x(static_cast<std::size_t>(rows) * cols);
       for (double& v : x) v = uniform(rng);
       if (subnormal) x.back() = -720.0;
       const std::vector<double> plain = exponentials(x);
-      std::vector<double> fused = x, sums(static_cast<std::size_t>(rows), -1.0);
-      pi2kcca::detail::exp_nonpositive_with_row_sums(fused.data(), rows, cols, sums.data());
-      ASSERT_EQ(fused, plain) << rows << " x " << cols;
+      std::vector<double> normalised = x;
+      const bool raised_subnormal =
+          pi2kcca::detail::raise_to_lowest(normalised.data(), static_cast<Eigen::Index>(normalised.size()));
+      ASSERT_EQ(raised_subnormal, subnormal);
+      pi2kcca::detail::exp_normalised_rows(normalised.data(), rows, cols, raised_subnormal);
       for (int i = 0; i < rows; ++i) {
         double sum = plain[i];
         for (int j = 1; j < cols; ++j) sum += plain[static_cast<std::size_t>(j) * rows + i];
-        EXPECT_EQ(sums[i], sum) << rows << " x " << cols << ", row " << i;
+        const double inverse = 1.0 / sum;
+        for (int j = 0; j < cols; ++j) {
+          const std::size_t at = static_cast<std::size_t>(j) * rows + i;
+          EXPECT_EQ(normalised[at], plain[at] * inverse) << rows << " x " << cols << ", row " << i << ", column " << j;
+        }
       }
     }
   }
