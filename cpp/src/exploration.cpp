@@ -50,6 +50,7 @@ Correction correction_of(const SymmetricEigen& eig, const EigenvalueBounds& boun
                                 bounds.absolute_min);
   const double ceiling = std::max(bounds.absolute_max, floor);
   std::vector<Eigen::Index> moved;
+  moved.reserve(static_cast<std::size_t>(lambda.size()));
   for (Eigen::Index i = 0; i < lambda.size(); ++i)
     if (lambda[i] < floor || lambda[i] > ceiling) moved.push_back(i);
   if (moved.empty()) return {};
@@ -92,7 +93,8 @@ bool proved_within_bounds(const Eigen::MatrixXd& symmetric, const EigenvalueBoun
   const double trace = symmetric.trace();
   if (!(trace <= bounds.absolute_max)) return false;
   const double sure_floor = std::max(bounds.relative_min * trace, bounds.absolute_min);
-  Eigen::MatrixXd shifted = symmetric;
+  thread_local Eigen::MatrixXd shifted;  // (its storage kept for the next covariance of the size)
+  shifted = symmetric;
   shifted.diagonal().array() -= sure_floor;
   const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factor(shifted);
   return factor.info() == Eigen::Success;
@@ -112,6 +114,8 @@ std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd
   result.reserve(covariances.size());
   std::vector<Eigen::MatrixXd> undecided;  // those not proved within bounds, decomposed together
   std::vector<std::size_t> where;
+  undecided.reserve(covariances.size());
+  where.reserve(covariances.size());
   for (std::size_t i = 0; i < covariances.size(); ++i) {
     result.push_back(symmetrised(covariances[i]));
     if (!proved_within_bounds(result.back(), bounds)) {

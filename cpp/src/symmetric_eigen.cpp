@@ -144,11 +144,10 @@ void update_and_multiply(Eigen::MatrixXd& a, Eigen::Index start, Eigen::Index fi
 template <bool Wide>
 class Reduction {
  public:
-  Reduction(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta)
-      : a_(a), diag_(diag), sub_(sub), beta_(beta), n_(a.cols()), rows_(a.rows()),
-        vbuf_(Eigen::VectorXd::Zero(rows_)), next_buf_(Eigen::VectorXd::Zero(rows_)),
-        w_(Eigen::VectorXd::Zero(rows_)), s_(Eigen::VectorXd::Zero(rows_)), p_(Eigen::VectorXd::Zero(rows_)),
-        v_(vbuf_.data()), next_(next_buf_.data()) {
+  // `work`: 5 · a.rows() zeros, the reduction's own until it is done.
+  Reduction(Eigen::MatrixXd& a, Eigen::VectorXd& diag, Eigen::VectorXd& sub, Eigen::VectorXd& beta, double* work)
+      : a_(a), diag_(diag), sub_(sub), beta_(beta), n_(a.cols()), rows_(a.rows()), v_(work), next_(work + rows_),
+        w_(work + 2 * rows_), s_(work + 3 * rows_), p_(work + 4 * rows_) {
     if (n_ < 3) {
       diag_ = a_.diagonal();
       if (n_ == 2) sub_[0] = a_(1, 0);
@@ -157,7 +156,7 @@ class Reduction {
     // Step 0's product alone (v = w = 0: the update changes nothing).
     b_ = reflector(a_, 0, sub_, next_);
     for (Eigen::Index j = 1; j < n_; ++j) s_[j] = b_ * next_[j];
-    update_and_multiply<Wide>(a_, 0, 1, n_, v_, w_.data(), s_.data(), p_.data());
+    update_and_multiply<Wide>(a_, 0, 1, n_, v_, w_, s_, p_);
   }
 
   // Step k (the next); false once T is complete.
@@ -176,8 +175,8 @@ class Reduction {
     const Eigen::Index start = aligned_start(k + 1);
     // The restrict pointers' blocks end before p and column k + 1 are accessed otherwise.
     {
-      double* __restrict wp = w_.data();
-      const double* __restrict pp = p_.data();
+      double* __restrict wp = w_;
+      const double* __restrict pp = p_;
       for (Eigen::Index i = start; i <= k; ++i) wp[i] = 0.0;
       const double half = 0.5 * b_ * column(pp + k + 1, n - k - 1).dot(column(v + k + 1, n - k - 1));
       for (Eigen::Index i = k + 1; i < n; ++i) wp[i] = pp[i] - half * v[i];
@@ -185,7 +184,7 @@ class Reduction {
     // Column k + 1 first: it gives the next step's reflector.
     {
       double* __restrict col = a_.col(k + 1).data();
-      const double* __restrict wp = w_.data();
+      const double* __restrict wp = w_;
       const double wj = wp[k + 1], vj = v[k + 1];
       for (Eigen::Index i = start; i < rows; i += 4)
         for (int l = 0; l < 4; ++l) col[i + l] -= wj * v[i + l] + vj * wp[i + l];
@@ -196,7 +195,7 @@ class Reduction {
     } else {
       for (Eigen::Index j = k + 2; j < n; ++j) s_[j] = 0.0;
     }
-    update_and_multiply<Wide>(a_, start, k + 2, n, v, w_.data(), s_.data(), p_.data());
+    update_and_multiply<Wide>(a_, start, k + 2, n, v, w_, s_, p_);
     ++k_;
     return true;
   }
@@ -205,9 +204,9 @@ class Reduction {
   Eigen::MatrixXd& a_;
   Eigen::VectorXd &diag_, &sub_, &beta_;
   Eigen::Index n_, rows_, k_ = 0;
-  Eigen::VectorXd vbuf_, next_buf_, w_, s_, p_;
   double* v_;
   double* next_;
+  double *w_, *s_, *p_;
   double b_ = 0.0;
 };
 
@@ -222,9 +221,16 @@ struct ReductionOf {
 // the CPU waiting; the matrices' chains are independent, so the CPU overlaps them.
 template <bool Wide>
 void tridiagonalize_each(const std::vector<ReductionOf>& matrices) {
+  std::size_t size = 0;
+  for (const ReductionOf& m : matrices) size += 5 * static_cast<std::size_t>(m.a->rows());
+  std::vector<double> work(size, 0.0);  // every reduction's work vectors, one allocation
   std::vector<Reduction<Wide>> reductions;
   reductions.reserve(matrices.size());
-  for (const ReductionOf& m : matrices) reductions.emplace_back(*m.a, *m.diag, *m.sub, *m.beta);
+  double* next_work = work.data();
+  for (const ReductionOf& m : matrices) {
+    reductions.emplace_back(*m.a, *m.diag, *m.sub, *m.beta, next_work);
+    next_work += 5 * m.a->rows();
+  }
   for (bool busy = true; busy;) {
     busy = false;
     for (Reduction<Wide>& r : reductions) busy = r.step() || busy;
@@ -439,8 +445,13 @@ struct QrStep {
 class SymmetricEigen::QrIteration {
  public:
   explicit QrIteration(SymmetricEigen& eig)
-      : d_(eig.tridiagonal_values_), sub_(eig.n_), n_(eig.n_), hi_(eig.n_ - 1), max_steps_(30L * eig.n_) {
-    sub_ << eig.off_diagonal_, 0.0;
+      : d_(eig.tridiagonal_values_), n_(eig.n_), hi_(eig.n_ - 1), max_steps_(30L * eig.n_) {
+    // T's off-diagonal with the 0 after it: taken over where T itself is not kept (up to
+    // rotated_up_to, where vectors() does not need it), else copied.
+    if (n_ <= rotated_up_to)
+      sub_.swap(eig.off_diagonal_);
+    else
+      sub_ = eig.off_diagonal_;
     stride_ = eig.reduced_.rows();
     if (n_ <= rotated_up_to) {
       eig.tridiagonal_vectors_ = Eigen::MatrixXd::Identity(stride_, n_);
@@ -486,7 +497,7 @@ class SymmetricEigen::QrIteration {
 
  private:
   Eigen::VectorXd& d_;   // T's diagonal, becoming the eigenvalues
-  Eigen::VectorXd sub_;  // T's off-diagonal, and a 0 after it
+  Eigen::VectorXd sub_;  // T's off-diagonal, and the 0 after it
   Eigen::Index n_, hi_, changed_lo_ = 0, stride_ = 0;
   double* vectors_ = nullptr;  // T's eigenvectors, rotated along (up to rotated_up_to)
   long steps_ = 0, max_steps_;
@@ -570,20 +581,24 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric, Unreduced) : n_
   reduced_ *= std::ldexp(1.0, -exponent);
   for (Eigen::Index j = 1; j < n; ++j)
     for (Eigen::Index i = 0; i < j; ++i) reduced_(i, j) = reduced_(j, i);
-  off_diagonal_.resize(n);
+  off_diagonal_.setZero(n);
 }
 
 void SymmetricEigen::reduce_each(const std::vector<SymmetricEigen*>& eigs) {
   std::vector<ReductionOf> matrices;
+  matrices.reserve(eigs.size());
   for (SymmetricEigen* eig : eigs)
     if (eig->scale_ != 0.0) matrices.push_back({&eig->reduced_, &eig->diagonal_, &eig->off_diagonal_, &eig->beta_});
   tridiagonalize_each_widest(matrices);
   for (SymmetricEigen* eig : eigs) {
     if (eig->scale_ == 0.0) continue;
-    eig->off_diagonal_.conservativeResize(eig->n_ - 1);
-    // T itself is kept for the inverse iteration of vectors() (above rotated_up_to); the QR
-    // iteration turns a copy of its diagonal into the eigenvalues.
-    eig->tridiagonal_values_ = eig->diagonal_;
+    // The QR iteration turns T's diagonal into the eigenvalues: a copy of it where T itself
+    // is kept for the inverse iteration of vectors() (above rotated_up_to), else the diagonal
+    // itself (no copy to allocate).
+    if (eig->n_ > rotated_up_to)
+      eig->tridiagonal_values_ = eig->diagonal_;
+    else
+      eig->tridiagonal_values_.swap(eig->diagonal_);
   }
 }
 
@@ -592,13 +607,24 @@ SymmetricEigen::SymmetricEigen(const Eigen::MatrixXd& symmetric) : SymmetricEige
   reduce_each({this});
   QrIteration qr(*this);
   for (QrStep step = qr.next_step(); step.started; step = qr.next_step()) run_step(step);
-  values_ = scale_ * tridiagonal_values_;
+  set_values();
+}
+
+void SymmetricEigen::set_values() {
+  // T's eigenvalues scaled back, in their own storage where vectors() does not need them.
+  if (n_ > rotated_up_to) {
+    values_ = scale_ * tridiagonal_values_;
+  } else {
+    values_.swap(tridiagonal_values_);
+    values_ *= scale_;
+  }
 }
 
 std::vector<SymmetricEigen> SymmetricEigen::of_each(const std::vector<Eigen::MatrixXd>& symmetric) {
   std::vector<SymmetricEigen> eigs;
   eigs.reserve(symmetric.size());  // (the iterations below hold references into them)
   std::vector<SymmetricEigen*> all;
+  all.reserve(symmetric.size());
   for (const Eigen::MatrixXd& m : symmetric) {
     eigs.push_back(SymmetricEigen(m, Unreduced{}));
     all.push_back(&eigs.back());
@@ -615,7 +641,7 @@ std::vector<SymmetricEigen> SymmetricEigen::of_each(const std::vector<Eigen::Mat
   if (iterations.size() - i == 2) iterate_together<2>(&iterations[i]);
   if (iterations.size() - i == 1) iterate_together<1>(&iterations[i]);
   for (SymmetricEigen& eig : eigs)
-    if (eig.scale_ != 0.0) eig.values_ = eig.scale_ * eig.tridiagonal_values_;
+    if (eig.scale_ != 0.0) eig.set_values();
   return eigs;
 }
 

@@ -8,7 +8,8 @@
 namespace pi2kcca {
 
 /// The orthonormal eigenvectors of T (diagonal `diagonal`, n entries; off-diagonal
-/// `off_diagonal`, n − 1 entries, both of entries at most about 1 in magnitude) for the
+/// `off_diagonal`, its first n − 1 entries, any after them not read; both of entries at
+/// most about 1 in magnitude) for the
 /// eigenvalues `values` (as accurate as a backward-stable solver gives them; equal values
 /// get orthogonal vectors of their eigenspace), as the columns of a `rows` × values.size()
 /// matrix whose rows from n on are zero (rows ≥ n). Throws NumericalError if an iteration

@@ -42,12 +42,16 @@ class SymmetricEigen {
   SymmetricEigen(const Eigen::MatrixXd& symmetric, Unreduced);
   // The reductions to T of these (constructed Unreduced), one step of each in turn.
   static void reduce_each(const std::vector<SymmetricEigen*>& eigs);
+  // values_ from the QR iteration's eigenvalues of T.
+  void set_values();
 
   Eigen::Index n_;
   double scale_;               // a power of two: Σ / scale_ has entries of at most 1 (below 2 beyond 2¹⁰²³); T is that one's
   Eigen::MatrixXd reduced_;    // v_k below the diagonal of column k; rows padded to a multiple of 4
   Eigen::VectorXd beta_, values_;
-  Eigen::VectorXd diagonal_, off_diagonal_, tridiagonal_values_;  // T and its eigenvalues
+  // T (the off-diagonal with a 0 after it) and its eigenvalues; up to 16 × 16, where vectors()
+  // does not need T, the QR iteration takes T's storage over.
+  Eigen::VectorXd diagonal_, off_diagonal_, tridiagonal_values_;
   Eigen::MatrixXd tridiagonal_vectors_;  // T's eigenvectors, rotated along the QR chain (small Σ only)
 };
 
