@@ -152,7 +152,8 @@ GaussianExploration::GaussianExploration(const Eigen::VectorXd& sigma, int n_bas
 void GaussianExploration::set_covariance(int dof, const Eigen::MatrixXd& covariance) {
   require_shape(covariance, n_basis(), n_basis(), "covariance");
   require_finite(covariance, "covariance");
-  Eigen::LLT<Eigen::MatrixXd> llt(covariance);
+  thread_local Eigen::LLT<Eigen::MatrixXd> llt;  // (its storage kept for the next covariance of the size)
+  llt.compute(covariance);
   if (llt.info() != Eigen::Success)
     throw NumericalError("covariance of DOF " + std::to_string(dof) +
                          " is not positive definite");

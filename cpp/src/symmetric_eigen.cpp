@@ -284,9 +284,10 @@ void reflect(const double* v, double beta, double* const (&c)[C], Eigen::Index l
 
 // X ← Q X = H₀ H₁ … H_{n−3} X (the last reflector first), two columns at a time: each
 // column gets −β (vᵀx) v from each reflector. X has the padded rows, zero.
-void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::MatrixXd& x) {
+void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::Map<Eigen::MatrixXd>& x) {
   const Eigen::Index n = a.cols(), rows = a.rows(), k_cols = x.cols();
-  Eigen::VectorXd vbuf = Eigen::VectorXd::Zero(rows);
+  thread_local std::vector<double> vbuf;  // (kept for the next call: one allocation fewer a clamp)
+  vbuf.assign(static_cast<std::size_t>(rows), 0.0);
   for (Eigen::Index k = n - 3; k >= 0; --k) {
     if (beta[k] == 0.0) continue;
     const Eigen::Index start = aligned_start(k + 1), length = rows - start;
@@ -660,15 +661,24 @@ Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) 
     for (Eigen::Index j = 0; j < k; ++j) unit(which[j], j) = 1.0;
     return unit;
   }
-  Eigen::MatrixXd x;
+  // T's eigenvectors with the padded rows: up to 16 × 16 copies of the QR iteration's, in
+  // storage kept with the thread (one allocation fewer a clamp), else from inverse iteration.
+  const Eigen::Index rows = reduced_.rows();
+  thread_local std::vector<double> copies;
+  Eigen::MatrixXd inverse_iterated;
+  double* data = nullptr;
   if (tridiagonal_vectors_.size() != 0) {
-    x.resize(reduced_.rows(), k);
+    if (copies.size() < static_cast<std::size_t>(rows * k)) copies.resize(static_cast<std::size_t>(rows * k));
+    data = copies.data();
+    Eigen::Map<Eigen::MatrixXd> x(data, rows, k);
     for (Eigen::Index j = 0; j < k; ++j) x.col(j) = tridiagonal_vectors_.col(which[j]);
   } else {
     std::vector<double> wanted(which.size());
     for (std::size_t j = 0; j < which.size(); ++j) wanted[j] = tridiagonal_values_[which[j]];
-    x = tridiagonal_eigenvectors(diagonal_, off_diagonal_, wanted, reduced_.rows());
+    inverse_iterated = tridiagonal_eigenvectors(diagonal_, off_diagonal_, wanted, rows);
+    data = inverse_iterated.data();
   }
+  Eigen::Map<Eigen::MatrixXd> x(data, rows, k);
   apply_reflectors(reduced_, beta_, x);
   return x.topRows(n_);
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <string>
@@ -212,6 +213,29 @@ TEST(SymmetricEigen, InverseIterationDoesNotDependOnEarlierCalls) {
   EXPECT_EQ(pi2kcca::testing::differing_bits(SymmetricEigen(big).vectors(some), first), 0);
   Eigen::MatrixXd elsewhere;
   std::thread([&] { elsewhere = SymmetricEigen(big).vectors(some); }).join();
+  EXPECT_EQ(pi2kcca::testing::differing_bits(elsewhere, first), 0);
+}
+
+// Up to 16 × 16 the vectors are turned back in storage kept with the thread, and the
+// reflectors' vector too: the same bits after calls of other sizes, more and fewer
+// vectors, the large path in between, and on another thread; the lower triangle alone read
+// (the upper one garbage).
+TEST(SymmetricEigen, SmallVectorsDoNotDependOnEarlierCalls) {
+  std::mt19937_64 rng(11);
+  const auto symmetric = [&](int n) {
+    const Eigen::MatrixXd a = random_normal(n, n, rng);
+    return Eigen::MatrixXd(a + a.transpose());
+  };
+  const Eigen::MatrixXd ten = symmetric(10), sixteen = symmetric(16), three = symmetric(3), big = symmetric(40);
+  const Eigen::MatrixXd first = SymmetricEigen(ten).vectors({1, 4, 9});
+  EXPECT_EQ(SymmetricEigen(sixteen).vectors(all_indices(16)).cols(), 16);
+  EXPECT_EQ(SymmetricEigen(three).vectors({2}).cols(), 1);
+  EXPECT_EQ(SymmetricEigen(big).vectors({0, 39}).cols(), 2);
+  Eigen::MatrixXd garbage_above = ten;
+  garbage_above.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));
+  EXPECT_EQ(pi2kcca::testing::differing_bits(SymmetricEigen(garbage_above).vectors({1, 4, 9}), first), 0);
+  Eigen::MatrixXd elsewhere;
+  std::thread([&] { elsewhere = SymmetricEigen(ten).vectors({1, 4, 9}); }).join();
   EXPECT_EQ(pi2kcca::testing::differing_bits(elsewhere, first), 0);
 }
 
