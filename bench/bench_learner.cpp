@@ -113,7 +113,7 @@ double update_step_seconds(int updates_before) {
       blended.push_back((1.0 - eta) * exploration.covariance(d) + eta * weighted_covariance(eps_d, p_rollout));
     }
     // The D clamps together, as the learner does (their eigendecompositions side by side).
-    const std::vector<Eigen::MatrixXd> clamped = clamp_eigenvalues(blended, o.cma.bounds);
+    const std::vector<Eigen::MatrixXd> clamped = clamp_eigenvalues(std::move(blended), o.cma.bounds);
     for (int d = 0; d < kDofs; ++d) exploration.set_covariance(d, clamped[d]);
   };
   GaussianExploration state(o.sigma.replicate(kDofs, 1), p.dmp.n_basis());

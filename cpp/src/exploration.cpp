@@ -108,7 +108,7 @@ Eigen::MatrixXd clamp_eigenvalues(Eigen::MatrixXd covariance, const EigenvalueBo
   return clamped(std::move(symmetric), bounds);
 }
 
-std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd>& covariances,
+std::vector<Eigen::MatrixXd> clamp_eigenvalues(std::vector<Eigen::MatrixXd> covariances,
                                                const EigenvalueBounds& bounds) {
   std::vector<Eigen::MatrixXd> result;
   result.reserve(covariances.size());
@@ -117,7 +117,7 @@ std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd
   undecided.reserve(covariances.size());
   where.reserve(covariances.size());
   for (std::size_t i = 0; i < covariances.size(); ++i) {
-    result.push_back(symmetrised(covariances[i]));
+    result.push_back(symmetrised(std::move(covariances[i])));
     if (!proved_within_bounds(result.back(), bounds)) {
       undecided.push_back(std::move(result.back()));
       where.push_back(i);

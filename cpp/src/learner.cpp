@@ -8,6 +8,7 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include "basis_product.hpp"
 #include "pi2kcca/checks.hpp"
@@ -363,7 +364,7 @@ class Run {
       theta_.col(d) += deltas.col(d);
     }
     if (per_dof_covariances) {
-      const std::vector<Eigen::MatrixXd> clamped = clamp_eigenvalues(blended, o_.cma.bounds);
+      const std::vector<Eigen::MatrixXd> clamped = clamp_eigenvalues(std::move(blended), o_.cma.bounds);
       for (int d = 0; d < dofs_; ++d) exploration_.set_covariance(d, clamped[d]);
     } else if (!adapts_covariance(o_))
       explorer().scale(o_.decay);

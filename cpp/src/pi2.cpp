@@ -427,7 +427,11 @@ Eigen::VectorXd time_averaged_probabilities(const Eigen::MatrixXd& probabilities
 }
 
 Eigen::MatrixXd weighted_covariance(const Eigen::MatrixXd& eps, const Eigen::VectorXd& weights) {
-  return eps * weights.asDiagonal() * eps.transpose();
+  // Eigen forms ε W into a temporary and multiplies that by εᵀ: the same two steps, with
+  // the temporary's storage kept with the thread (one allocation fewer a covariance).
+  thread_local Eigen::MatrixXd weighted;
+  weighted.noalias() = eps * weights.asDiagonal();
+  return weighted * eps.transpose();
 }
 
 }  // namespace pi2kcca

@@ -26,8 +26,8 @@ struct EigenvalueBounds {
 Eigen::MatrixXd clamp_eigenvalues(Eigen::MatrixXd covariance, const EigenvalueBounds& bounds);
 /// clamp_eigenvalues of each covariance, bit for bit, with the eigendecompositions of those
 /// the Cholesky test does not settle run together (SymmetricEigen::of_each): PI²-CMA's D
-/// per-DOF covariances of one update.
-std::vector<Eigen::MatrixXd> clamp_eigenvalues(const std::vector<Eigen::MatrixXd>& covariances,
+/// per-DOF covariances of one update. Taken by value, as the single clamp is.
+std::vector<Eigen::MatrixXd> clamp_eigenvalues(std::vector<Eigen::MatrixXd> covariances,
                                                const EigenvalueBounds& bounds);
 /// The same clamp without the Cholesky test: for matrices that it never proves in bounds
 /// (pi2-coupled's masked blends are indefinite), where it only costs; on those the result
