@@ -13,4 +13,12 @@ cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:FILEPATH=//p' build/python/CMakeCache.txt 2>
 "$VENV/bin/cmake" -G Ninja -S . -B build/bench/cpp -DCMAKE_BUILD_TYPE=Release -DPI2KCCA_BUILD_TESTS=OFF \
   -DPI2KCCA_BUILD_BENCH=ON -DCMAKE_MAKE_PROGRAM="$(pwd)/$VENV/bin/ninja" ${cxx:+-DCMAKE_CXX_COMPILER=$cxx} >/dev/null
 "$VENV/bin/cmake" --build build/bench/cpp -j "$(nproc)" >/dev/null
+# Each bench executable rewritten in one sequential copy (its time stamp kept, so that the
+# build does not relink it): the linker writes its output piecemeal, and the page cache then
+# held the file so that the task-space bench, whose code is spread over KDL, libm and Eigen,
+# ran 27 % slower from it than from a copy of the same bytes (13.9 against 10.8 ms).
+for program in build/bench/cpp/bench/bench_* build/bench/cpp/bench/kcca_growth; do
+  [ -x "$program" ] && [ -f "$program" ] || continue
+  cp -p "$program" "$program.copy" && mv -f "$program.copy" "$program"
+done
 exec "$VENV/bin/python" bench/interleave.py "$@"
