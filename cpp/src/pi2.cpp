@@ -286,14 +286,14 @@ PI2KCCA_WIDE_VECTOR_TARGET [[gnu::flatten]] Eigen::Index wide_sum_steps(const do
                                                                         Eigen::Index rollouts,
                                                                         const double* projections,
                                                                         Eigen::Index stride, double* c) {
-  const Eigen::Index end = Dofs >= Wide::lanes ? steps : steps - 1;
+  const Eigen::Index end = Dofs >= Wide::lanes ? steps : std::max<Eigen::Index>(steps - 1, 0);
   sum_step_range<Wide, Dofs>(p, steps, rollouts, projections, stride, 0, end, c);
   return end;
 }
 #endif
 
 // c_{i,d} = Σ_k P_{i,k} g_iᵀε_{k,d} into c (steps × D, a step's D entries contiguous): a
-// step's projections are one contiguous column. With the DOF count a
+// step's projections are one contiguous column (the columns `stride` apart). With the DOF count a
 // compile-time constant (Dofs > 0) the sums stay in registers; through memory each
 // addition would wait on the store of the one before. Every sum is the same chain of
 // fused multiply-adds over k whichever register lane holds it, so the bits do not depend
@@ -308,7 +308,9 @@ void sum_over_rollouts(const Eigen::MatrixXd& probabilities, const Eigen::Ref<co
     const Eigen::Index stride = projections.outerStride();
     Eigen::Index done = 0;
 #ifdef PI2KCCA_HAS_WIDE_VECTORS
-    if (detail::wide_vectors()) done = wide_sum_steps<Dofs>(p, steps, rollouts, channels, stride, c);
+    // (At least 4 DOFs: fewer in an 8-lane register would store past the last step's sums.)
+    if constexpr (Dofs >= 4)
+      if (detail::wide_vectors()) done = wide_sum_steps<Dofs>(p, steps, rollouts, channels, stride, c);
 #endif
     sum_step_range<Narrow, Dofs>(p, steps, rollouts, channels, stride, done, steps, c);
   } else {

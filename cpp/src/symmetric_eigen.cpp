@@ -38,7 +38,10 @@ Eigen::Index aligned_start(Eigen::Index first) { return first & ~Eigen::Index(3)
 // Step k's Householder reflector H = I − β v vᵀ, which maps A(k+1:, k) onto α e₁
 // (sub[k] = α): v is kept in A(k+1:, k) and copied into `v` (zero from aligned_start(k + 1)
 // to row k). Returns β, 0 for a zero column (H = I, v = 0).
-double reflector(Eigen::MatrixXd& a, Eigen::Index k, Eigen::VectorXd& sub, double* __restrict v) {
+// (Inlined into each step as it was into the one reduction loop before the steps were taken
+// one at a time: out of line, GCC compiled its norm of 2 or 3 entries (a 3 × 3 or 4 × 4)
+// with another fusion of its multiply-adds, and changed those eigenvalues' last bits.)
+[[gnu::always_inline]] inline double reflector(Eigen::MatrixXd& a, Eigen::Index k, Eigen::VectorXd& sub, double* __restrict v) {
   const Eigen::Index n = a.cols(), m = n - k - 1;
   double* x = a.col(k).data() + k + 1;
   for (Eigen::Index i = aligned_start(k + 1); i <= k; ++i) v[i] = 0.0;
@@ -60,9 +63,9 @@ double reflector(Eigen::MatrixXd& a, Eigen::Index k, Eigen::VectorXd& sub, doubl
 // Four doubles in one vector register (GCC's and Clang's vector extension; the compiler
 // picks the instructions), loaded and stored unaligned.
 using Packet = double __attribute__((vector_size(32)));
-// Eight, for the reduction's AVX-512 copy (tridiagonalize_wide). (GCC warns that such a
-// vector passed by value from code without AVX-512 changes the ABI: the functions over it
-// are only ever inlined into that copy.)
+// Eight, for the reduction's AVX-512 copy (tridiagonalize_each_wide). (GCC warns, and notes,
+// that such a vector passed by value from code without AVX-512 changes the ABI: the
+// functions over it are only ever inlined into that copy.)
 using WidePacket = double __attribute__((vector_size(64)));
 #pragma GCC diagnostic ignored "-Wpsabi"
 template <typename V = Packet>
@@ -162,11 +165,11 @@ class Reduction {
   // Step k (the next); false once T is complete.
   bool step() {
     const Eigen::Index k = k_, n = n_, rows = rows_;
-    if (n < 3) return false;
+    if (n < 3 || done_) return false;
     if (k + 2 >= n) {
       diag_ = a_.diagonal();
       sub_[n - 2] = a_(n - 1, n - 2);
-      n_ = 0;  // done
+      done_ = true;
       return false;
     }
     std::swap(v_, next_);
@@ -204,6 +207,7 @@ class Reduction {
   Eigen::MatrixXd& a_;
   Eigen::VectorXd &diag_, &sub_, &beta_;
   Eigen::Index n_, rows_, k_ = 0;
+  bool done_ = false;
   double* v_;
   double* next_;
   double *w_, *s_, *p_;
@@ -667,11 +671,10 @@ Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) 
   thread_local std::vector<double> copies;
   Eigen::MatrixXd inverse_iterated;
   double* data = nullptr;
-  if (tridiagonal_vectors_.size() != 0) {
+  const bool rotated = tridiagonal_vectors_.size() != 0;
+  if (rotated) {
     if (copies.size() < static_cast<std::size_t>(rows * k)) copies.resize(static_cast<std::size_t>(rows * k));
     data = copies.data();
-    Eigen::Map<Eigen::MatrixXd> x(data, rows, k);
-    for (Eigen::Index j = 0; j < k; ++j) x.col(j) = tridiagonal_vectors_.col(which[j]);
   } else {
     std::vector<double> wanted(which.size());
     for (std::size_t j = 0; j < which.size(); ++j) wanted[j] = tridiagonal_values_[which[j]];
@@ -679,6 +682,8 @@ Eigen::MatrixXd SymmetricEigen::vectors(const std::vector<Eigen::Index>& which) 
     data = inverse_iterated.data();
   }
   Eigen::Map<Eigen::MatrixXd> x(data, rows, k);
+  if (rotated)
+    for (Eigen::Index j = 0; j < k; ++j) x.col(j) = tridiagonal_vectors_.col(which[j]);
   apply_reflectors(reduced_, beta_, x);
   return x.topRows(n_);
 }

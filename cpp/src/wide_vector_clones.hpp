@@ -19,21 +19,23 @@
 // both forms. Such a function may be local to its file and may throw.
 #if defined(PI2KCCA_WIDE_CLONES) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PI2KCCA_WIDE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "default"), flatten))
+// (Only where the build's own target fuses multiply-adds as the AVX-512 code does.)
+#ifdef __FMA__
 #define PI2KCCA_HAS_WIDE_VECTORS 1
 #define PI2KCCA_WIDE_VECTOR_TARGET __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx512cd")))
+#endif
 #else
 #define PI2KCCA_WIDE_VECTOR_CLONES
 #endif
 
 namespace pi2kcca::detail {
 
-/// True where the build has PI2KCCA_WIDE_VECTOR_TARGET code and the CPU runs it.
-inline bool wide_vectors() {
-#ifdef PI2KCCA_HAS_WIDE_VECTORS
-  return __builtin_cpu_supports("x86-64-v4");
-#else
-  return false;
-#endif
-}
+/// True where the build has PI2KCCA_WIDE_VECTOR_TARGET code, the CPU runs it and a test has
+/// not asked for the narrow paths (wide_vectors.cpp).
+bool wide_vectors();
+
+/// For tests: the narrow paths even where the CPU has AVX-512 (true), or the CPU's choice
+/// again (false), so that a test can compare the two bit for bit on one machine.
+void use_narrow_vectors(bool narrow);
 
 }  // namespace pi2kcca::detail

@@ -14,8 +14,9 @@ endforeach()
 # own KDL chain, so it sees the core's private headers and KDL.
 target_include_directories(test_robot_kinematics PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_link_libraries(test_robot_kinematics PRIVATE pi2kcca_orocos_kdl)
-# The path probabilities' exponential, the basis product and the noise's triangular product
-# are internals of the core (cpp/src).
+# The path probabilities' exponential, the basis product, the noise's triangular product and
+# the switch between vector widths are internals of the core (cpp/src).
 target_include_directories(test_exp_nonpositive PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_include_directories(test_basis_product PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_include_directories(test_triangular_product PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+target_include_directories(test_vector_width PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)

@@ -122,6 +122,20 @@ TEST(Pi2Updates, EverySumIsOneChainOfMultiplyAddsInOrder) {
   }
 }
 
+// A grid of no steps updates nothing: δθ = 0 for every DOF count (the 8-lane sums leave
+// out a last step, which there is not).
+TEST(Pi2Updates, AGridOfNoStepsGivesZeros) {
+  const PhaseGrid grid =
+      PhaseGrid::from_activations(1.0, 0.01, Eigen::VectorXd(0), Eigen::VectorXd(0), Eigen::MatrixXd(0, 10));
+  for (int dofs : {1, 4, 6, 7, 8, 9}) {
+    const Eigen::MatrixXd p(0, 10), projections(10 * dofs, 0);
+    const Eigen::MatrixXd deltas = pi2_parameter_updates(grid, p, projections, dofs);
+    ASSERT_EQ(deltas.rows(), 10);
+    ASSERT_EQ(deltas.cols(), dofs);
+    EXPECT_TRUE((deltas.array() == 0.0).all()) << dofs << " DOFs";
+  }
+}
+
 TEST(EigenvalueClamp, ShortcutAndEigendecompositionAgreeInAndOutOfBounds) {
   std::mt19937_64 rng(2);
   Eigen::MatrixXd q(6, 6);
