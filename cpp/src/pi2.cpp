@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -67,8 +66,9 @@ Eigen::MatrixXd cost_to_go(const Eigen::MatrixXd& per_step_costs) {
 
 namespace detail {
 
-// What row_scales found besides the scales.
-constexpr unsigned kRangeEdge = 1, kNotFinite = 2;
+// What row_scales found besides the scales: nothing, a row at the edges of the double
+// range, or a cost that is not finite.
+enum class RowScan { ordinary, range_edge, not_finite };
 
 // The passes of path_probabilities over the steps × rollouts costs s (column-major), each a
 // plain loop the compiler vectorises, element by element (an AVX-512 copy where the CPU has
@@ -77,19 +77,14 @@ constexpr unsigned kRangeEdge = 1, kNotFinite = 2;
 // function from the same file, and a throw through path_probabilities ended the program.
 //
 // Each row's minimum into lo and its −h/range into scale (0 where every rollout costs the
-// same: exp(0) everywhere). Returns kRangeEdge if a row's range or −h/range left the double
-// range, kNotFinite if a cost is ±inf or NaN (its exponent bits all ones, or-ed in the same
-// pass; lo and scale are then meaningless). (Every row divides, by 1 where the range is 0,
+// same: exp(0) everywhere). Returns range_edge if a row's range or −h/range left the double
+// range, not_finite if a cost is ±inf or NaN (non_finite_bits, or-ed in the same pass; lo
+// and scale are then meaningless). (Every row divides, by 1 where the range is 0,
 // so that the loop has no branch and vectorises.)
-PI2KCCA_WIDE_VECTOR_CLONES unsigned row_scales(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
+PI2KCCA_WIDE_VECTOR_CLONES RowScan row_scales(const double* __restrict s, Eigen::Index steps, Eigen::Index rollouts,
                                                double h, double* __restrict lo, double* __restrict scale) noexcept {
-  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
   std::uint64_t non_finite = 0;
-  const auto check = [&](double x) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    non_finite |= static_cast<std::uint64_t>((bits & exponent) == exponent);
-  };
+  const auto check = [&](double x) { non_finite |= static_cast<std::uint64_t>(non_finite_bits(x)); };
   for (Eigen::Index i = 0; i < steps; ++i) {
     lo[i] = scale[i] = s[i];  // scale holds the maximum first
     check(s[i]);
@@ -101,7 +96,7 @@ PI2KCCA_WIDE_VECTOR_CLONES unsigned row_scales(const double* __restrict s, Eigen
       scale[i] = x > scale[i] ? x : scale[i];
       check(x);
     }
-  if (non_finite != 0) return kNotFinite;
+  if (non_finite != 0) return RowScan::not_finite;
   constexpr double largest = std::numeric_limits<double>::max();
   int edge = 0;
   for (Eigen::Index i = 0; i < steps; ++i) {
@@ -110,7 +105,7 @@ PI2KCCA_WIDE_VECTOR_CLONES unsigned row_scales(const double* __restrict s, Eigen
     edge |= static_cast<int>(!(range <= largest)) | static_cast<int>(!(quotient >= -largest));
     scale[i] = range > 0.0 ? quotient : 0.0;
   }
-  return edge != 0 ? kRangeEdge : 0U;
+  return edge != 0 ? RowScan::range_edge : RowScan::ordinary;
 }
 
 // Eq. 5's exponents (S − min)·(−h/range) into p, raised to at least kLowestExponent as
@@ -140,12 +135,12 @@ Eigen::MatrixXd path_probabilities(const Eigen::MatrixXd& cost_to_go, double h) 
   // rows their exponentials, the row sums and the normalisation.
   const Eigen::Index steps = cost_to_go.rows(), rollouts = cost_to_go.cols();
   Eigen::ArrayXd lo(steps), scale(steps);
-  const unsigned found = detail::row_scales(cost_to_go.data(), steps, rollouts, h, lo.data(), scale.data());
-  if (found == detail::kNotFinite) throw InvalidArgument("costs contains NaN or inf");
+  const detail::RowScan found = detail::row_scales(cost_to_go.data(), steps, rollouts, h, lo.data(), scale.data());
+  if (found == detail::RowScan::not_finite) throw InvalidArgument("costs contains NaN or inf");
   Eigen::MatrixXd probabilities(steps, rollouts);
   double* p = probabilities.data();
   bool subnormal = detail::raised_exponents(cost_to_go.data(), steps, rollouts, lo.data(), scale.data(), p);
-  if (found == detail::kRangeEdge) {
+  if (found == detail::RowScan::range_edge) {
     exponents_at_range_edges(cost_to_go, h, lo.data(), p);
     subnormal = detail::raise_to_lowest(p, steps * rollouts);
   }

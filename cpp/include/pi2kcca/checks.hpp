@@ -3,6 +3,8 @@
 // that names the argument and says what is wrong.
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -20,6 +22,15 @@ inline std::string show(double value) {
 }
 
 namespace detail {
+/// Whether x is ±inf or NaN, from its exponent bits alone (all ones): integer operations
+/// that a loop of such tests, or-ed together, vectorises as written (a floating-point sum it
+/// may not reorder).
+inline bool non_finite_bits(double x) {
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL;
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return (bits & exponent) == exponent;
+}
 /// True if none of the n doubles from `values` is ±inf or NaN (all_finite.cpp).
 bool all_finite(const double* values, Eigen::Index n) noexcept;
 }  // namespace detail
