@@ -1,10 +1,10 @@
 #include "pi2kcca/coupled_exploration.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <string>
 #include <utility>
 
+#include "cholesky_factor.hpp"
 #include "pi2kcca/checks.hpp"
 
 namespace pi2kcca {
@@ -59,17 +59,18 @@ CoupledExploration::CoupledExploration(const Eigen::VectorXd& sigma, int n_basis
   set_factor(variances.asDiagonal());
 }
 
-void CoupledExploration::set_joint_covariance(const Eigen::MatrixXd& covariance) {
+void CoupledExploration::set_joint_covariance(Eigen::MatrixXd covariance) {
   require_shape(covariance, dofs_ * basis_, dofs_ * basis_, "joint covariance");
   require_finite(covariance, "joint covariance");
-  set_factor(covariance);
+  set_factor(std::move(covariance));
 }
 
-void CoupledExploration::set_factor(const Eigen::MatrixXd& covariance) {
-  Eigen::LLT<Eigen::MatrixXd> llt(covariance);
-  if (llt.info() != Eigen::Success) throw NumericalError("the joint exploration covariance is not positive definite");
-  covariance_ = covariance;
-  cholesky_ = llt.matrixL();
+void CoupledExploration::set_factor(Eigen::MatrixXd covariance) {
+  Eigen::MatrixXd factor;
+  if (!detail::lower_cholesky(covariance, factor))
+    throw NumericalError("the joint exploration covariance is not positive definite");
+  covariance_.swap(covariance);
+  cholesky_.swap(factor);
   marginals_.resize(dofs_);
   for (int d = 0; d < dofs_; ++d) marginals_[d] = covariance_.block(d * basis_, d * basis_, basis_, basis_);
 }

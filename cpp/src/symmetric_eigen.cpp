@@ -9,7 +9,12 @@
 #include <utility>
 #include <vector>
 
+#ifdef __AVX__
+#include <immintrin.h>
+#endif
+
 #include "fixed_dofs.hpp"
+#include "packets.hpp"
 #include "pi2kcca/errors.hpp"
 #include "tridiagonal_eigenvectors.hpp"
 #include "wide_vector_clones.hpp"
@@ -60,24 +65,10 @@ Eigen::Index aligned_start(Eigen::Index first) { return first & ~Eigen::Index(3)
   return b;
 }
 
-// Four doubles in one vector register (GCC's and Clang's vector extension; the compiler
-// picks the instructions), loaded and stored unaligned.
-using Packet = double __attribute__((vector_size(32)));
-// Eight, for the reduction's AVX-512 copy (tridiagonalize_each_wide). (GCC warns, and notes,
-// that such a vector passed by value from code without AVX-512 changes the ABI: the
-// functions over it are only ever inlined into that copy.)
-using WidePacket = double __attribute__((vector_size(64)));
-#pragma GCC diagnostic ignored "-Wpsabi"
-template <typename V = Packet>
-V load(const double* p) {
-  V x;
-  std::memcpy(&x, p, sizeof x);
-  return x;
-}
-template <typename V>
-void store(double* p, V x) {
-  std::memcpy(p, &x, sizeof x);
-}
+using detail::load;
+using detail::Packet;
+using detail::store;
+using detail::WidePacket;
 
 // Rows [i0, i0 + 4P) of columns [first, end): A ← A − v wᵀ − w vᵀ (this step's update), and
 // of the updated entries p = Σ_j A(:, j) s_j (s = β v of the next step), with those rows
@@ -286,7 +277,7 @@ void reflect(const double* v, double beta, double* const (&c)[C], Eigen::Index l
   }
 }
 
-// X ← Q X = H₀ H₁ … H_{n−3} X (the last reflector first), two columns at a time: each
+// X ← Q X = H₀ H₁ … H_{n−3} X (the last reflector first), four columns at a time: each
 // column gets −β (vᵀx) v from each reflector. X has the padded rows, zero.
 void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eigen::Map<Eigen::MatrixXd>& x) {
   const Eigen::Index n = a.cols(), rows = a.rows(), k_cols = x.cols();
@@ -299,9 +290,15 @@ void apply_reflectors(const Eigen::MatrixXd& a, const Eigen::VectorXd& beta, Eig
     for (Eigen::Index i = start; i <= k; ++i) vp[i] = 0.0;
     for (Eigen::Index i = k + 1; i < n; ++i) vp[i] = a(i, k);
     Eigen::Index j = 0;
-    for (; j + 1 < k_cols; j += 2) {
+    for (; j + 3 < k_cols; j += 4) {
+      double* const four[4] = {x.col(j).data() + start, x.col(j + 1).data() + start, x.col(j + 2).data() + start,
+                               x.col(j + 3).data() + start};
+      reflect<4>(vp + start, beta[k], four, length);
+    }
+    if (j + 1 < k_cols) {
       double* const pair[2] = {x.col(j).data() + start, x.col(j + 1).data() + start};
       reflect<2>(vp + start, beta[k], pair, length);
+      j += 2;
     }
     if (j < k_cols) {
       double* const one[1] = {x.col(j).data() + start};
@@ -385,9 +382,154 @@ Bulge start_bulge(const double* d, const double* e, Eigen::Index lo, double shif
   return true;
 }
 
+// M chains of a step without eigenvectors, the chains three rows apart (chain q at row
+// k − 3q), one rotation of each at once in the M lanes of a vector register: the same
+// operations as chase's, lane by lane, so the same bits as the chains' rotations one by one
+// in order (each touches rows k − 1 … k + 2 only, and reads none that the chains ahead of
+// it write in the same round), but one division and one square root for all M. One by
+// one, the divisions and square roots were the bound (about 14 cycles a rotation for two
+// chains, against 23 for a chain alone: docs/design.md §6).
+#ifdef __AVX__
+template <int M>
+struct Lanes;
+
+template <>
+struct Lanes<2> {
+  using V = __m128d;
+  // Each lane's entry loaded alone: a 16-byte load across an entry just stored waits for
+  // the store to retire (no store forwarding), on the chain.
+  static V gather(const double* p0, const double* p1) { return _mm_loadh_pd(_mm_load_sd(p0), p1); }
+  static V gather(double* const (&p)[2]) { return gather(p[0], p[1]); }
+  static void scatter(double* const (&p)[2], V v) {
+    _mm_storel_pd(p[0], v);
+    _mm_storeh_pd(p[1], v);
+  }
+  static V broadcast(double x) { return _mm_set1_pd(x); }
+  static V sqrt(V x) { return _mm_sqrt_pd(x); }
+  static V abs(V x) { return _mm_andnot_pd(_mm_set1_pd(-0.0), x); }
+  static V multiply_add(V a, V b, V c) {
+#ifdef FP_FAST_FMA
+    return _mm_fmadd_pd(a, b, c);
+#else
+    return a * b + c;
+#endif
+  }
+  // Every lane's z non-zero and |x| + |z| not so small that the squares underflow (chase
+  // scales those).
+  static bool ordinary(V x, V z) {
+    const V zero = _mm_setzero_pd();
+    const V fine = _mm_and_pd(_mm_cmpneq_pd(z, zero), _mm_cmpge_pd(abs(x) + abs(z), broadcast(1e-140)));
+    return _mm_movemask_pd(fine) == 3;
+  }
+};
+
+template <>
+struct Lanes<4> {
+  using V = __m256d;
+  static V gather(double* const (&p)[4]) {
+    return _mm256_set_m128d(Lanes<2>::gather(p[2], p[3]), Lanes<2>::gather(p[0], p[1]));
+  }
+  static void scatter(double* const (&p)[4], V v) {
+    const __m128d low = _mm256_castpd256_pd128(v), high = _mm256_extractf128_pd(v, 1);
+    _mm_storel_pd(p[0], low);
+    _mm_storeh_pd(p[1], low);
+    _mm_storel_pd(p[2], high);
+    _mm_storeh_pd(p[3], high);
+  }
+  static V broadcast(double x) { return _mm256_set1_pd(x); }
+  static V sqrt(V x) { return _mm256_sqrt_pd(x); }
+  static V abs(V x) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x); }
+  static V multiply_add(V a, V b, V c) {
+#ifdef FP_FAST_FMA
+    return _mm256_fmadd_pd(a, b, c);
+#else
+    return a * b + c;
+#endif
+  }
+  static bool ordinary(V x, V z) {
+    const V fine = _mm256_and_pd(_mm256_cmp_pd(z, _mm256_setzero_pd(), _CMP_NEQ_OQ),
+                                 _mm256_cmp_pd(abs(x) + abs(z), broadcast(1e-140), _CMP_GE_OQ));
+    return _mm256_movemask_pd(fine) == 15;
+  }
+};
+
+// Runs while every chain is inside the block with a rotation ahead of it (chain 0's
+// k + 1 < hi, the last chain past the block's first row) and nothing to scale; the rest of
+// the step is chase's. bulge[q] is chain q's.
+template <int M>
+[[gnu::always_inline]] inline void chase_lanes(double* __restrict d, double* __restrict e, Eigen::Index lo,
+                                               Eigen::Index hi, Bulge* bulge) {
+  using L = Lanes<M>;
+  using V = typename L::V;
+  alignas(32) double lanes[5][M];
+  for (int q = 0; q < M; ++q) {
+    lanes[0][q] = bulge[q].x;
+    lanes[1][q] = bulge[q].z;
+    lanes[2][q] = bulge[q].z2;
+    lanes[3][q] = bulge[q].dk;
+    lanes[4][q] = bulge[q].ek;
+  }
+  V x, z, z2, dk, ek;
+  std::memcpy(&x, lanes[0], sizeof x);
+  std::memcpy(&z, lanes[1], sizeof z);
+  std::memcpy(&z2, lanes[2], sizeof z2);
+  std::memcpy(&dk, lanes[3], sizeof dk);
+  std::memcpy(&ek, lanes[4], sizeof ek);
+  Eigen::Index k = bulge[0].k;
+  while (k + 1 < hi && k - 3 * (M - 1) > lo && L::ordinary(x, z)) {
+    double* next_d[M];
+    double* next_e[M];
+    double* at_d[M];
+    double* at_e[M];
+    double* above_e[M];
+    for (int q = 0; q < M; ++q) {
+      const Eigen::Index row = k - 3 * q;
+      next_d[q] = d + row + 1;
+      next_e[q] = e + row + 1;
+      at_d[q] = d + row;
+      at_e[q] = e + row;
+      above_e[q] = e + row - 1;
+    }
+    // (No chain writes these entries before it reads them in this round.)
+    const V dk1 = L::gather(next_d), ek1 = L::gather(next_e);
+    const V x2 = x * x, xz = x * z, r2 = x2 + z2;
+    const V inv_r2 = L::broadcast(1.0) / r2, r = L::sqrt(r2), inv_r = r * inv_r2;
+    const V t = L::broadcast(2.0) * xz * ek;
+    const V new_dk1 = inv_r2 * L::multiply_add(x2, dk1, L::multiply_add(z2, dk, -t));
+    const V new_ek = inv_r2 * L::multiply_add(x2 - z2, ek, -(xz * (dk - dk1)));
+    const V new_dk = inv_r2 * L::multiply_add(z2, dk1, L::multiply_add(x2, dk, t));
+    L::scatter(at_d, new_dk);
+    L::scatter(next_d, new_dk1);
+    L::scatter(at_e, new_ek);
+    L::scatter(above_e, r);
+    z = z * inv_r * ek1;
+    z2 = (z2 * inv_r2) * (ek1 * ek1);
+    ek = x * inv_r * ek1;
+    L::scatter(next_e, ek);
+    x = new_ek;
+    dk = new_dk1;
+    ++k;
+  }
+  std::memcpy(lanes[0], &x, sizeof x);
+  std::memcpy(lanes[1], &z, sizeof z);
+  std::memcpy(lanes[2], &z2, sizeof z2);
+  std::memcpy(lanes[3], &dk, sizeof dk);
+  std::memcpy(lanes[4], &ek, sizeof ek);
+  // (A chain that has ended before the others, or is not three rows behind the one ahead
+  // of it, is where it was: the loop above then ran no round.)
+  const Eigen::Index rounds = k - bulge[0].k;
+  for (int q = 0; q < M; ++q)
+    bulge[q] = {bulge[q].k + rounds, lanes[0][q], lanes[1][q], lanes[2][q], lanes[3][q], lanes[4][q]};
+}
+#endif
+
 // The Wilkinson shift of the unreduced block ending at hi (the eigenvalue of T's trailing
-// 2 × 2 nearer d[hi]) and that 2 × 2's other eigenvalue.
-std::pair<double, double> trailing_shifts(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Index hi) {
+// 2 × 2 nearer d[hi]) and that 2 × 2's other eigenvalue. `plain_root`: √(g² + off²) from
+// the squares where neither can over- or underflow, in place of the C library's hypot,
+// which took about 0.6 µs of a 60 × 60 clamp's QR iteration (for the matrices without
+// eigenvectors; the smaller ones keep hypot, and their bits).
+std::pair<double, double> trailing_shifts(const Eigen::VectorXd& d, const Eigen::VectorXd& e, Eigen::Index hi,
+                                          bool plain_root) {
   const double half_gap = 0.5 * (d[hi - 1] - d[hi]);
   const double off = e[hi - 1];
   double near = d[hi], far = d[hi - 1];
@@ -395,7 +537,9 @@ std::pair<double, double> trailing_shifts(const Eigen::VectorXd& d, const Eigen:
     near -= std::abs(off);
     far += std::abs(off);
   } else {
-    const double root = std::hypot(half_gap, off);
+    const double larger = std::max(std::abs(half_gap), std::abs(off));
+    const double root = plain_root && larger > 0x1p-500 && larger < 0x1p500 ? std::sqrt(half_gap * half_gap + off * off)
+                                                                          : std::hypot(half_gap, off);
     const double denominator = half_gap + (half_gap > 0.0 ? root : -root);
     // off² / denominator without underflowing off², subtracted and added fused (pinned, as
     // in the chain).
@@ -412,20 +556,75 @@ std::pair<double, double> trailing_shifts(const Eigen::VectorXd& d, const Eigen:
 // rotation to the next.
 struct QrStep {
   bool started = false;  // false: T was diagonal, there is no step
-  bool paired = false;   // a second chain with the trailing 2 × 2's other eigenvalue
-  int lead = 0;          // rotations of the first chain before the second starts (3)
+  // 1; 2, the second with the trailing 2 × 2's other eigenvalue; or 4, the third and fourth
+  // with the first two's shifts again (QrIteration).
+  int chains = 1;
+  int lead = 0;  // rotations of the first chain before the second starts (3), in a pair's rotate()
   Eigen::Index lo = 0, hi = 0, stride = 0;
-  double far = 0.0;      // the second chain's shift
+  double near = 0.0, far = 0.0;  // the shifts: near for chains 0 and 2 (0's bulge is started with the step), far for 1 and 3
   double* d = nullptr;
   double* e = nullptr;
   double* vectors = nullptr;
   Bulge first{}, second{};
 };
 
-// One rotation of each of the step's chains (of the first alone for its first three
-// rotations, after which the second starts); false once the step is done.
+// The M chains of a step as it runs: chain q's bulge and the rounds of rotations so far.
+template <int M>
+struct Chains {
+  Bulge bulge[M] = {};
+  int round = 0;
+};
+
+// One round of an M-chain step: chain q's bulge starts at round 3q (the chains ahead of it
+// have left the block's first rows by then), then every started chain rotates once, in
+// order. False once the step is done.
+template <int M>
+[[gnu::always_inline]] inline bool rotate_round(const QrStep& s, Chains<M>& c) {
+  bool busy = c.round < 3 * (M - 1);
+#pragma GCC unroll 4
+  for (int q = 0; q < M; ++q) {
+    if (q > 0 && c.round == 3 * q) c.bulge[q] = start_bulge(s.d, s.e, s.lo, q % 2 == 1 ? s.far : s.near);
+    if (c.round >= 3 * q) busy = chase(s.d, s.e, s.lo, s.hi, c.bulge[q], s.vectors, s.stride) || busy;
+  }
+  ++c.round;
+  return busy;
+}
+
+// An M-chain step from where c is to its end: and without eigenvectors, once every chain
+// is under way, their rotations side by side in vector lanes (chase_lanes) for as long as
+// all are inside the block.
+template <int M>
+[[gnu::always_inline]] inline void run_chains(const QrStep& s, Chains<M>& c) {
+#ifdef __AVX__
+  if (s.vectors == nullptr) {
+    while (c.round <= 3 * (M - 1)) rotate_round(s, c);
+    chase_lanes<M>(s.d, s.e, s.lo, s.hi, c.bulge);
+  }
+#endif
+  while (rotate_round(s, c)) {
+  }
+}
+
+// A four-chain step, all of it, out of line: of_each's rotate() takes it at once (the same
+// rotations in the same order; beside other matrices' steps only the 16 × 16 and smaller
+// ones, which take none, are interleaved rotation by rotation), and so the QrStep that the
+// small ones' loops carry stays as small as a pair's (a QrStep of four chains' bulges made
+// PI²-CMA's clamped update step 1–2 % slower).
+[[gnu::noinline]] void run_four_chains(const QrStep& s) {
+  Chains<4> c;
+  c.bulge[0] = s.first;
+  run_chains(s, c);
+}
+
+// One rotation of each of the step's chains (of a pair's first alone for its first three
+// rotations, after which the second starts; of four chains, the whole step); false once the
+// step is done.
 [[gnu::always_inline]] inline bool rotate(QrStep& s) {
-  if (!s.paired) return chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
+  if (s.chains == 1) return chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
+  if (s.chains == 4) {
+    run_four_chains(s);
+    return false;
+  }
   if (s.lead < 3) {
     chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
     if (++s.lead == 3) s.second = start_bulge(s.d, s.e, s.lo, s.far);
@@ -444,11 +643,21 @@ struct QrStep {
 // chains of dependent divisions are independent there (each rotation touches rows k − 1 …
 // k + 2 only, and the second step finds the rows it turns final), so they run side by
 // side, at about the time of one. Both eigenvalues of the 2 × 2 deflate the block's last
-// two rows together, as a Francis double step does. The steps themselves are run by the
-// caller (`rotate`), alone or beside other matrices' steps (of_each): every matrix gets
-// the same rotations in the same order either way.
+// two rows together, as a Francis double step does. Without eigenvectors (above
+// rotated_up_to) and on blocks of at least quad_rows rows, the pair of steps is taken twice
+// in one sweep, the four chains three rows apart, the second pair with the same two shifts
+// (so that the last two rows converge as after two double steps, without the sweep
+// between): the four chains' rotations run in the lanes of one vector register
+// (chase_lanes), where two chains alone waited on the divider. (With the 2 × 2 above the
+// trailing one's eigenvalues for the second pair instead, 164 steps on the bench's 60 × 60
+// clamp inputs against 150, and 4 % more time; docs/design.md §6.) The steps themselves are run by the caller (`rotate`), alone or beside other
+// matrices' steps (of_each): every matrix gets the same rotations in the same order
+// either way.
 class SymmetricEigen::QrIteration {
  public:
+  // Blocks from this many rows on take four-chain steps (without eigenvectors).
+  static constexpr Eigen::Index quad_rows = 12;
+
   explicit QrIteration(SymmetricEigen& eig)
       : d_(eig.tridiagonal_values_), n_(eig.n_), hi_(eig.n_ - 1), max_steps_(30L * eig.n_) {
     // T's off-diagonal with the 0 after it: taken over where T itself is not kept (up to
@@ -485,18 +694,20 @@ class SymmetricEigen::QrIteration {
     Eigen::Index lo = hi_ - 1;
     while (lo > 0 && sub_[lo - 1] != 0.0) --lo;
     changed_lo_ = lo;
-    const auto [near, far] = trailing_shifts(d_, sub_, hi_);
+    const auto [near, far] = trailing_shifts(d_, sub_, hi_, vectors_ == nullptr);
     step.started = true;
-    step.paired = hi_ - lo >= 3;
+    step.chains = hi_ - lo >= 3 ? 2 : 1;
+    if (vectors_ == nullptr && hi_ - lo + 1 >= quad_rows) step.chains = 4;
     step.lo = lo;
     step.hi = hi_;
     step.stride = stride_;
+    step.near = near;
     step.far = far;
     step.d = d_.data();
     step.e = sub_.data();
     step.vectors = vectors_;
     step.first = start_bulge(step.d, step.e, lo, near);
-    steps_ += step.paired ? 2 : 1;
+    steps_ += step.chains;
     return step;
   }
 
@@ -510,18 +721,17 @@ class SymmetricEigen::QrIteration {
 
 namespace {
 
-// A step alone, as its chains go: the first three rotations ahead, then both together.
+// A step alone, as its chains go.
 [[gnu::always_inline]] inline void run_step(QrStep s) {
-  if (!s.paired) {
+  if (s.chains == 1) {
     while (chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride)) {
     }
-    return;
-  }
-  for (int i = 0; i < 3; ++i) chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
-  s.second = start_bulge(s.d, s.e, s.lo, s.far);
-  for (bool busy = true; busy;) {
-    const bool ahead = chase(s.d, s.e, s.lo, s.hi, s.first, s.vectors, s.stride);
-    busy = chase(s.d, s.e, s.lo, s.hi, s.second, s.vectors, s.stride) || ahead;
+  } else if (s.chains == 2) {
+    Chains<2> c;
+    c.bulge[0] = s.first;
+    run_chains(s, c);
+  } else {
+    run_four_chains(s);
   }
 }
 

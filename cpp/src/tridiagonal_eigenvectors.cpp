@@ -9,6 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "fixed_dofs.hpp"
+#include "packets.hpp"
+#include "wide_vector_clones.hpp"
 #include "pi2kcca/errors.hpp"
 
 namespace pi2kcca {
@@ -25,19 +28,21 @@ struct ShiftedFactors {
   Eigen::Map<Eigen::MatrixXd> inverse_pivot, upper1, upper2, multiplier, swapped;
 };
 
-// The k × n factors and the iterates x (k × n) and z (n × k) in storage kept with the
-// thread for the next call (grown to the largest k·n seen): allocated per call, pi2-coupled's
-// 60 × 60 clamps freed about 70 kB at the top of the heap at every update, and glibc gave
-// it back to the system and faulted it in again at the next (docs/design.md §6).
+// The k × n factors, the iterates x (k × n) and z (n × k) and the row being eliminated (two
+// k-vectors) in storage kept with the thread for the next call (grown to the largest k·n
+// seen): allocated per call, pi2-coupled's 60 × 60 clamps freed about 70 kB at the top of
+// the heap at every update, and glibc gave it back to the system and faulted it in again at
+// the next (docs/design.md §6).
 struct Workspace {
   ShiftedFactors factors;
   Eigen::Map<Eigen::MatrixXd> x, z;
+  double* row;  // 2k entries
 };
 
 Workspace workspace(Eigen::Index k, Eigen::Index n) {
   thread_local std::vector<double> storage;
-  const std::size_t block = static_cast<std::size_t>(k * n);
-  if (storage.size() < 7 * block) storage.resize(7 * block);
+  const std::size_t block = static_cast<std::size_t>(k * n), size = 7 * block + 2 * static_cast<std::size_t>(k);
+  if (storage.size() < size) storage.resize(size);
   double* p = storage.data();
   const auto next = [&](Eigen::Index rows, Eigen::Index cols) {
     Eigen::Map<Eigen::MatrixXd> m(p, rows, cols);
@@ -46,37 +51,49 @@ Workspace workspace(Eigen::Index k, Eigen::Index n) {
   };
   ShiftedFactors f{next(k, n), next(k, n), next(k, n), next(k, n), next(k, n)};
   Eigen::Map<Eigen::MatrixXd> x = next(k, n), z = next(n, k);
-  return {f, x, z};
+  return {f, x, z, p};
 }
 
 // A pivot below `tiny` (an exactly singular T − μI when μ is an eigenvalue of a split T)
 // becomes ±tiny: a perturbation of T of the size of its rounding.
 double guarded(double pivot, double tiny) { return std::abs(pivot) < tiny ? std::copysign(tiny, pivot) : pivot; }
 
-// Into f, k × n arrays (column n − 1 of all but inverse_pivot is never read).
-void factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const Eigen::VectorXd& shifts, double tiny,
-            ShiftedFactors& f) {
-  const Eigen::Index n = d.size(), k = shifts.size();
-  // The row being eliminated: its diagonal entry a and the one right of it, c.
-  Eigen::VectorXd a = d[0] - shifts.array(), c = Eigen::VectorXd::Constant(k, n > 1 ? e[0] : 0.0);
-  double* __restrict ap = a.data();
-  double* __restrict cp = c.data();
-  const double* __restrict mu = shifts.data();
+}  // namespace
+
+namespace detail {
+
+// The elimination and the solve below are element by element across the shifts, each
+// multiply-add explicit, so that they are compiled for AVX-512 too (wide_vector_clones.hpp;
+// hence external linkage): the same bits in 8 lanes as in 4.
+
+// Into the k × n arrays of ShiftedFactors (column n − 1 of all but inverse_pivot is never
+// read); a and c (k entries each) are the row being eliminated: its diagonal entry and the
+// one right of it.
+PI2KCCA_WIDE_VECTOR_CLONES void factor_shifted(const double* __restrict d, const double* __restrict e, Eigen::Index n,
+                                               const double* __restrict mu, Eigen::Index k, double tiny,
+                                               double* __restrict a, double* __restrict c,
+                                               double* __restrict inverse_pivot, double* __restrict upper1,
+                                               double* __restrict upper2, double* __restrict multiplier,
+                                               double* __restrict swapped) noexcept {
+  for (Eigen::Index j = 0; j < k; ++j) {
+    a[j] = d[0] - mu[j];
+    c[j] = n > 1 ? e[0] : 0.0;
+  }
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
     const double below = e[i], next_diagonal = d[i + 1], next_off = i + 2 < n ? e[i + 1] : 0.0;
-    double* __restrict inverse = f.inverse_pivot.col(i).data();
-    double* __restrict u1 = f.upper1.col(i).data();
-    double* __restrict u2 = f.upper2.col(i).data();
-    double* __restrict m = f.multiplier.col(i).data();
-    double* __restrict s = f.swapped.col(i).data();
+    double* __restrict inverse = inverse_pivot + i * k;
+    double* __restrict u1 = upper1 + i * k;
+    double* __restrict u2 = upper2 + i * k;
+    double* __restrict m = multiplier + i * k;
+    double* __restrict s = swapped + i * k;
     for (Eigen::Index j = 0; j < k; ++j) {
-      const double aj = ap[j], cj = cp[j], dj = next_diagonal - mu[j];
+      const double aj = a[j], cj = c[j], dj = next_diagonal - mu[j];
       const bool swap = std::abs(aj) < std::abs(below);
       const double inv = 1.0 / guarded(swap ? below : aj, tiny);
       const double mj = (swap ? aj : below) * inv;
       const double first = swap ? dj : cj, second = swap ? next_off : 0.0;
-      ap[j] = (swap ? cj : dj) - mj * first;
-      cp[j] = (swap ? 0.0 : next_off) - mj * second;
+      a[j] = multiply_add(-mj, first, swap ? cj : dj);
+      c[j] = multiply_add(-mj, second, swap ? 0.0 : next_off);
       inverse[j] = inv;
       u1[j] = first;
       u2[j] = second;
@@ -84,35 +101,55 @@ void factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const Eigen::Vec
       s[j] = swap ? 1.0 : 0.0;
     }
   }
-  double* __restrict last = f.inverse_pivot.col(n - 1).data();
-  for (Eigen::Index j = 0; j < k; ++j) last[j] = 1.0 / guarded(ap[j], tiny);
+  double* __restrict last = inverse_pivot + (n - 1) * k;
+  for (Eigen::Index j = 0; j < k; ++j) last[j] = 1.0 / guarded(a[j], tiny);
 }
 
 // x ← (T − μ_j I)⁻¹ x for each shift j (row j of the k × n x): P, L, then U.
-void solve(const ShiftedFactors& f, Eigen::Map<Eigen::MatrixXd>& x) {
-  const Eigen::Index k = x.rows(), n = x.cols();
+PI2KCCA_WIDE_VECTOR_CLONES void solve_shifted(const double* __restrict inverse_pivot, const double* __restrict upper1,
+                                              const double* __restrict upper2, const double* __restrict multiplier,
+                                              const double* __restrict swapped, Eigen::Index k, Eigen::Index n,
+                                              double* __restrict x) noexcept {
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
-    double* __restrict xi = x.col(i).data();
-    double* __restrict xn = x.col(i + 1).data();
-    const double* __restrict m = f.multiplier.col(i).data();
-    const double* __restrict s = f.swapped.col(i).data();
+    double* __restrict xi = x + i * k;
+    double* __restrict xn = xi + k;
+    const double* __restrict m = multiplier + i * k;
+    const double* __restrict s = swapped + i * k;
     for (Eigen::Index j = 0; j < k; ++j) {
       const bool swap = s[j] != 0.0;
       const double u = xi[j], v = xn[j], y = swap ? v : u;
       xi[j] = y;
-      xn[j] = (swap ? u : v) - m[j] * y;
+      xn[j] = multiply_add(-m[j], y, swap ? u : v);
     }
   }
-  x.col(n - 1).array() *= f.inverse_pivot.col(n - 1).array();
+  const double* __restrict last = inverse_pivot + (n - 1) * k;
+  for (Eigen::Index j = 0; j < k; ++j) x[(n - 1) * k + j] *= last[j];
   for (Eigen::Index i = n - 2; i >= 0; --i) {
-    double* __restrict xi = x.col(i).data();
-    const double* __restrict x1 = x.col(i + 1).data();
-    const double* __restrict x2 = i + 2 < n ? x.col(i + 2).data() : x1;  // upper2 is 0 there
-    const double* __restrict inverse = f.inverse_pivot.col(i).data();
-    const double* __restrict u1 = f.upper1.col(i).data();
-    const double* __restrict u2 = f.upper2.col(i).data();
-    for (Eigen::Index j = 0; j < k; ++j) xi[j] = (xi[j] - u1[j] * x1[j] - u2[j] * x2[j]) * inverse[j];
+    double* __restrict xi = x + i * k;
+    const double* __restrict x1 = xi + k;
+    const double* __restrict x2 = i + 2 < n ? xi + 2 * k : x1;  // upper2 is 0 there
+    const double* __restrict inverse = inverse_pivot + i * k;
+    const double* __restrict u1 = upper1 + i * k;
+    const double* __restrict u2 = upper2 + i * k;
+    for (Eigen::Index j = 0; j < k; ++j)
+      xi[j] = multiply_add(-u2[j], x2[j], multiply_add(-u1[j], x1[j], xi[j])) * inverse[j];
   }
+}
+
+}  // namespace detail
+
+namespace {
+
+void factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const Eigen::VectorXd& shifts, double tiny,
+            double* row, ShiftedFactors& f) {
+  const Eigen::Index k = shifts.size();
+  detail::factor_shifted(d.data(), e.data(), d.size(), shifts.data(), k, tiny, row, row + k, f.inverse_pivot.data(),
+                         f.upper1.data(), f.upper2.data(), f.multiplier.data(), f.swapped.data());
+}
+
+void solve(const ShiftedFactors& f, Eigen::Map<Eigen::MatrixXd>& x) {
+  detail::solve_shifted(f.inverse_pivot.data(), f.upper1.data(), f.upper2.data(), f.multiplier.data(),
+                        f.swapped.data(), x.rows(), x.cols(), x.data());
 }
 
 // Fixed pseudo-random starts in [−1, 1) (splitmix64) for the k × n iterates x, entry i of
@@ -140,18 +177,53 @@ void fill_starts(Eigen::Map<Eigen::MatrixXd>& x) {
     }
 }
 
-// Each column of z (unit vectors) made orthogonal to the columns before it in its group
-// and normalised: modified Gram–Schmidt, repeated once where it cancelled more than 1 % of
-// the column (vectors of one eigenspace, which start as independent random vectors of it;
-// the columns of well-separated eigenvalues lose only about ε‖T‖/gap and pass once).
+// aᵀb over m entries, in two vector accumulators.
+double dot(const double* a, const double* b, Eigen::Index m) {
+  detail::Packet s0{}, s1{};
+  Eigen::Index i = 0;
+  for (; i + 8 <= m; i += 8) {
+    s0 += detail::load(a + i) * detail::load(b + i);
+    s1 += detail::load(a + i + 4) * detail::load(b + i + 4);
+  }
+  if (i + 4 <= m) {
+    s0 += detail::load(a + i) * detail::load(b + i);
+    i += 4;
+  }
+  const detail::Packet s = s0 + s1;
+  double sum = (s[0] + s[1]) + (s[2] + s[3]);
+  for (; i < m; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+// a ← a/‖a‖ over m entries; returns ‖a‖.
+double normalize(double* a, Eigen::Index m) {
+  const double norm = std::sqrt(dot(a, a, m));
+  for (Eigen::Index r = 0; r < m; ++r) a[r] /= norm;
+  return norm;
+}
+
+// a ← a − (bᵀa) b over m entries.
+void subtract_projection(double* __restrict a, const double* __restrict b, Eigen::Index m) {
+  const double c = dot(b, a, m);
+  for (Eigen::Index r = 0; r < m; ++r) a[r] -= c * b[r];
+}
+
+// The columns first … end − 1 of z (unit vectors) made orthonormal, each orthogonal to the
+// ones before it: modified Gram–Schmidt, a column taken through once more where it cancelled
+// more than 1 % (vectors of one eigenspace, which start as independent random vectors of
+// it; the columns of well-separated eigenvalues lose only about ε‖T‖/gap and pass once).
+// Each column, once final, is taken out of all the later ones (the same operations in the
+// same order as column by column, but the later columns' projections independent of each
+// other, so that they overlap instead of each waiting on the one before).
 void orthonormalize(Eigen::Map<Eigen::MatrixXd>& z, Eigen::Index first, Eigen::Index end) {
-  for (Eigen::Index j = first + 1; j < end; ++j) {
-    for (int pass = 0; pass < 2; ++pass) {
-      for (Eigen::Index i = first; i < j; ++i) z.col(j) -= z.col(i).dot(z.col(j)) * z.col(i);
-      const double norm = z.col(j).norm();
-      z.col(j) /= norm;
-      if (norm > 0.99) break;
+  const Eigen::Index m = z.rows();
+  for (Eigen::Index i = first; i < end; ++i) {
+    double* zi = z.col(i).data();
+    if (i > first && normalize(zi, m) <= 0.99) {
+      for (Eigen::Index p = first; p < i; ++p) subtract_projection(zi, z.col(p).data(), m);
+      normalize(zi, m);
     }
+    for (Eigen::Index j = i + 1; j < end; ++j) subtract_projection(z.col(j).data(), zi, m);
   }
 }
 
@@ -176,7 +248,7 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
   constexpr double eps = std::numeric_limits<double>::epsilon();
   Workspace w = workspace(k, n);
   const ShiftedFactors& f = w.factors;
-  factor(diagonal, off_diagonal, shifts, eps * norm, w.factors);
+  factor(diagonal, off_diagonal, shifts, eps * norm, w.row, w.factors);
 
   // Eigenvectors of eigenvalues closer than 10⁻³‖T‖ lose orthogonality of about ε‖T‖/gap
   // to each other: within such runs of neighbours they are orthogonalised after every
@@ -197,26 +269,29 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
   // to the accuracy of μ (as dstein).
   const double needed = std::sqrt(static_cast<double>(n)) / (64.0 * static_cast<double>(n) * eps * norm);
   constexpr int max_solves = 8;
+  Eigen::VectorXd growth(k);
   int after_convergence = 0;
   for (int solves = 0; after_convergence < 2; ++solves) {
     if (solves == max_solves)
       throw NumericalError("inverse iteration for " + std::to_string(k) + " eigenvectors of a " +
                            std::to_string(n) + " x " + std::to_string(n) + " tridiagonal did not converge");
     solve(f, x);
-    const Eigen::VectorXd growth = x.cwiseAbs().rowwise().maxCoeff();
+    // Each iterate's ∞-norm, column by column of x (a row at a time, Eigen's row-wise
+    // maximum walks each row across the columns).
+    growth = x.col(0).cwiseAbs();
+    for (Eigen::Index i = 1; i < n; ++i) growth = growth.cwiseMax(x.col(i).cwiseAbs());
     if (!growth.allFinite())
       throw NumericalError("inverse iteration overflowed (" + std::to_string(n) + " x " + std::to_string(n) + ")");
     if (after_convergence > 0 || growth.minCoeff() >= needed) ++after_convergence;
     x = growth.cwiseInverse().asDiagonal() * x;
-    if (!groups.empty()) {
-      z = x.transpose();
-      z.colwise().normalize();
-      for (const auto& [first, end] : groups) orthonormalize(z, first, end);
-      x = z.transpose();
-    }
+    // The iterates as unit columns of z, the groups' orthonormalised; back into x for
+    // another solve (after the last, z holds the eigenvectors).
+    if (groups.empty() && after_convergence < 2) continue;
+    z = x.transpose();
+    for (Eigen::Index j = 0; j < k; ++j) normalize(z.col(j).data(), n);
+    for (const auto& [first, end] : groups) orthonormalize(z, first, end);
+    if (after_convergence < 2) x = z.transpose();
   }
-  z = x.transpose();
-  z.colwise().normalize();
   for (Eigen::Index j = 0; j < k; ++j) out.col(order[j]).head(n) = z.col(j);
   return out;
 }

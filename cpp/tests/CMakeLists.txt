@@ -20,3 +20,5 @@ target_include_directories(test_exp_nonpositive PRIVATE ${PROJECT_SOURCE_DIR}/cp
 target_include_directories(test_basis_product PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_include_directories(test_triangular_product PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_include_directories(test_vector_width PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+# So is the coupled exploration's Cholesky factor.
+target_include_directories(test_cholesky_factor PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)

@@ -57,7 +57,7 @@ class CoupledExploration : public Exploration {
   /// The whole (D·K)² covariance.
   const Eigen::MatrixXd& joint_covariance() const { return covariance_; }
   /// Replaces Σ; it must be symmetric positive definite (NumericalError otherwise).
-  void set_joint_covariance(const Eigen::MatrixXd& covariance);
+  void set_joint_covariance(Eigen::MatrixXd covariance);
   void scale(double factor) override;
 
   /// ε_r = L z_r with Σ = LLᵀ, where z takes the standard normals in the order
@@ -66,7 +66,7 @@ class CoupledExploration : public Exploration {
   void sample(std::mt19937_64& rng, int rollouts, Eigen::MatrixXd& eps) const override;
 
  private:
-  void set_factor(const Eigen::MatrixXd& covariance);
+  void set_factor(Eigen::MatrixXd covariance);
 
   int dofs_, basis_;
   Eigen::MatrixXd covariance_, cholesky_;  // Σ = LLᵀ, L lower
