@@ -6,6 +6,7 @@
 
 #include "cholesky_factor.hpp"
 #include "pi2kcca/checks.hpp"
+#include "triangular_product.hpp"
 
 namespace pi2kcca {
 
@@ -90,7 +91,7 @@ void CoupledExploration::sample(std::mt19937_64& rng, int rollouts, Eigen::Matri
     for (int r = 0; r < rollouts; ++r) eps.col(r * dofs_ + d) = block.col(r);
   }
   Eigen::Map<Eigen::MatrixXd> stacked(eps.data(), static_cast<Eigen::Index>(dofs_) * basis_, rollouts);
-  stacked = cholesky_.triangularView<Eigen::Lower>() * stacked;
+  detail::lower_triangular_product(cholesky_, stacked);
 }
 
 }  // namespace pi2kcca

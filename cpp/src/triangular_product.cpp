@@ -51,11 +51,70 @@ T row_sum(const double* l, Eigen::Index k, Eigen::Index i, const T* t, bool in_o
   return add(sum, zero);
 }
 
+// Above 12 rows (pi2-coupled's 60 × 60 factor): up to 8 columns of z at a time, their rows
+// in packets of 4 from the bottom up, in place (a packet's sums read z's rows at and above
+// it only, which the packets after it do not change), each sum a chain of multiply-adds in
+// k order in a register; in a packet's own 4 × 4 block of L the entries above the
+// diagonal are left out. Eigen's product took 1.6 µs for 10 rollouts (its packing and
+// blocking); this about half.
+template <int C>
+void large_product_columns(const double* l, Eigen::Index k, double* z, Eigen::Index stride) {
+  using Lanes = long long __attribute__((vector_size(32)));
+  const Lanes lane{0, 1, 2, 3};
+  Eigen::Index i0 = k - 4;
+  for (; i0 >= 0; i0 -= 4) {
+    Packet sum[C];
+    for (int c = 0; c < C; ++c) sum[c] = Packet{};
+    for (Eigen::Index kk = 0; kk < i0; ++kk) {
+      const Packet column = Eigen::internal::ploadu<Packet>(l + kk * k + i0);
+      for (int c = 0; c < C; ++c) sum[c] += column * z[kk + c * stride];
+    }
+    for (int j = 0; j < 4; ++j) {
+      const Eigen::Index kk = i0 + j;
+      const Packet loaded = Eigen::internal::ploadu<Packet>(l + kk * k + i0);
+      const Packet column = lane >= Lanes{j, j, j, j} ? loaded : Packet{};
+      for (int c = 0; c < C; ++c) sum[c] += column * z[kk + c * stride];
+    }
+    for (int c = 0; c < C; ++c) Eigen::internal::pstoreu(z + i0 + c * stride, sum[c]);
+  }
+  for (Eigen::Index i = i0 + 3; i >= 0; --i)  // the k mod 4 rows left at the top
+    for (int c = 0; c < C; ++c) {
+      double sum = 0.0;
+      for (Eigen::Index kk = 0; kk <= i; ++kk) sum += l[kk * k + i] * z[kk + c * stride];
+      z[i + c * stride] = sum;
+    }
+}
+
+void large_lower_product(const Eigen::MatrixXd& lower, Eigen::Ref<Eigen::MatrixXd> z) {
+  const Eigen::Index k = lower.rows(), cols = z.cols(), stride = z.outerStride();
+  for (Eigen::Index c0 = 0; c0 < cols; c0 += 8) {
+    double* block = z.data() + c0 * stride;
+    switch (std::min<Eigen::Index>(8, cols - c0)) {
+      case 8: large_product_columns<8>(lower.data(), k, block, stride); break;
+      case 7: large_product_columns<7>(lower.data(), k, block, stride); break;
+      case 6: large_product_columns<6>(lower.data(), k, block, stride); break;
+      case 5: large_product_columns<5>(lower.data(), k, block, stride); break;
+      case 4: large_product_columns<4>(lower.data(), k, block, stride); break;
+      case 3: large_product_columns<3>(lower.data(), k, block, stride); break;
+      case 2: large_product_columns<2>(lower.data(), k, block, stride); break;
+      default: large_product_columns<1>(lower.data(), k, block, stride); break;
+    }
+  }
+}
+
 }  // namespace
 
 void lower_triangular_product(const Eigen::MatrixXd& lower, Eigen::Ref<Eigen::MatrixXd> z) {
   const Eigen::Index k = lower.rows(), cols = z.cols();
-  if (!same_sums_as_eigen(k, cols) || lower.cols() != k || z.rows() != k) {
+  if (lower.cols() != k || z.rows() != k) {
+    z = lower.triangularView<Eigen::Lower>() * z;  // (Eigen's own checks)
+    return;
+  }
+  if (k > 12 && kLanes == 4) {
+    large_lower_product(lower, z);
+    return;
+  }
+  if (!same_sums_as_eigen(k, cols)) {
     z = lower.triangularView<Eigen::Lower>() * z;
     return;
   }

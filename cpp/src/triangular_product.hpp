@@ -12,9 +12,10 @@
 // block alternates even and odd k between two accumulators over the first multiple of 8
 // k's and adds them before going on, and a last single row keeps four accumulators by
 // k mod 4 over the first multiple of 4 k's, summed pairwise ((0 + 1) + (2 + 3)); the
-// result is the chain + 0. Zero terms of the upper triangle change no sum. Elsewhere
-// (a larger K, other kernels or blocking) this calls Eigen's product, so callers get
-// Eigen's bits either way.
+// result is the chain + 0. Zero terms of the upper triangle change no sum. Above K = 12
+// (pi2-coupled's one 60 × 60 factor) the sums are its own, each a chain of fused
+// multiply-adds in k order (not Eigen's blocked order; within rounding of it); elsewhere
+// (other kernels or blocking) this calls Eigen's product.
 #include <Eigen/Core>
 
 namespace pi2kcca::detail {

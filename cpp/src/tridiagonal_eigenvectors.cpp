@@ -105,11 +105,12 @@ PI2KCCA_WIDE_VECTOR_CLONES void factor_shifted(const double* __restrict d, const
   for (Eigen::Index j = 0; j < k; ++j) last[j] = 1.0 / guarded(a[j], tiny);
 }
 
-// x ← (T − μ_j I)⁻¹ x for each shift j (row j of the k × n x): P, L, then U.
+// x ← (T − μ_j I)⁻¹ x for each shift j (row j of the k × n x): P, L, then U; `growth`
+// (k entries) gets each new iterate's ∞-norm, NaN where it has one.
 PI2KCCA_WIDE_VECTOR_CLONES void solve_shifted(const double* __restrict inverse_pivot, const double* __restrict upper1,
                                               const double* __restrict upper2, const double* __restrict multiplier,
                                               const double* __restrict swapped, Eigen::Index k, Eigen::Index n,
-                                              double* __restrict x) noexcept {
+                                              double* __restrict x, double* __restrict growth) noexcept {
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
     double* __restrict xi = x + i * k;
     double* __restrict xn = xi + k;
@@ -123,7 +124,14 @@ PI2KCCA_WIDE_VECTOR_CLONES void solve_shifted(const double* __restrict inverse_p
     }
   }
   const double* __restrict last = inverse_pivot + (n - 1) * k;
-  for (Eigen::Index j = 0; j < k; ++j) x[(n - 1) * k + j] *= last[j];
+  for (Eigen::Index j = 0; j < k; ++j) {
+    x[(n - 1) * k + j] *= last[j];
+    growth[j] = std::abs(x[(n - 1) * k + j]);
+  }
+  const auto larger = [](double g, double x) {
+    const double a = std::abs(x);
+    return a > g || a != a ? a : g;  // (a NaN stays)
+  };
   for (Eigen::Index i = n - 2; i >= 0; --i) {
     double* __restrict xi = x + i * k;
     const double* __restrict x1 = xi + k;
@@ -131,8 +139,10 @@ PI2KCCA_WIDE_VECTOR_CLONES void solve_shifted(const double* __restrict inverse_p
     const double* __restrict inverse = inverse_pivot + i * k;
     const double* __restrict u1 = upper1 + i * k;
     const double* __restrict u2 = upper2 + i * k;
-    for (Eigen::Index j = 0; j < k; ++j)
+    for (Eigen::Index j = 0; j < k; ++j) {
       xi[j] = multiply_add(-u2[j], x2[j], multiply_add(-u1[j], x1[j], xi[j])) * inverse[j];
+      growth[j] = larger(growth[j], xi[j]);
+    }
   }
 }
 
@@ -147,15 +157,16 @@ void factor(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const Eigen::Vec
                          f.upper1.data(), f.upper2.data(), f.multiplier.data(), f.swapped.data());
 }
 
-void solve(const ShiftedFactors& f, Eigen::Map<Eigen::MatrixXd>& x) {
+void solve(const ShiftedFactors& f, Eigen::Map<Eigen::MatrixXd>& x, Eigen::VectorXd& growth) {
   detail::solve_shifted(f.inverse_pivot.data(), f.upper1.data(), f.upper2.data(), f.multiplier.data(),
-                        f.swapped.data(), x.rows(), x.cols(), x.data());
+                        f.swapped.data(), x.rows(), x.cols(), x.data(), growth.data());
 }
 
 // Fixed pseudo-random starts in [−1, 1) (splitmix64) for the k × n iterates x, entry i of
-// shift j at j·n + i of a table computed once: different for every shift, so that equal
-// eigenvalues of a split T get independent vectors of their eigenspace. The table's length
-// is prime, so two shifts' starts coincide only for shifts 4099 apart.
+// shift j at i·k + j of a table computed once (x's own order, so that filling it is one
+// pass): different for every shift, so that equal eigenvalues of a split T get independent
+// vectors of their eigenspace. The table's length is prime, so two shifts' starts coincide
+// only for shifts 4099 apart.
 void fill_starts(Eigen::Map<Eigen::MatrixXd>& x) {
   static const std::vector<double> table = [] {
     std::vector<double> t(4099);
@@ -168,13 +179,12 @@ void fill_starts(Eigen::Map<Eigen::MatrixXd>& x) {
     }
     return t;
   }();
-  const std::size_t length = table.size();
-  std::size_t index = 0;
-  for (Eigen::Index j = 0; j < x.rows(); ++j)
-    for (Eigen::Index i = 0; i < x.cols(); ++i) {
-      x(j, i) = table[index];
-      if (++index == length) index = 0;
-    }
+  const std::size_t size = static_cast<std::size_t>(x.size());
+  for (std::size_t done = 0; done < size;) {
+    const std::size_t part = std::min(size - done, table.size());
+    std::copy(table.begin(), table.begin() + static_cast<std::ptrdiff_t>(part), x.data() + done);
+    done += part;
+  }
 }
 
 // aᵀb over m entries, in two vector accumulators.
@@ -275,18 +285,17 @@ Eigen::MatrixXd tridiagonal_eigenvectors(const Eigen::VectorXd& diagonal, const 
     if (solves == max_solves)
       throw NumericalError("inverse iteration for " + std::to_string(k) + " eigenvectors of a " +
                            std::to_string(n) + " x " + std::to_string(n) + " tridiagonal did not converge");
-    solve(f, x);
-    // Each iterate's ∞-norm, column by column of x (a row at a time, Eigen's row-wise
-    // maximum walks each row across the columns).
-    growth = x.col(0).cwiseAbs();
-    for (Eigen::Index i = 1; i < n; ++i) growth = growth.cwiseMax(x.col(i).cwiseAbs());
+    solve(f, x, growth);
     if (!growth.allFinite())
       throw NumericalError("inverse iteration overflowed (" + std::to_string(n) + " x " + std::to_string(n) + ")");
     if (after_convergence > 0 || growth.minCoeff() >= needed) ++after_convergence;
-    x = growth.cwiseInverse().asDiagonal() * x;
     // The iterates as unit columns of z, the groups' orthonormalised; back into x for
-    // another solve (after the last, z holds the eigenvectors).
-    if (groups.empty() && after_convergence < 2) continue;
+    // another solve (after the last, z holds the eigenvectors). Without groups, the next
+    // solve's start is the iterate scaled to ∞-norm 1 instead.
+    if (groups.empty() && after_convergence < 2) {
+      x = growth.cwiseInverse().asDiagonal() * x;
+      continue;
+    }
     z = x.transpose();
     for (Eigen::Index j = 0; j < k; ++j) normalize(z.col(j).data(), n);
     for (const auto& [first, end] : groups) orthonormalize(z, first, end);

@@ -1,6 +1,6 @@
 // The noise's triangular product L z (triangular_product.hpp) gives Eigen's
-// L.triangularView<Lower>() * z bit for bit on every shape: the ones it sums itself
-// (K ≤ 12) and the larger ones it hands to Eigen.
+// L.triangularView<Lower>() * z bit for bit up to K = 12 (PI²-CMA's per-DOF noise), and
+// above it (pi2-coupled's joint factor) its own sums, within rounding of Eigen's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,7 +26,7 @@ Eigen::MatrixXd draws(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng
 
 TEST(TriangularProduct, IsEigensProductBitForBit) {
   std::mt19937_64 rng(17);
-  for (Eigen::Index k = 1; k <= 16; ++k)
+  for (Eigen::Index k = 1; k <= 12; ++k)
     for (Eigen::Index cols = 1; cols <= 41; ++cols)
       for (int trial = 0; trial < 4; ++trial) {
         // The upper triangle holds numbers too: only the lower one may be read.
@@ -48,6 +48,34 @@ TEST(TriangularProduct, WorksOnABlockInPlace) {
   Eigen::MatrixXd expected = before;
   expected.block(1, 5, 10, 10) = lower.triangularView<Eigen::Lower>() * before.block(1, 5, 10, 10);
   EXPECT_EQ(differing_bits(batch, expected), 0);
+}
+
+// Above 12 rows: every size to 70 (the packets of 4 rows from the bottom, the rows left at
+// the top, up to 8 columns at a time and the rest), against Eigen's product to rounding,
+// the upper triangle not read, in place on a block of a larger matrix (the rest of it left
+// as it was). A lower triangle of ones times the unit columns gives their suffix sums'
+// pattern exactly, so a term taken from the wrong row or left out shows.
+TEST(TriangularProduct, AboveTwelveRowsIsTheProductToRounding) {
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> normal;
+  for (Eigen::Index k = 13; k <= 70; ++k)
+    for (Eigen::Index cols : {1, 7, 8, 10, 17}) {
+      Eigen::MatrixXd lower(k, k), batch(k + 3, cols + 2);
+      for (Eigen::Index i = 0; i < lower.size(); ++i) lower.data()[i] = normal(rng);
+      for (Eigen::Index i = 0; i < batch.size(); ++i) batch.data()[i] = normal(rng);
+      const Eigen::MatrixXd before = batch;
+      lower_triangular_product(lower, batch.block(1, 1, k, cols));
+      const Eigen::MatrixXd expected = lower.triangularView<Eigen::Lower>() * before.block(1, 1, k, cols);
+      const double scale = expected.cwiseAbs().maxCoeff();
+      EXPECT_LT((batch.block(1, 1, k, cols) - expected).cwiseAbs().maxCoeff(), 1e-14 * k * scale) << k << " x " << cols;
+      batch.block(1, 1, k, cols) = before.block(1, 1, k, cols);
+      EXPECT_EQ(batch, before) << k << " x " << cols;
+    }
+  const Eigen::Index k = 37;
+  Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(k, k), unit = Eigen::MatrixXd::Identity(k, k);
+  ones.triangularView<Eigen::StrictlyUpper>().setConstant(5.0);  // not to be read
+  lower_triangular_product(ones, unit);
+  EXPECT_EQ(unit, Eigen::MatrixXd(Eigen::MatrixXd::Ones(k, k).triangularView<Eigen::Lower>()));
 }
 
 }  // namespace
