@@ -382,52 +382,22 @@ Bulge start_bulge(const double* d, const double* e, Eigen::Index lo, double shif
   return true;
 }
 
-// M chains of a step without eigenvectors, the chains three rows apart (chain q at row
-// k − 3q), one rotation of each at once in the M lanes of a vector register: the same
+// The four chains of a step without eigenvectors, three rows apart (chain q at row
+// k − 3q), one rotation of each at once in the 4 lanes of a vector register: the same
 // operations as chase's, lane by lane, so the same bits as the chains' rotations one by one
 // in order (each touches rows k − 1 … k + 2 only, and reads none that the chains ahead of
-// it write in the same round), but one division and one square root for all M. One by
+// it write in the same round), but one division and one square root for all four. One by
 // one, the divisions and square roots were the bound (about 14 cycles a rotation for two
-// chains, against 23 for a chain alone: docs/design.md §6).
+// chains, against 23 for a chain alone: docs/design.md §6). (A pair's two chains in two
+// lanes measured no faster: the pairs run on blocks below quad_rows only.)
 #ifdef __AVX__
-template <int M>
-struct Lanes;
-
-template <>
-struct Lanes<2> {
-  using V = __m128d;
+// Four doubles in one register, one a chain, and what chase_four_lanes does with them.
+struct FourLanes {
+  using V = __m256d;
   // Each lane's entry loaded alone: a 16-byte load across an entry just stored waits for
   // the store to retire (no store forwarding), on the chain.
-  static V gather(const double* p0, const double* p1) { return _mm_loadh_pd(_mm_load_sd(p0), p1); }
-  static V gather(double* const (&p)[2]) { return gather(p[0], p[1]); }
-  static void scatter(double* const (&p)[2], V v) {
-    _mm_storel_pd(p[0], v);
-    _mm_storeh_pd(p[1], v);
-  }
-  static V broadcast(double x) { return _mm_set1_pd(x); }
-  static V sqrt(V x) { return _mm_sqrt_pd(x); }
-  static V abs(V x) { return _mm_andnot_pd(_mm_set1_pd(-0.0), x); }
-  static V multiply_add(V a, V b, V c) {
-#ifdef FP_FAST_FMA
-    return _mm_fmadd_pd(a, b, c);
-#else
-    return a * b + c;
-#endif
-  }
-  // Every lane's z non-zero and |x| + |z| not so small that the squares underflow (chase
-  // scales those).
-  static bool ordinary(V x, V z) {
-    const V zero = _mm_setzero_pd();
-    const V fine = _mm_and_pd(_mm_cmpneq_pd(z, zero), _mm_cmpge_pd(abs(x) + abs(z), broadcast(1e-140)));
-    return _mm_movemask_pd(fine) == 3;
-  }
-};
-
-template <>
-struct Lanes<4> {
-  using V = __m256d;
   static V gather(double* const (&p)[4]) {
-    return _mm256_set_m128d(Lanes<2>::gather(p[2], p[3]), Lanes<2>::gather(p[0], p[1]));
+    return _mm256_set_m128d(_mm_loadh_pd(_mm_load_sd(p[2]), p[3]), _mm_loadh_pd(_mm_load_sd(p[0]), p[1]));
   }
   static void scatter(double* const (&p)[4], V v) {
     const __m128d low = _mm256_castpd256_pd128(v), high = _mm256_extractf128_pd(v, 1);
@@ -446,6 +416,8 @@ struct Lanes<4> {
     return a * b + c;
 #endif
   }
+  // Every lane's z non-zero and |x| + |z| not so small that the squares underflow (chase
+  // scales those).
   static bool ordinary(V x, V z) {
     const V fine = _mm256_and_pd(_mm256_cmp_pd(z, _mm256_setzero_pd(), _CMP_NEQ_OQ),
                                  _mm256_cmp_pd(abs(x) + abs(z), broadcast(1e-140), _CMP_GE_OQ));
@@ -456,11 +428,11 @@ struct Lanes<4> {
 // Runs while every chain is inside the block with a rotation ahead of it (chain 0's
 // k + 1 < hi, the last chain past the block's first row) and nothing to scale; the rest of
 // the step is chase's. bulge[q] is chain q's.
-template <int M>
-[[gnu::always_inline]] inline void chase_lanes(double* __restrict d, double* __restrict e, Eigen::Index lo,
-                                               Eigen::Index hi, Bulge* bulge) {
-  using L = Lanes<M>;
-  using V = typename L::V;
+[[gnu::always_inline]] inline void chase_four_lanes(double* __restrict d, double* __restrict e, Eigen::Index lo,
+                                                    Eigen::Index hi, Bulge* bulge) {
+  constexpr int M = 4;
+  using L = FourLanes;
+  using V = L::V;
   alignas(32) double lanes[5][M];
   for (int q = 0; q < M; ++q) {
     lanes[0][q] = bulge[q].x;
@@ -590,15 +562,17 @@ template <int M>
   return busy;
 }
 
-// An M-chain step from where c is to its end: and without eigenvectors, once every chain
-// is under way, their rotations side by side in vector lanes (chase_lanes) for as long as
-// all are inside the block.
+// An M-chain step from where c is to its end: and with four chains without eigenvectors,
+// once every chain is under way, their rotations side by side in vector lanes
+// (chase_four_lanes) for as long as all are inside the block.
 template <int M>
 [[gnu::always_inline]] inline void run_chains(const QrStep& s, Chains<M>& c) {
 #ifdef __AVX__
-  if (s.vectors == nullptr) {
-    while (c.round <= 3 * (M - 1)) rotate_round(s, c);
-    chase_lanes<M>(s.d, s.e, s.lo, s.hi, c.bulge);
+  if constexpr (M == 4) {
+    if (s.vectors == nullptr) {
+      while (c.round <= 3 * (M - 1)) rotate_round(s, c);
+      chase_four_lanes(s.d, s.e, s.lo, s.hi, c.bulge);
+    }
   }
 #endif
   while (rotate_round(s, c)) {
@@ -648,11 +622,11 @@ template <int M>
 // in one sweep, the four chains three rows apart, the second pair with the same two shifts
 // (so that the last two rows converge as after two double steps, without the sweep
 // between): the four chains' rotations run in the lanes of one vector register
-// (chase_lanes), where two chains alone waited on the divider. (With the 2 × 2 above the
-// trailing one's eigenvalues for the second pair instead, 164 steps on the bench's 60 × 60
-// clamp inputs against 150, and 4 % more time; docs/design.md §6.) The steps themselves are run by the caller (`rotate`), alone or beside other
-// matrices' steps (of_each): every matrix gets the same rotations in the same order
-// either way.
+// (chase_four_lanes), where two chains alone waited on the divider. (With the 2 × 2 above
+// the trailing one's eigenvalues for the second pair instead, 164 steps on the bench's
+// 60 × 60 clamp inputs against 150, and 4 % more time; docs/design.md §6.) The steps
+// themselves are run by the caller (`rotate`), alone or beside other matrices' steps
+// (of_each): every matrix gets the same rotations in the same order either way.
 class SymmetricEigen::QrIteration {
  public:
   // Blocks from this many rows on take four-chain steps (without eigenvectors).
