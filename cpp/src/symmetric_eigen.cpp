@@ -1,6 +1,7 @@
 #include "pi2kcca/symmetric_eigen.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -15,11 +16,21 @@
 
 #include "fixed_dofs.hpp"
 #include "packets.hpp"
+#include "qr_chains.hpp"
 #include "pi2kcca/errors.hpp"
 #include "tridiagonal_eigenvectors.hpp"
 #include "wide_vector_clones.hpp"
 
 namespace pi2kcca {
+namespace detail {
+namespace {
+std::atomic<bool> one_by_one_asked{false};
+}  // namespace
+
+bool chains_one_by_one() { return one_by_one_asked.load(std::memory_order_relaxed); }
+void rotate_chains_one_by_one(bool one_by_one) { one_by_one_asked.store(one_by_one, std::memory_order_relaxed); }
+}  // namespace detail
+
 namespace {
 
 // Up to this size T's eigenvectors are rotated along the QR chain, where the rotations of
@@ -569,7 +580,7 @@ template <int M>
 [[gnu::always_inline]] inline void run_chains(const QrStep& s, Chains<M>& c) {
 #ifdef __AVX__
   if constexpr (M == 4) {
-    if (s.vectors == nullptr) {
+    if (s.vectors == nullptr && !detail::chains_one_by_one()) {
       while (c.round <= 3 * (M - 1)) rotate_round(s, c);
       chase_four_lanes(s.d, s.e, s.lo, s.hi, c.bulge);
     }

@@ -13,6 +13,7 @@
 #include "pi2kcca/exploration.hpp"
 #include "pi2kcca/pi2.hpp"
 #include "pi2kcca/symmetric_eigen.hpp"
+#include "qr_chains.hpp"
 #include "wide_vector_clones.hpp"
 
 using namespace pi2kcca;
@@ -71,6 +72,36 @@ TEST(VectorWidth, EigensolverIsTheSameBitForBit) {
   bounds.relative_min = 0.05;
   const auto [wide, narrow] = wide_then_narrow([&] { return clamp_eigenvalues(covariances, bounds); });
   for (int d = 0; d < 6; ++d) EXPECT_EQ(pi2kcca::testing::differing_bits(wide[d], narrow[d]), 0) << "DOF " << d;
+}
+
+// The QR iteration's four chains of a sweep (above 16 × 16, blocks of 12 rows or more) in
+// vector lanes against the same chains turned one by one: the same bits, eigenvalues and
+// eigenvectors, from 17 × 17 to 70 × 70 (random and indefinite like pi2-coupled's masked
+// blends, semi-definite, and with a 30-fold cluster).
+TEST(VectorWidth, QrChainsInLanesAreTheChainsOneByOne) {
+  std::mt19937_64 rng(5);
+  for (Eigen::Index n = 17; n <= 70; ++n)
+    for (int kind = 0; kind < 3; ++kind) {
+      const Eigen::MatrixXd a = random_normal(n, n, rng);
+      Eigen::MatrixXd sigma = 0.01 * a * a.transpose() - 0.001 * Eigen::MatrixXd::Identity(n, n);
+      if (kind == 1) sigma = a * a.transpose();
+      if (kind == 2) {
+        const Eigen::MatrixXd b = a.leftCols(n / 4);
+        sigma = b * b.transpose() + 1e-9 * Eigen::MatrixXd::Identity(n, n);
+      }
+      std::vector<Eigen::Index> all(static_cast<std::size_t>(n));
+      for (Eigen::Index i = 0; i < n; ++i) all[static_cast<std::size_t>(i)] = i;
+      const auto decomposed = [&] {
+        const SymmetricEigen eig(sigma);
+        return std::make_pair(Eigen::MatrixXd(eig.values()), eig.vectors(all));
+      };
+      const auto in_lanes = decomposed();
+      detail::rotate_chains_one_by_one(true);
+      const auto one_by_one = decomposed();
+      detail::rotate_chains_one_by_one(false);
+      EXPECT_EQ(pi2kcca::testing::differing_bits(in_lanes.first, one_by_one.first), 0) << n << ", kind " << kind;
+      EXPECT_EQ(pi2kcca::testing::differing_bits(in_lanes.second, one_by_one.second), 0) << n << ", kind " << kind;
+    }
 }
 
 // Eq. 6's sums over the DOF counts with fixed-size code (1 to 8) and one above, basis
