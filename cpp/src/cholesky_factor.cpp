@@ -9,6 +9,10 @@
 namespace pi2kcca::detail {
 namespace {
 
+using packets::load;
+using packets::Packet;
+using packets::store;
+
 constexpr Eigen::Index lanes = 4;
 
 // Rows [i0, i0 + 4P) of columns j … j + C − 1 of A less the columns before them,

@@ -1,10 +1,11 @@
 #pragma once
 // Vectors of doubles in registers (GCC's and Clang's vector extension: the compiler picks
 // the instructions), loaded and stored unaligned, for the hand-vectorised loops of the
-// eigensolver and the Cholesky factor.
+// eigensolver, the Cholesky factor and the large noise product. Their own namespace: fixed_dofs.hpp's
+// detail::Packet is Eigen's widest packet, 4 doubles only with AVX.
 #include <cstring>
 
-namespace pi2kcca::detail {
+namespace pi2kcca::packets {
 
 /// Four doubles in one vector register.
 using Packet = double __attribute__((vector_size(32)));
@@ -25,4 +26,4 @@ inline void store(double* p, V x) {
   std::memcpy(p, &x, sizeof x);
 }
 
-}  // namespace pi2kcca::detail
+}  // namespace pi2kcca::packets

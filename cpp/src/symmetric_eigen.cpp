@@ -76,10 +76,10 @@ Eigen::Index aligned_start(Eigen::Index first) { return first & ~Eigen::Index(3)
   return b;
 }
 
-using detail::load;
-using detail::Packet;
-using detail::store;
-using detail::WidePacket;
+using packets::load;
+using packets::Packet;
+using packets::store;
+using packets::WidePacket;
 
 // Rows [i0, i0 + 4P) of columns [first, end): A ← A − v wᵀ − w vᵀ (this step's update), and
 // of the updated entries p = Σ_j A(:, j) s_j (s = β v of the next step), with those rows

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fixed_dofs.hpp"
+#include "packets.hpp"
 
 namespace pi2kcca::detail {
 namespace {
@@ -59,6 +60,7 @@ T row_sum(const double* l, Eigen::Index k, Eigen::Index i, const T* t, bool in_o
 // blocking); this about half.
 template <int C>
 void large_product_columns(const double* l, Eigen::Index k, double* z, Eigen::Index stride) {
+  using packets::Packet;
   using Lanes = long long __attribute__((vector_size(32)));
   const Lanes lane{0, 1, 2, 3};
   Eigen::Index i0 = k - 4;
@@ -66,16 +68,16 @@ void large_product_columns(const double* l, Eigen::Index k, double* z, Eigen::In
     Packet sum[C];
     for (int c = 0; c < C; ++c) sum[c] = Packet{};
     for (Eigen::Index kk = 0; kk < i0; ++kk) {
-      const Packet column = Eigen::internal::ploadu<Packet>(l + kk * k + i0);
+      const Packet column = packets::load(l + kk * k + i0);
       for (int c = 0; c < C; ++c) sum[c] += column * z[kk + c * stride];
     }
     for (int j = 0; j < 4; ++j) {
       const Eigen::Index kk = i0 + j;
-      const Packet loaded = Eigen::internal::ploadu<Packet>(l + kk * k + i0);
+      const Packet loaded = packets::load(l + kk * k + i0);
       const Packet column = lane >= Lanes{j, j, j, j} ? loaded : Packet{};
       for (int c = 0; c < C; ++c) sum[c] += column * z[kk + c * stride];
     }
-    for (int c = 0; c < C; ++c) Eigen::internal::pstoreu(z + i0 + c * stride, sum[c]);
+    for (int c = 0; c < C; ++c) packets::store(z + i0 + c * stride, sum[c]);
   }
   for (Eigen::Index i = i0 + 3; i >= 0; --i)  // the k mod 4 rows left at the top
     for (int c = 0; c < C; ++c) {
@@ -110,7 +112,7 @@ void lower_triangular_product(const Eigen::MatrixXd& lower, Eigen::Ref<Eigen::Ma
     z = lower.triangularView<Eigen::Lower>() * z;  // (Eigen's own checks)
     return;
   }
-  if (k > 12 && kLanes == 4) {
+  if (k > 12) {
     large_lower_product(lower, z);
     return;
   }

@@ -189,17 +189,17 @@ void fill_starts(Eigen::Map<Eigen::MatrixXd>& x) {
 
 // aᵀb over m entries, in two vector accumulators.
 double dot(const double* a, const double* b, Eigen::Index m) {
-  detail::Packet s0{}, s1{};
+  packets::Packet s0{}, s1{};
   Eigen::Index i = 0;
   for (; i + 8 <= m; i += 8) {
-    s0 += detail::load(a + i) * detail::load(b + i);
-    s1 += detail::load(a + i + 4) * detail::load(b + i + 4);
+    s0 += packets::load(a + i) * packets::load(b + i);
+    s1 += packets::load(a + i + 4) * packets::load(b + i + 4);
   }
   if (i + 4 <= m) {
-    s0 += detail::load(a + i) * detail::load(b + i);
+    s0 += packets::load(a + i) * packets::load(b + i);
     i += 4;
   }
-  const detail::Packet s = s0 + s1;
+  const packets::Packet s = s0 + s1;
   double sum = (s[0] + s[1]) + (s[2] + s[3]);
   for (; i < m; ++i) sum += a[i] * b[i];
   return sum;
