@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "packets.hpp"
+#include "pi2kcca/errors.hpp"
 
 namespace pi2kcca::detail {
 namespace {
@@ -69,6 +71,9 @@ bool finish_column(double* column, Eigen::Index n, Eigen::Index j) {
 
 bool lower_cholesky(const Eigen::MatrixXd& a, Eigen::MatrixXd& lower) {
   const Eigen::Index n = a.rows();
+  if (a.cols() != n)
+    throw InvalidArgument("a Cholesky factor needs a square matrix, got (" + std::to_string(n) + ", " +
+                          std::to_string(a.cols()) + ")");
   lower = a;  // factored in place, column pair by column pair; the upper triangle zeroed as they go
   double* const w = lower.data();
   // L's rows j and j + 1 so far (their first j entries), contiguous; kept with the thread.

@@ -11,7 +11,7 @@ namespace pi2kcca::detail {
 /// The lower Cholesky factor L of a symmetric positive definite matrix from its lower
 /// triangle (A = L Lᵀ), into `lower` (resized to A's shape, zero above the diagonal).
 /// Returns false, `lower` unspecified, where a pivot is not positive or not finite (A not
-/// numerically positive definite, or not finite).
+/// numerically positive definite, or not finite); throws InvalidArgument if A is not square.
 bool lower_cholesky(const Eigen::MatrixXd& a, Eigen::MatrixXd& lower);
 
 }  // namespace pi2kcca::detail

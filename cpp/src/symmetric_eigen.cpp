@@ -544,7 +544,8 @@ struct QrStep {
   int chains = 1;
   int lead = 0;  // rotations of the first chain before the second starts (3), in a pair's rotate()
   Eigen::Index lo = 0, hi = 0, stride = 0;
-  double near = 0.0, far = 0.0;  // the shifts: near for chains 0 and 2 (0's bulge is started with the step), far for 1 and 3
+  // The shifts: near for chains 0 and 2 (0's bulge is started with the step), far for 1 and 3.
+  double near = 0.0, far = 0.0;
   double* d = nullptr;
   double* e = nullptr;
   double* vectors = nullptr;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cholesky_factor.hpp"
+#include "pi2kcca/errors.hpp"
 
 using pi2kcca::detail::lower_cholesky;
 
@@ -90,4 +91,5 @@ TEST(LowerCholesky, RefusesWhatIsNotPositiveDefinite) {
   indefinite(8, 7) = indefinite(7, 8) = 2.0;
   Eigen::MatrixXd l;
   EXPECT_FALSE(lower_cholesky(indefinite, l));
+  EXPECT_THROW(lower_cholesky(Eigen::MatrixXd::Identity(3, 4), l), pi2kcca::InvalidArgument);
 }
